@@ -1,0 +1,663 @@
+//! One FMU instance: the FMI 2.0 state machine around a [`Model`], independent of the C ABI
+//! (the `ffi` module only converts pointers and catches panics).
+
+use crate::abi::*;
+use crate::integrator::{Dopri5, OdeSystem};
+use crate::variables::{fmi_name, Causality, VarType, Variability};
+use crate::{Model, Values};
+use std::ffi::CString;
+
+/// FMI 2.0 model states (spec §4.2.4 for CS, §3.2.3 for ME).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Mode {
+    Instantiated,
+    InitializationMode,
+    /// Co-simulation, between communication steps.
+    StepComplete,
+    /// Model exchange.
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+}
+
+/// Why a call failed.
+#[derive(Debug)]
+pub enum Fail {
+    /// Wrong call for the current mode, or a bad argument: fmi2Error, the mode is unchanged.
+    Refused(String),
+    /// The model or solver failed: fmi2Error and the instance enters `Error`.
+    Failed(String),
+}
+
+pub type Outcome<T = ()> = Result<T, Fail>;
+
+fn refuse<T>(msg: impl Into<String>) -> Outcome<T> {
+    Err(Fail::Refused(msg.into()))
+}
+
+/// Log categories, in the order of the modelDescription's LogCategories.
+pub const CATEGORIES: [&str; 4] = ["logStatusError", "logStatusWarning", "logEvents", "logCalls"];
+
+/// Everything an FMU state (fmi2GetFMUstate) captures.
+#[derive(Clone, serde::Serialize, serde::Deserialize)]
+pub struct Snapshot<M> {
+    pub model_name: String,
+    pub mode: Mode,
+    pub time: f64,
+    pub values: Values,
+    pub input_derivatives: Vec<f64>,
+    pub model: Option<M>,
+    pub integrator: Dopri5,
+    pub stale: bool,
+}
+
+pub struct Instance<M: Model> {
+    pub name: String,
+    pub kind: fmi2Type,
+    callbacks: fmi2CallbackFunctions,
+    /// Enabled log categories, indexed like [`CATEGORIES`].
+    log_on: [bool; 4],
+    pub s: Snapshot<M>,
+    start_time: f64,
+    stop_time: Option<f64>,
+    tolerance: Option<f64>,
+    /// Value references of the continuous states and of their derivatives, in state order.
+    states: Vec<usize>,
+    derivatives: Vec<usize>,
+    inputs: Vec<usize>,
+}
+
+// The callbacks hold raw pointers owned by the importer; FMI 2.0 lets an instance be used
+// from any thread as long as calls on it are serialised, which the importer guarantees.
+unsafe impl<M: Model> Send for Instance<M> {}
+
+impl<M: Model> Instance<M> {
+    pub fn new(name: &str, kind: fmi2Type, callbacks: fmi2CallbackFunctions, logging: bool) -> Self {
+        let table = M::INFO.variables;
+        let derivatives: Vec<usize> = (0..table.len())
+            .filter(|&i| table[i].derivative_of.is_some())
+            .collect();
+        let states = derivatives
+            .iter()
+            .map(|&d| table[d].derivative_of.unwrap_or(0))
+            .collect();
+        let inputs = (0..table.len())
+            .filter(|&i| table[i].causality == Causality::Input)
+            .collect();
+        let e = M::INFO.experiment;
+        Instance {
+            name: name.to_string(),
+            kind,
+            callbacks,
+            log_on: [true, true, logging, false],
+            s: Snapshot {
+                model_name: M::INFO.name.to_string(),
+                mode: Mode::Instantiated,
+                time: e.start,
+                values: Values::from_start(table),
+                input_derivatives: vec![0.0; table.len()],
+                model: None,
+                integrator: Dopri5::new(e.tolerance, e.tolerance * 1e-2, M::INFO.max_step),
+                stale: true,
+            },
+            start_time: e.start,
+            stop_time: None,
+            tolerance: None,
+            states,
+            derivatives,
+            inputs,
+        }
+    }
+
+    // ---------------------------------------------------------------- logging
+
+    /// Sends a message to the importer's logger if its category is enabled.
+    pub fn log(&self, status: fmi2Status, category: usize, msg: &str) {
+        if !self.log_on[category] {
+            return;
+        }
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
+        // The message is the format string of a C printf-style logger: escape '%'.
+        let text = CString::new(msg.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
+        let name = CString::new(self.name.replace('\0', " ")).unwrap_or_default();
+        let cat = CString::new(CATEGORIES[category]).unwrap_or_default();
+        // SAFETY: the importer supplied the logger for exactly this signature.
+        unsafe {
+            logger(
+                self.callbacks.componentEnvironment,
+                name.as_ptr(),
+                status,
+                cat.as_ptr(),
+                text.as_ptr(),
+            )
+        };
+    }
+
+    pub fn log_call(&self, what: &str) {
+        if self.log_on[3] {
+            self.log(FMI2_OK, 3, what);
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Outcome {
+        if categories.is_empty() {
+            self.log_on = [true, true, on, on];
+            return Ok(());
+        }
+        for c in categories {
+            match CATEGORIES.iter().position(|k| k == c) {
+                Some(i) => self.log_on[i] = on,
+                None => return refuse(format!("unknown log category {c:?}")),
+            }
+        }
+        Ok(())
+    }
+
+    // ---------------------------------------------------------------- state machine
+
+    fn expect(&self, function: &str, allowed: &[Mode]) -> Outcome {
+        if allowed.contains(&self.s.mode) {
+            Ok(())
+        } else {
+            refuse(format!(
+                "{function}: illegal call sequence (instance is in {:?})",
+                self.s.mode
+            ))
+        }
+    }
+
+    fn is_cs(&self) -> bool {
+        self.kind == FMI2_CO_SIMULATION
+    }
+
+    pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Outcome {
+        self.expect("fmi2SetupExperiment", &[Mode::Instantiated])?;
+        if !start.is_finite() || stop.is_some_and(|s| !(s >= start)) {
+            return refuse(format!(
+                "fmi2SetupExperiment: bad time interval start = {start}, stop = {stop:?}"
+            ));
+        }
+        if let Some(t) = tol {
+            if !(t > 0.0 && t < 1.0) {
+                return refuse(format!("fmi2SetupExperiment: tolerance {t} not in (0, 1)"));
+            }
+        }
+        self.tolerance = tol;
+        self.start_time = start;
+        self.stop_time = stop;
+        self.s.time = start;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Outcome {
+        self.expect("fmi2EnterInitializationMode", &[Mode::Instantiated])?;
+        self.s.mode = Mode::InitializationMode;
+        self.log(FMI2_OK, 2, "entered initialization mode");
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Outcome {
+        self.expect("fmi2ExitInitializationMode", &[Mode::InitializationMode])?;
+        self.check_all_bounds()?;
+        let model = M::initialize(&mut self.s.values).map_err(Fail::Failed)?;
+        if let Some(tol) = self.tolerance {
+            // CS accuracy follows the importer's tolerance; absolute tolerance two decades below.
+            self.s.integrator.rtol = tol;
+            self.s.integrator.atol = tol * 1e-2;
+        }
+        self.s.model = Some(model);
+        self.s.stale = true;
+        self.refresh()?;
+        let (t, v) = (self.s.time, &self.s.values);
+        if let Some(m) = self.s.model.as_mut() {
+            m.step_accepted(v, t);
+        }
+        self.s.mode = if self.is_cs() {
+            Mode::StepComplete
+        } else {
+            Mode::EventMode
+        };
+        self.log(FMI2_OK, 2, "initialization done");
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Outcome {
+        self.expect(
+            "fmi2Terminate",
+            &[Mode::StepComplete, Mode::EventMode, Mode::ContinuousTimeMode, Mode::Error],
+        )?;
+        self.s.mode = Mode::Terminated;
+        Ok(())
+    }
+
+    pub fn reset(&mut self) -> Outcome {
+        let fresh = Instance::<M>::new(&self.name, self.kind, self.callbacks, self.log_on[2]);
+        let log_on = self.log_on;
+        *self = fresh;
+        self.log_on = log_on;
+        Ok(())
+    }
+
+    /// A model failure: the instance enters Error (recoverable through fmi2SetFMUstate).
+    pub fn fail(&mut self) {
+        self.s.mode = Mode::Error;
+    }
+
+    // ---------------------------------------------------------------- values
+
+    fn check_bounds(&self, vr: usize, x: f64) -> Outcome {
+        let v = &M::INFO.variables[vr];
+        if !x.is_finite() {
+            return refuse(format!("{} = {x} is not a finite number", fmi_name(M::INFO.variables, vr)));
+        }
+        if x < v.min || x > v.max {
+            return refuse(format!(
+                "{} = {x} is outside its range [{}, {}] {}",
+                fmi_name(M::INFO.variables, vr),
+                v.min,
+                v.max,
+                v.unit
+            ));
+        }
+        Ok(())
+    }
+
+    fn check_all_bounds(&self) -> Outcome {
+        for (vr, v) in M::INFO.variables.iter().enumerate() {
+            if matches!(v.causality, Causality::Parameter | Causality::Input) {
+                self.check_bounds(vr, self.s.values.0[vr])?;
+            }
+        }
+        Ok(())
+    }
+
+    fn lookup(&self, function: &str, vr: fmi2ValueReference, ty: VarType) -> Outcome<usize> {
+        let table = M::INFO.variables;
+        let i = vr as usize;
+        match table.get(i) {
+            None => refuse(format!("{function}: unknown value reference {vr}")),
+            Some(v) if v.ty != ty => refuse(format!(
+                "{function}: value reference {vr} ({}) is a {:?}, not a {ty:?}",
+                fmi_name(table, i),
+                v.ty
+            )),
+            Some(_) => Ok(i),
+        }
+    }
+
+    /// Brings derived values (derivatives, outputs) up to date with states and inputs.
+    fn refresh(&mut self) -> Outcome {
+        if !self.s.stale {
+            return Ok(());
+        }
+        let t = self.s.time;
+        match self.s.mode {
+            Mode::Instantiated | Mode::InitializationMode => {
+                // Before initialisation ends there is no model yet: evaluate a trial one.
+                let mut v = self.s.values.clone();
+                let m = M::initialize(&mut v).map_err(Fail::Refused)?;
+                m.evaluate(&mut v, t).map_err(Fail::Refused)?;
+                self.s.values = v;
+            }
+            _ => {
+                let m = self.s.model.as_ref().ok_or_else(|| Fail::Failed("not initialised".into()))?;
+                m.evaluate(&mut self.s.values, t).map_err(Fail::Failed)?;
+            }
+        }
+        self.s.stale = false;
+        Ok(())
+    }
+
+    pub fn get(&mut self, function: &str, vrs: &[fmi2ValueReference], ty: VarType, out: &mut [f64]) -> Outcome {
+        self.expect(
+            function,
+            &[
+                Mode::InitializationMode,
+                Mode::StepComplete,
+                Mode::EventMode,
+                Mode::ContinuousTimeMode,
+                Mode::Terminated,
+                Mode::Error,
+            ],
+        )?;
+        if self.s.mode != Mode::Error {
+            self.refresh()?;
+        }
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            let i = self.lookup(function, vr, ty)?;
+            *o = if i == 0 { self.s.time } else { self.s.values.0[i] };
+        }
+        Ok(())
+    }
+
+    pub fn set(&mut self, function: &str, vrs: &[fmi2ValueReference], ty: VarType, vals: &[f64]) -> Outcome {
+        let table = M::INFO.variables;
+        let mode = self.s.mode;
+        let before_init = matches!(mode, Mode::Instantiated | Mode::InitializationMode);
+        let running = matches!(mode, Mode::StepComplete | Mode::EventMode | Mode::ContinuousTimeMode);
+        if !before_init && !running {
+            return refuse(format!("{function}: illegal call sequence (instance is in {mode:?})"));
+        }
+        // Check everything first: a refused call changes nothing.
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            let i = self.lookup(function, vr, ty)?;
+            let v = &table[i];
+            let settable = match v.causality {
+                Causality::Input => true,
+                Causality::Parameter => {
+                    before_init
+                        || (v.variability == Variability::Tunable
+                            && matches!(mode, Mode::StepComplete | Mode::EventMode))
+                }
+                // States with an exact start value may be given initial values.
+                Causality::Output | Causality::Local => {
+                    before_init && matches!(v.initial, Some(crate::Initial::Exact))
+                }
+                _ => false,
+            };
+            if !settable {
+                return refuse(format!(
+                    "{function}: {} ({:?}, {:?}) cannot be set in {mode:?}",
+                    fmi_name(table, i),
+                    v.causality,
+                    v.variability
+                ));
+            }
+            self.check_bounds(i, x)?;
+        }
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            self.s.values.0[vr as usize] = x;
+        }
+        if !vrs.is_empty() {
+            self.s.stale = true;
+        }
+        Ok(())
+    }
+
+    // ---------------------------------------------------------------- co-simulation
+
+    pub fn set_input_derivatives(&mut self, vrs: &[fmi2ValueReference], orders: &[fmi2Integer], d: &[f64]) -> Outcome {
+        self.expect(
+            "fmi2SetRealInputDerivatives",
+            &[Mode::Instantiated, Mode::InitializationMode, Mode::StepComplete],
+        )?;
+        for ((&vr, &o), &x) in vrs.iter().zip(orders).zip(d) {
+            let i = self.lookup("fmi2SetRealInputDerivatives", vr, VarType::Real)?;
+            if M::INFO.variables[i].causality != Causality::Input {
+                return refuse(format!("fmi2SetRealInputDerivatives: {} is not an input", fmi_name(M::INFO.variables, i)));
+            }
+            if o != 1 {
+                return refuse(format!("fmi2SetRealInputDerivatives: order {o} not supported (only 1)"));
+            }
+            if !x.is_finite() {
+                return refuse(format!("fmi2SetRealInputDerivatives: derivative of {} is {x}", fmi_name(M::INFO.variables, i)));
+            }
+            self.s.input_derivatives[i] = x;
+        }
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
+        self.expect("fmi2DoStep", &[Mode::StepComplete])?;
+        if !(h > 0.0) || !h.is_finite() {
+            return refuse(format!("fmi2DoStep: communication step size {h} must be > 0"));
+        }
+        let tol = 1e-9 * h.max(t.abs() * 1e-3).max(1e-12);
+        if (t - self.s.time).abs() > tol.max(1e-9 * self.s.time.abs()) {
+            return refuse(format!(
+                "fmi2DoStep: currentCommunicationPoint {t} differs from the instance time {}",
+                self.s.time
+            ));
+        }
+        let t1 = t + h;
+        let model = self.s.model.take().ok_or_else(|| Fail::Failed("not initialised".into()))?;
+        let mut sys = StepSystem {
+            model,
+            values: self.s.values.clone(),
+            base: self.s.values.clone(),
+            t0: t,
+            states: &self.states,
+            derivatives: &self.derivatives,
+            inputs: &self.inputs,
+            input_derivatives: &self.s.input_derivatives,
+        };
+        let mut y: Vec<f64> = self.states.iter().map(|&i| self.s.values.0[i]).collect();
+        let result = if y.is_empty() {
+            // A model without states: evaluate at the step's end and record it.
+            sys.rhs(t1, &y, &mut []).map(|_| sys.accepted(t1, &y))
+        } else {
+            self.s.integrator.integrate(&mut sys, t, t1, &mut y).map(|_| ())
+        };
+        let StepSystem { model, values, .. } = sys;
+        self.s.model = Some(model);
+        result.map_err(|e| Fail::Failed(format!("fmi2DoStep from t = {t} s: {e}")))?;
+        if let Some(bad) = values.0.iter().position(|x| !x.is_finite()) {
+            return Err(Fail::Failed(format!(
+                "fmi2DoStep: {} became {} at t = {t1} s",
+                fmi_name(M::INFO.variables, bad),
+                values.0[bad]
+            )));
+        }
+        self.s.values = values;
+        self.s.time = t1;
+        // The extrapolated inputs are now the inputs; their derivatives held for this step only.
+        self.s.input_derivatives.iter_mut().for_each(|d| *d = 0.0);
+        self.s.stale = false;
+        Ok(())
+    }
+
+    // ---------------------------------------------------------------- model exchange
+
+    pub fn set_time(&mut self, t: f64) -> Outcome {
+        self.expect("fmi2SetTime", &[Mode::EventMode, Mode::ContinuousTimeMode])?;
+        if !t.is_finite() {
+            return refuse(format!("fmi2SetTime: time {t} is not finite"));
+        }
+        self.s.time = t;
+        self.s.stale = true;
+        Ok(())
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Outcome {
+        self.expect("fmi2SetContinuousStates", &[Mode::ContinuousTimeMode])?;
+        self.check_len("fmi2SetContinuousStates", x.len())?;
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            return refuse(format!(
+                "fmi2SetContinuousStates: {} = {} is not finite",
+                fmi_name(M::INFO.variables, self.states[k]),
+                x[k]
+            ));
+        }
+        for (&i, &v) in self.states.iter().zip(x) {
+            self.s.values.0[i] = v;
+        }
+        self.s.stale = true;
+        Ok(())
+    }
+
+    fn check_len(&self, function: &str, n: usize) -> Outcome {
+        if n != self.states.len() {
+            return refuse(format!("{function}: nx = {n}, the model has {} states", self.states.len()));
+        }
+        Ok(())
+    }
+
+    pub fn get_states(&mut self, function: &str, derivatives: bool, out: &mut [f64]) -> Outcome {
+        self.expect(
+            function,
+            &[Mode::InitializationMode, Mode::EventMode, Mode::ContinuousTimeMode, Mode::Terminated, Mode::Error],
+        )?;
+        self.check_len(function, out.len())?;
+        self.refresh()?;
+        let which = if derivatives { &self.derivatives } else { &self.states };
+        for (o, &i) in out.iter_mut().zip(which) {
+            *o = self.s.values.0[i];
+        }
+        if let Some(k) = out.iter().position(|v| !v.is_finite()) {
+            return Err(Fail::Failed(format!(
+                "{function}: {} = {} at t = {} s",
+                fmi_name(M::INFO.variables, which[k]),
+                out[k],
+                self.s.time
+            )));
+        }
+        Ok(())
+    }
+
+    pub fn nominals(&self, out: &mut [f64]) -> Outcome {
+        self.check_len("fmi2GetNominalsOfContinuousStates", out.len())?;
+        out.iter_mut().for_each(|x| *x = 1.0);
+        Ok(())
+    }
+
+    pub fn enter_event_mode(&mut self) -> Outcome {
+        self.expect("fmi2EnterEventMode", &[Mode::EventMode, Mode::ContinuousTimeMode])?;
+        self.s.mode = Mode::EventMode;
+        Ok(())
+    }
+
+    pub fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> Outcome {
+        self.expect("fmi2NewDiscreteStates", &[Mode::EventMode])?;
+        *info = fmi2EventInfo::default();
+        Ok(())
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Outcome {
+        self.expect("fmi2EnterContinuousTimeMode", &[Mode::EventMode])?;
+        self.s.mode = Mode::ContinuousTimeMode;
+        Ok(())
+    }
+
+    pub fn completed_integrator_step(&mut self) -> Outcome {
+        self.expect("fmi2CompletedIntegratorStep", &[Mode::ContinuousTimeMode])?;
+        self.refresh()?;
+        let (t, v) = (self.s.time, &self.s.values);
+        if let Some(m) = self.s.model.as_mut() {
+            m.step_accepted(v, t);
+        }
+        Ok(())
+    }
+
+    // ---------------------------------------------------------------- FMU state
+
+    pub fn snapshot(&self) -> Snapshot<M> {
+        self.s.clone()
+    }
+
+    pub fn restore(&mut self, s: &Snapshot<M>) -> Outcome {
+        if s.model_name != M::INFO.name || s.values.0.len() != M::INFO.variables.len() {
+            return refuse(format!(
+                "fmi2SetFMUstate: the state belongs to model {:?}, not {:?}",
+                s.model_name,
+                M::INFO.name
+            ));
+        }
+        self.s = s.clone();
+        Ok(())
+    }
+
+    pub fn serialize(s: &Snapshot<M>) -> Outcome<Vec<u8>> {
+        postcard::to_stdvec(s).map_err(|e| Fail::Refused(format!("cannot serialize FMU state: {e}")))
+    }
+
+    pub fn deserialize(bytes: &[u8]) -> Outcome<Snapshot<M>> {
+        let s: Snapshot<M> = postcard::from_bytes(bytes)
+            .map_err(|e| Fail::Refused(format!("fmi2DeSerializeFMUstate: corrupt or foreign state: {e}")))?;
+        if s.model_name != M::INFO.name || s.values.0.len() != M::INFO.variables.len() {
+            return refuse(format!(
+                "fmi2DeSerializeFMUstate: the state belongs to model {:?}, not {:?}",
+                s.model_name,
+                M::INFO.name
+            ));
+        }
+        Ok(s)
+    }
+
+    // ---------------------------------------------------------------- directional derivatives
+
+    /// ∂unknowns/∂knowns · seed by central differences on `evaluate` (cheap for these models;
+    /// accurate to ~1e-8 relative).
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[fmi2ValueReference],
+        knowns: &[fmi2ValueReference],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Outcome {
+        self.expect(
+            "fmi2GetDirectionalDerivative",
+            &[Mode::InitializationMode, Mode::StepComplete, Mode::EventMode, Mode::ContinuousTimeMode],
+        )?;
+        self.refresh()?;
+        let f = "fmi2GetDirectionalDerivative";
+        for &k in knowns {
+            self.lookup(f, k, VarType::Real)?;
+        }
+        for &u in unknowns {
+            self.lookup(f, u, VarType::Real)?;
+        }
+        let scale = knowns
+            .iter()
+            .map(|&k| self.s.values.0[k as usize].abs())
+            .fold(1.0f64, f64::max);
+        let eps = 1e-6 * scale;
+        let eval = |sign: f64| -> Outcome<Values> {
+            let mut v = self.s.values.clone();
+            for (&k, &d) in knowns.iter().zip(seed) {
+                v.0[k as usize] += sign * eps * d;
+            }
+            let m = match &self.s.model {
+                Some(m) => m.clone(),
+                None => M::initialize(&mut v.clone()).map_err(Fail::Refused)?,
+            };
+            m.evaluate(&mut v, self.s.time).map_err(Fail::Failed)?;
+            Ok(v)
+        };
+        let (plus, minus) = (eval(1.0)?, eval(-1.0)?);
+        for (o, &u) in out.iter_mut().zip(unknowns) {
+            let u = u as usize;
+            *o = if let Some(k) = knowns.iter().position(|&k| k as usize == u) {
+                seed[k]
+            } else {
+                (plus.0[u] - minus.0[u]) / (2.0 * eps)
+            };
+        }
+        Ok(())
+    }
+}
+
+/// The ODE seen by the in-step integrator: states from `y`, inputs extrapolated linearly from
+/// the communication point with the derivatives set by fmi2SetRealInputDerivatives.
+struct StepSystem<'a, M> {
+    model: M,
+    values: Values,
+    base: Values,
+    t0: f64,
+    states: &'a [usize],
+    derivatives: &'a [usize],
+    inputs: &'a [usize],
+    input_derivatives: &'a [f64],
+}
+
+impl<M: Model> OdeSystem for StepSystem<'_, M> {
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+        for (&i, &x) in self.states.iter().zip(y) {
+            self.values.0[i] = x;
+        }
+        for &i in self.inputs {
+            self.values.0[i] = self.base.0[i] + self.input_derivatives[i] * (t - self.t0);
+        }
+        self.model.evaluate(&mut self.values, t)?;
+        for (d, &i) in dy.iter_mut().zip(self.derivatives) {
+            *d = self.values.0[i];
+        }
+        Ok(())
+    }
+
+    fn accepted(&mut self, t: f64, _y: &[f64]) {
+        self.model.step_accepted(&self.values, t);
+    }
+}

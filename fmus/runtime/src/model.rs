@@ -1,0 +1,45 @@
+//! The trait a model implements to become an FMU. A model is parameters + states + a
+//! right-hand side: everything FMI (state machine, value references, integration, FMU state)
+//! lives in this crate, once.
+
+use crate::{Values, Variable};
+use serde::{de::DeserializeOwned, Serialize};
+
+/// The default experiment written into the modelDescription.
+#[derive(Clone, Copy, Debug)]
+pub struct Experiment {
+    pub start: f64,
+    pub stop: f64,
+    pub step: f64,
+    pub tolerance: f64,
+}
+
+/// Static facts about a model.
+#[derive(Clone, Copy, Debug)]
+pub struct ModelInfo {
+    /// modelName and modelIdentifier (the shared library's name).
+    pub name: &'static str,
+    pub description: &'static str,
+    pub variables: &'static [Variable],
+    pub experiment: Experiment,
+    /// Largest internal step of the co-simulation integrator, s (resolves the fastest dynamics).
+    pub max_step: f64,
+}
+
+pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
+    const INFO: ModelInfo;
+
+    /// Checks the parameters beyond their declared bounds and builds the model's internal state
+    /// from the values. May overwrite values (e.g. make initial states consistent). Called when
+    /// initialisation ends. An `Err` names the variable and value at fault.
+    fn initialize(v: &mut Values) -> Result<Self, String>;
+
+    /// Computes every state derivative and every calculated output/local from the parameters,
+    /// inputs and states in `v` at time `t`. Must be a pure function of `v`, `t` and `self`
+    /// (integrators call it at trial points).
+    fn evaluate(&self, v: &mut Values, t: f64) -> Result<(), String>;
+
+    /// An integrator step was accepted at `t`; `v` was just evaluated there. Models with a
+    /// history memory record it here (never at trial points).
+    fn step_accepted(&mut self, _v: &Values, _t: f64) {}
+}
