@@ -10,10 +10,12 @@
 //! negative for ω > 0 (it resists rotation).
 
 pub mod actuator;
-mod params;
 pub mod pads;
+mod params;
 
-pub use actuator::{derivatives, f_f_consistent, f_f_literal, initial_state, n_states, state_names};
+pub use actuator::{
+    derivatives, f_f_consistent, f_f_literal, initial_state, n_states, state_names,
+};
 pub use pads::{pad_friction, pad_phase, pad_torque, steering_force};
 pub use params::{PadPhase, Params};
 
@@ -32,7 +34,11 @@ impl Default for Inputs {
     /// Start values: Δp = 5 MPa (a typical RSS pressure drop; the paper's Fig. 8 record is
     /// not legible in the copy), BHA at rest at angle 0.
     fn default() -> Self {
-        Self { dp: 5.0e6, omega: 0.0, phi_b: 0.0 }
+        Self {
+            dp: 5.0e6,
+            omega: 0.0,
+            phi_b: 0.0,
+        }
     }
 }
 

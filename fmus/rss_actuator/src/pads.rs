@@ -70,5 +70,10 @@ pub fn pad_torque(p: &Params, t: f64, u: &Inputs) -> PadLoad {
         0.0
     };
     let t_y = -normal_force * pad_friction(p, u.omega.abs()) * p.pad_radius * sign;
-    PadLoad { f_steering, phase, normal_force, t_y }
+    PadLoad {
+        f_steering,
+        phase,
+        normal_force,
+        t_y,
+    }
 }

@@ -107,10 +107,16 @@ impl Params {
             }
         }
         if !self.steering_offset.is_finite() {
-            return Err(format!("steering_offset = {} must be finite", self.steering_offset));
+            return Err(format!(
+                "steering_offset = {} must be finite",
+                self.steering_offset
+            ));
         }
         if !(self.v_d.is_finite() && self.v_d > self.v_s) {
-            return Err(format!("v_d = {} must be finite and > v_s = {}", self.v_d, self.v_s));
+            return Err(format!(
+                "v_d = {} must be finite and > v_s = {}",
+                self.v_d, self.v_s
+            ));
         }
         if self.n_pads == 0 {
             return Err("n_pads = 0 must be >= 1".to_string());

@@ -103,7 +103,13 @@ fn jacobian_eigenfrequencies_equal_tridiagonal_problem_table2() {
         let analytic = analytic_frequencies(&p);
         assert_spectrum_matches(&p, &analytic);
         if n_elements == 4 {
-            println!("Table 2, p = 4: f = {:?} Hz", analytic.iter().map(|w| w / std::f64::consts::TAU).collect::<Vec<_>>());
+            println!(
+                "Table 2, p = 4: f = {:?} Hz",
+                analytic
+                    .iter()
+                    .map(|w| w / std::f64::consts::TAU)
+                    .collect::<Vec<_>>()
+            );
         }
     }
 }
@@ -121,7 +127,9 @@ fn uniform_chain_matches_closed_form() {
         };
         let n = n_bodies(&p) as f64;
         let closed: Vec<f64> = (0..n_bodies(&p))
-            .map(|k| 2.0 * (p.k_t / p.j).sqrt() * (k as f64 * std::f64::consts::PI / (2.0 * n)).sin())
+            .map(|k| {
+                2.0 * (p.k_t / p.j).sqrt() * (k as f64 * std::f64::consts::PI / (2.0 * n)).sin()
+            })
             .collect();
         // The independent tridiagonal assembly agrees with the closed form to rounding:
         // compared as ω² (the symmetric solver's eigenvalues, 1e-12 relative to ω_max²),
@@ -129,7 +137,10 @@ fn uniform_chain_matches_closed_form() {
         let analytic = analytic_frequencies(&p);
         let w_max = closed[closed.len() - 1];
         for (a, c) in analytic.iter().zip(&closed) {
-            assert!((a * a - c * c).abs() < 1e-12 * w_max * w_max, "tridiagonal {a} vs closed form {c}");
+            assert!(
+                (a * a - c * c).abs() < 1e-12 * w_max * w_max,
+                "tridiagonal {a} vs closed form {c}"
+            );
         }
         // ...and so does the crate's rhs.
         assert_spectrum_matches(&p, &closed);

@@ -11,7 +11,11 @@ use torsion_chain::{
 /// three input channels carry power.
 fn inputs(p: &Params, t: f64, x: &[f64]) -> Inputs {
     let w = x[speed_index(p.n_elements + 1)];
-    Inputs { t_drive: 0.01, t_bit: -0.02 * w, t_y: 0.003 * (1.7 * t).sin() }
+    Inputs {
+        t_drive: 0.01,
+        t_bit: -0.02 * w,
+        t_y: 0.003 * (1.7 * t).sin(),
+    }
 }
 
 /// Residual |E(T) − E(0) − ∫(P_in − P_diss)| relative to the stored energy scale, with the two
@@ -34,7 +38,11 @@ fn residual(h: f64) -> f64 {
     let e0 = stored(&x0[..n]);
     let e1 = stored(&x[..n]);
     let r = (e1 - e0 - (x[n] - x[n + 1])).abs() / e0.max(e1);
-    println!("h = {h}: E0 = {e0:.6e}, E1 = {e1:.6e}, in {:.6e}, diss {:.6e}, rel residual {r:.3e}", x[n], x[n + 1]);
+    println!(
+        "h = {h}: E0 = {e0:.6e}, E1 = {e1:.6e}, in {:.6e}, diss {:.6e}, rel residual {r:.3e}",
+        x[n],
+        x[n + 1]
+    );
     r
 }
 
@@ -47,7 +55,10 @@ fn input_power_equals_dissipation_plus_stored_change() {
     // exactly 16 at finite h); this is the check that the residual is step-size error and not
     // a missing power term (which would not shrink with h).
     let ratio = r1 / r2;
-    assert!((10.0..22.0).contains(&ratio), "ratio {ratio}: r(0.02) = {r1:e}, r(0.01) = {r2:e}");
+    assert!(
+        (10.0..22.0).contains(&ratio),
+        "ratio {ratio}: r(0.02) = {r1:e}, r(0.01) = {r2:e}"
+    );
     // With ω_max·h ≈ 0.07 (ω_max ≈ 3.4 rad/s), the global RK4 error over ~200 periods is
     // ~(ω h)^4 · ω T / 120 ≈ 4e-8; allow 1e-6 relative.
     assert!(r1 < 1e-6, "relative energy residual {r1:e} at h = 0.02");

@@ -2,7 +2,9 @@
 
 mod common;
 
-use torsion_chain::{angle_index, derivatives, n_bodies, n_states, outputs, speed_index, Inputs, Params};
+use torsion_chain::{
+    angle_index, derivatives, n_bodies, n_states, outputs, speed_index, Inputs, Params,
+};
 
 const T_DRIVE: f64 = 0.02;
 const C_LIN: f64 = 0.03;
@@ -18,7 +20,11 @@ fn analytic(p: &Params) -> (f64, f64) {
 fn rhs(p: &Params) -> impl FnMut(f64, &[f64], &mut [f64]) + '_ {
     move |t, x, dx| {
         let w = x[speed_index(p.n_elements + 1)];
-        let u = Inputs { t_drive: T_DRIVE, t_bit: -C_LIN * w, t_y: 0.0 };
+        let u = Inputs {
+            t_drive: T_DRIVE,
+            t_bit: -C_LIN * w,
+            t_y: 0.0,
+        };
         derivatives(p, t, x, &u, dx);
     }
 }
@@ -26,7 +32,10 @@ fn rhs(p: &Params) -> impl FnMut(f64, &[f64], &mut [f64]) + '_ {
 #[test]
 fn analytic_steady_state_is_an_equilibrium() {
     for n_elements in [1, 4, 50] {
-        let p = Params { n_elements, ..Params::default() };
+        let p = Params {
+            n_elements,
+            ..Params::default()
+        };
         let (w, _) = analytic(&p);
         let link = T_DRIVE - p.c_top * w;
         let mut x = vec![0.0; n_states(&p)];
@@ -44,7 +53,11 @@ fn analytic_steady_state_is_an_equilibrium() {
         // leaves rounding only: 1e-12 relative to T_DRIVE/J_b.
         let scale = T_DRIVE / p.j_b;
         for b in 0..n_bodies(&p) {
-            assert!(dx[speed_index(b)].abs() < 1e-12 * scale, "body {b}: {}", dx[speed_index(b)]);
+            assert!(
+                dx[speed_index(b)].abs() < 1e-12 * scale,
+                "body {b}: {}",
+                dx[speed_index(b)]
+            );
         }
     }
 }
@@ -53,16 +66,29 @@ fn analytic_steady_state_is_an_equilibrium() {
 fn spin_up_from_rest_converges_to_analytic_steady_state() {
     // Heavier damping than Table 2 so the run settles in reasonable time; the steady state
     // itself does not depend on the link damping.
-    let p = Params { c_t: 0.05, c_b: 0.05, c_bha: 0.02, initial_twist: 0.0, ..Params::default() };
+    let p = Params {
+        c_t: 0.05,
+        c_b: 0.05,
+        c_bha: 0.02,
+        initial_twist: 0.0,
+        ..Params::default()
+    };
     let (w_ss, twist_ss) = analytic(&p);
     // Slowest decay: rigid mode, τ = ΣJ/(c_top + c_bha + c_lin) ≈ 0.65/0.05 = 13 s; 400 s
     // is ~30 τ (e^-30 ≈ 1e-13). h = 0.02 s: ω_max·h ≈ 0.07, far inside RK4's stability.
     let x = common::rk4(rhs(&p), &torsion_chain::initial_state(&p), 400.0, 20_000);
     let y = outputs(&p, 400.0, &x, &Inputs::default());
-    println!("w_ss = {w_ss:.9}, sim {:.9} / {:.9}; twist {twist_ss:.9}, sim {:.9}", y.top_speed, y.bha_speed, y.twist);
+    println!(
+        "w_ss = {w_ss:.9}, sim {:.9} / {:.9}; twist {twist_ss:.9}, sim {:.9}",
+        y.top_speed, y.bha_speed, y.twist
+    );
     // 1e-8 relative: far above the residual transient (1e-13) and RK4 error at a steady
     // state (zero), far below any modelling error.
-    for (got, want) in [(y.top_speed, w_ss), (y.bha_speed, w_ss), (y.twist, twist_ss)] {
+    for (got, want) in [
+        (y.top_speed, w_ss),
+        (y.bha_speed, w_ss),
+        (y.twist, twist_ss),
+    ] {
         assert!((got - want).abs() < 1e-8 * want.abs(), "{got} vs {want}");
     }
 }

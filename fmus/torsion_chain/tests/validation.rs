@@ -1,6 +1,8 @@
 //! Parameter validation and the default experiment's initial state.
 
-use torsion_chain::{angle_index, initial_state, n_states, outputs, speed_index, Inputs, Params, MAX_ELEMENTS};
+use torsion_chain::{
+    angle_index, initial_state, n_states, outputs, speed_index, Inputs, Params, MAX_ELEMENTS,
+};
 
 #[test]
 fn defaults_and_field_scale_are_valid() {
@@ -12,14 +14,62 @@ fn defaults_and_field_scale_are_valid() {
 #[test]
 fn rejects_bad_element_counts_and_inertias() {
     let bad = [
-        (Params { n_elements: 0, ..Params::default() }, "n_elements"),
-        (Params { n_elements: MAX_ELEMENTS + 1, ..Params::default() }, "n_elements"),
-        (Params { j_s: 0.0, ..Params::default() }, "J_s"),
-        (Params { j: -1.0, ..Params::default() }, "J = -1"),
-        (Params { j_b: f64::NAN, ..Params::default() }, "J_b"),
-        (Params { k_t: 0.0, ..Params::default() }, "K_t"),
-        (Params { c_b: -0.1, ..Params::default() }, "C_b"),
-        (Params { c_bha: f64::INFINITY, ..Params::default() }, "c_bha"),
+        (
+            Params {
+                n_elements: 0,
+                ..Params::default()
+            },
+            "n_elements",
+        ),
+        (
+            Params {
+                n_elements: MAX_ELEMENTS + 1,
+                ..Params::default()
+            },
+            "n_elements",
+        ),
+        (
+            Params {
+                j_s: 0.0,
+                ..Params::default()
+            },
+            "J_s",
+        ),
+        (
+            Params {
+                j: -1.0,
+                ..Params::default()
+            },
+            "J = -1",
+        ),
+        (
+            Params {
+                j_b: f64::NAN,
+                ..Params::default()
+            },
+            "J_b",
+        ),
+        (
+            Params {
+                k_t: 0.0,
+                ..Params::default()
+            },
+            "K_t",
+        ),
+        (
+            Params {
+                c_b: -0.1,
+                ..Params::default()
+            },
+            "C_b",
+        ),
+        (
+            Params {
+                c_bha: f64::INFINITY,
+                ..Params::default()
+            },
+            "c_bha",
+        ),
     ];
     for (p, name) in bad {
         let err = p.validate().expect_err(name);
@@ -30,7 +80,12 @@ fn rejects_bad_element_counts_and_inertias() {
 #[test]
 fn default_initial_state_has_the_requested_twist_and_equal_link_torques() {
     for n_elements in [1, 4, 7] {
-        let p = Params { n_elements, initial_twist: 0.8, initial_speed: 0.3, ..Params::default() };
+        let p = Params {
+            n_elements,
+            initial_twist: 0.8,
+            initial_speed: 0.3,
+            ..Params::default()
+        };
         let x = initial_state(&p);
         assert_eq!(x.len(), n_states(&p));
         let y = outputs(&p, 0.0, &x, &Inputs::default());
