@@ -15,7 +15,11 @@ use crate::{Inputs, Outputs};
 ///   rotation in either direction and vanishes at rest, so it never drives a stopped bit.
 pub fn loads(p: &Params, u: &Inputs, h_raw: f64) -> Outputs {
     let z = p.z as f64;
-    let h = if h_raw.is_finite() { h_raw.max(0.0) } else { 0.0 };
+    let h = if h_raw.is_finite() {
+        h_raw.max(0.0)
+    } else {
+        0.0
+    };
     let contact = step(h, 0.0, 0.0, p.h_contact, 1.0);
     let axial = 1.0 + smooth_sign(u.v1, p.v_eps_axial);
     let p_cut = z * p.r * p.zeta * p.epsilon * h;
@@ -97,7 +101,11 @@ mod tests {
         let p = Params::default();
         for h in [0.0, -1e-3, f64::NEG_INFINITY, f64::NAN] {
             let o = loads(&p, &drilling(1e-3, 10.0), h);
-            assert_eq!((o.wob, o.m_reactive, o.tob, o.h), (0.0, 0.0, 0.0, 0.0), "h = {h}");
+            assert_eq!(
+                (o.wob, o.m_reactive, o.tob, o.h),
+                (0.0, 0.0, 0.0, 0.0),
+                "h = {h}"
+            );
         }
     }
 

@@ -148,7 +148,9 @@ impl ProfileMemory {
     /// Record an accepted sample. A sample at the time of the newest one replaces it; a sample
     /// before it first discards the newer samples (a rollback). Non-finite samples are ignored.
     pub fn record(&mut self, s: Sample) {
-        let finite = [s.t, s.phi, s.x, s.omega, s.v].iter().all(|v| v.is_finite());
+        let finite = [s.t, s.phi, s.x, s.omega, s.v]
+            .iter()
+            .all(|v| v.is_finite());
         if !finite {
             return;
         }
@@ -167,7 +169,9 @@ impl ProfileMemory {
 
     fn push(&mut self, s: Sample) {
         if let Some(back) = self.ring.back() {
-            let dir = (s.phi - back.s.phi).partial_cmp(&0.0).map_or(0, |o| o as i8);
+            let dir = (s.phi - back.s.phi)
+                .partial_cmp(&0.0)
+                .map_or(0, |o| o as i8);
             if dir != 0 {
                 if self.run_dir != 0 && dir != self.run_dir {
                     self.run_start_seq = back.seq;
@@ -219,7 +223,9 @@ impl ProfileMemory {
     fn min_phi_after_front(&self) -> f64 {
         let front_seq = self.ring[0].seq;
         match self.min_phi.front() {
-            Some(&(seq, _)) if seq == front_seq => self.min_phi.get(1).map_or(f64::INFINITY, |m| m.1),
+            Some(&(seq, _)) if seq == front_seq => {
+                self.min_phi.get(1).map_or(f64::INFINITY, |m| m.1)
+            }
             Some(&(_, p)) => p,
             None => f64::INFINITY,
         }
@@ -229,8 +235,7 @@ impl ProfileMemory {
         while self.ring.len() > 2 {
             let newest = self.ring[self.ring.len() - 1].s;
             let angle_ok = !self.cfg.keep_angle
-                || self.min_phi_after_front()
-                    <= newest.phi - self.cfg.pitch - self.cfg.back_reach;
+                || self.min_phi_after_front() <= newest.phi - self.cfg.pitch - self.cfg.back_reach;
             let time_ok = !self.cfg.keep_time || self.ring[1].s.t <= newest.t - self.cfg.t_delay;
             let covered = angle_ok && time_ok;
             let over_cap = self.ring.len() > self.cfg.max_samples;

@@ -86,7 +86,10 @@ mod tests {
         for knot in [1.0, 3.0] {
             let left = (f(knot) - f(knot - 1e-6)) / 1e-6;
             let right = (f(knot + 1e-6) - f(knot)) / 1e-6;
-            assert!(left.abs() < 1e-5 && right.abs() < 1e-5, "{knot}: {left} {right}");
+            assert!(
+                left.abs() < 1e-5 && right.abs() < 1e-5,
+                "{knot}: {left} {right}"
+            );
         }
     }
 
@@ -100,9 +103,11 @@ mod tests {
         // Slope at zero 1.5/width = 15; the cubic term contributes −1.5 y²/width ≈ 1.5e-9 at
         // dx = 1e-6, far below the 1e-6 tolerance.
         assert!((slope(|v| smooth_sign(v, 0.1), 0.0, 1e-6) - 15.0).abs() < 1e-6);
-        // Zero slope where it saturates (C¹): one-sided slopes ≤ 3/width²·dx = 3e-4.
+        // Zero slope where it saturates (C¹): the slope grows linearly from 0 at the knot to
+        // 3·dx/width² = 3e-4 at dx = 1e-6 inside, so the one-sided quotient is 1.5e-4; a kink
+        // would show as O(1/width) = O(10).
         let left = (smooth_sign(0.1, 0.1) - smooth_sign(0.1 - 1e-6, 0.1)) / 1e-6;
-        assert!(left.abs() < 1e-4, "{left}");
+        assert!(left.abs() < 2e-4, "{left}");
         assert_eq!(smooth_sign(-3.0, 0.0), -1.0);
     }
 }

@@ -50,7 +50,11 @@ pub fn cut_depth(p: &Params, f_w: f64, omega_top: f64) -> f64 {
 /// −F_w[(2/3) r_h m(|ω|) + ζ √(r_h δ_c) sgn(ω)]; for ω < 0 the friction term keeps resisting
 /// (μ(ω) carries the sign). F_w ≤ 0 (off bottom) gives zero torque.
 pub fn loads(p: &Params, u: &Inputs) -> Outputs {
-    let f_w = if u.f_w.is_finite() { u.f_w.max(0.0) } else { 0.0 };
+    let f_w = if u.f_w.is_finite() {
+        u.f_w.max(0.0)
+    } else {
+        0.0
+    };
     let omega = if u.omega.is_finite() { u.omega } else { 0.0 };
     let delta_c = cut_depth(p, f_w, u.omega_top);
     let friction = f_w * (2.0 / 3.0) * p.r_h * mu(omega, p);
@@ -116,7 +120,10 @@ mod tests {
         for knot in [-p.v_d, -p.v_s, 0.0, p.v_s, p.v_d] {
             let left = (f(knot) - f(knot - dx)) / dx;
             let right = (f(knot + dx) - f(knot)) / dx;
-            assert!((left - right).abs() < 2.5e-5, "knot {knot}: {left} vs {right}");
+            assert!(
+                (left - right).abs() < 2.5e-5,
+                "knot {knot}: {left} vs {right}"
+            );
             // The derivative at every knot is zero (flat joins of the cubic steps).
             assert!(left.abs() < 2.5e-5, "knot {knot}: slope {left}");
         }
@@ -166,7 +173,10 @@ mod tests {
             assert!((o.torque_bit + 1e5 * (2.0 / 3.0) * 0.1555 * 0.3).abs() < 1e-9);
         }
         // e2 > 0 would give r_p > 0 at Ω → 0: δ_c is forced to 0 below omega_min.
-        let q = Params { e2: 1.0, ..Params::spanos() };
+        let q = Params {
+            e2: 1.0,
+            ..Params::spanos()
+        };
         assert_eq!(cut_depth(&q, 1e5, 1e-6), 0.0);
         assert!(cut_depth(&q, 1e5, 2e-3) > 0.0 && cut_depth(&q, 1e5, 2e-3).is_finite());
         // Low WOB: r_p < 0 → δ_c = 0.

@@ -8,7 +8,13 @@ type Motion = dyn Fn(f64) -> (f64, f64, f64, f64);
 
 fn sample_of(m: &Motion, t: f64) -> Sample {
     let (phi, omega, x, v) = m(t);
-    Sample { t, phi, x, omega, v }
+    Sample {
+        t,
+        phi,
+        x,
+        omega,
+        v,
+    }
 }
 
 fn inputs_of(m: &Motion, t: f64) -> Inputs {
@@ -121,17 +127,23 @@ fn hermite_lookup_is_fourth_order_and_rules_agree_forward() {
         let mem = record(&p, &m, dt, t);
         (mem.latest_x_at_angle(target) - x_exact).abs()
     };
-    let (e1, e2) = (err(4e-3), err(2e-3));
+    let (e1, e2) = (err(4e-2), err(2e-2));
+    eprintln!("hermite lookup errors: dt = 0.04: {e1:e} m, dt = 0.02: {e2:e} m");
     // Halving dt divides a 4th-order error by 16; accept > 10 (the mixed φ/x error terms).
     // Linear interpolation would give only 4.
     assert!(e1 / e2 > 10.0, "errors {e1:e} {e2:e} ratio {}", e1 / e2);
-    assert!(e2 < 1e-9, "{e2:e}");
+    assert!(e2 < 1e-7, "{e2:e}");
 
     // x1 is not monotone here, so "deepest" may legitimately differ; with a monotone feed
     // (b small enough that ẋ > 0) the two rules must agree to rounding.
     let mono = move |t: f64| {
         let (phi, om, _, _) = m(t);
-        (phi, om, v * t + 2e-5 * (gamma * t).sin(), v + 2e-5 * gamma * (gamma * t).cos())
+        (
+            phi,
+            om,
+            v * t + 2e-5 * (gamma * t).sin(),
+            v + 2e-5 * gamma * (gamma * t).cos(),
+        )
     };
     let latest = with_rule(DepthRule::Latest);
     let deepest = with_rule(DepthRule::Deepest);
@@ -177,8 +189,9 @@ fn back_rotation_latest_versus_deepest() {
     // Query segments are ≥ 4 samples away from the reversal, so Hermite is exact: 1e-15.
     assert!((hl - h_latest).abs() < 1e-15, "{hl} vs {h_latest}");
     assert!((hd - h_deep).abs() < 1e-15, "{hd} vs {h_deep}");
-    // Going back over its own cut the cutter is only v·(t − τ) deeper: a thin layer.
-    assert!(hd < 0.04 * hl);
+    // Going back over its own cut the cutter is only v·(t − τ) = 2v(t − t1) deeper, a thin
+    // layer: 6.1e-5 m against 2.2e-4 m by the latest rule.
+    assert!(hd < 0.3 * hl);
 
     // (b) Forward again, t = t1 + tb + 0.02: θ = 10 − 0.5 + 0.2 = 9.7 rad again.
     let t = t1 + tb + 0.0204;
@@ -190,7 +203,11 @@ fn back_rotation_latest_versus_deepest() {
     assert!((hl - (v * t - v * (theta - pitch) / w)).abs() < 1e-15);
     // Deepest: the latest earlier pass at θ is the backward pass, τ_b = t1 + (w t1 − θ)/ω.
     let tau_b = t1 + (w * t1 - theta) / w;
-    assert!((hd - v * (t - tau_b)).abs() < 1e-15, "{hd} vs {}", v * (t - tau_b));
+    assert!(
+        (hd - v * (t - tau_b)).abs() < 1e-15,
+        "{hd} vs {}",
+        v * (t - tau_b)
+    );
     // Latest over-estimates the cut by about the whole back-rotation's worth of feed.
     assert!(hl > 5.0 * hd);
 }
@@ -203,21 +220,26 @@ fn bounce_deepest_does_not_cut_air() {
     let w = 10.0;
     let pitch = PI / 2.0;
     let tp = pitch / w; // time for one pitch
-    // x rises 1 mm over the first pitch, drops back 0.8 mm over the next, then rises again.
+                        // Drill 2 mm over the first pitch, lift fast to 0.2 mm in a quarter pitch, hover, then come
+                        // back down at 1 mm per pitch from t = 2tp.
     let x = move |t: f64| {
         if t <= tp {
-            1e-3 * t / tp
+            2e-3 * t / tp
+        } else if t <= 1.25 * tp {
+            2e-3 - 1.8e-3 * (t - tp) / (0.25 * tp)
         } else if t <= 2.0 * tp {
-            1e-3 - 0.8e-3 * (t - tp) / tp
+            0.2e-3
         } else {
             0.2e-3 + 1e-3 * (t - 2.0 * tp) / tp
         }
     };
     let xv = move |t: f64| {
         if t <= tp {
-            1e-3 / tp
+            2e-3 / tp
+        } else if t <= 1.25 * tp {
+            -1.8e-3 / (0.25 * tp)
         } else if t <= 2.0 * tp {
-            -0.8e-3 / tp
+            0.0
         } else {
             1e-3 / tp
         }
@@ -230,11 +252,13 @@ fn bounce_deepest_does_not_cut_air() {
     let mem = record(&latest, &m, dt, 2.5 * tp);
     let u = inputs_of(&m, t);
     let x_now = x(t);
-    // One pitch back (t − tp) the bit was lifting away: latest sees that lifted surface.
+    // One pitch back (t − tp) the bit hovered at 0.2 mm: latest sees that lifted pass
+    // (h = 0.7 − 0.2 = 0.5 mm). Kinks fall on samples and the crossings are ≥ 25 samples away
+    // from them, so Hermite is exact up to rounding: 1e-12 m.
     let hl = depth_of_cut(&latest, t, &u, &mem);
     assert!((hl - (x_now - x(t - tp))).abs() < 1e-12, "{hl}");
     assert!(hl > 0.0);
-    // Two pitches back the cut was deeper: deepest sees it and finds the bit still above it.
+    // Two pitches back the cut reached 1 mm: deepest finds the bit 0.3 mm above that rock.
     let hd = depth_of_cut(&deepest, t, &u, &mem);
     let surface = x(t - tp).max(x(t - 2.0 * tp));
     assert!((hd - (x_now - surface)).abs() < 1e-12, "{hd}");
@@ -282,11 +306,22 @@ fn memory_stays_bounded() {
         assert!(mem.len() <= 1000);
     }
     assert!(mem.truncated());
-    // The cutter sits at φ = 10 rad; the rock one pitch back was cut at τ = (10 − π/2)/ω.
-    // Long-term surface: linear in φ between cell centres of width (π/2)/512, exact for a
-    // linear profile up to rounding: 1e-12.
-    let x_ref = mem.latest_x_at_angle(w - PI / 2.0);
-    assert!((x_ref - v * (w - PI / 2.0) / w).abs() < 1e-12, "{x_ref}");
+    // The cutter sits at φ = 10 rad. Two cells ahead of it the rock was left one pitch ago,
+    // at τ = (10 + 2c − π/2)/ω. The long-term surface is linear in φ between cell centres
+    // (c = (π/2)/512), exact for this linear profile up to rounding: 1e-12 m.
+    let c = PI / 2.0 / 512.0;
+    let x_ref = mem.latest_x_at_angle(w + 2.0 * c - PI / 2.0);
+    assert!(
+        (x_ref - v * (w + 2.0 * c - PI / 2.0) / w).abs() < 1e-12,
+        "{x_ref}"
+    );
+    // Right at the cutter the surface steps from this cutter's cut (x = v·1 s) to the previous
+    // one's; the long-term surface smears the step over one cell: in between.
+    let x_at = mem.latest_x_at_angle(w - PI / 2.0);
+    assert!(
+        x_at >= v * (w - PI / 2.0) / w - 1e-12 && x_at <= v + 1e-12,
+        "{x_at}"
+    );
 }
 
 #[test]
@@ -319,14 +354,20 @@ fn memory_round_trips_and_restores() {
     }
     assert_eq!(restored, mem);
     assert_eq!(outputs(&p, t, &[], &u, &restored), first);
-    // A rollback by recording an earlier time discards the newer samples.
+    // A rollback by recording an earlier time discards the newer samples; within the kept
+    // history (here 10 ms back, the history spans ≥ π rad ≈ 0.3 s) it equals recording
+    // straight to that time.
     let mut rolled = mem.clone();
-    rolled.record(sample_of(&m, 0.7));
-    let t = 0.7004;
+    rolled.record(sample_of(&m, 0.89));
+    let mut direct = ProfileMemory::new(&p, sample_of(&m, 0.0));
+    for i in 1..=890 {
+        direct.record(sample_of(&m, i as f64 * dt));
+    }
+    let t = 0.8904;
     let u = inputs_of(&m, t);
     assert_eq!(
         depth_of_cut(&p, t, &u, &rolled),
-        depth_of_cut(&p, t, &u, &saved)
+        depth_of_cut(&p, t, &u, &direct)
     );
 }
 

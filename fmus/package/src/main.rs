@@ -47,10 +47,14 @@ fn package(fmu: &Fmu, lib_dir: &Path, out_dir: &Path, xml: &str) -> Result<PathB
     let name = fmu.info.name;
     let so = lib_dir.join(format!("lib{}.so", fmu.lib));
     let binary = std::fs::read(&so).map_err(|e| {
-        format!("{}: {e} (build the FMU libraries first: scripts/build_fmus.sh)", so.display())
+        format!(
+            "{}: {e} (build the FMU libraries first: scripts/build_fmus.sh)",
+            so.display()
+        )
     })?;
     let doc_path = root().join(fmu.doc);
-    let doc = std::fs::read_to_string(&doc_path).map_err(|e| format!("{}: {e}", doc_path.display()))?;
+    let doc =
+        std::fs::read_to_string(&doc_path).map_err(|e| format!("{}: {e}", doc_path.display()))?;
     let out = out_dir.join(format!("{name}.fmu"));
     let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
@@ -64,7 +68,8 @@ fn package(fmu: &Fmu, lib_dir: &Path, out_dir: &Path, xml: &str) -> Result<PathB
         ("documentation/index.html".into(), html.as_bytes()),
     ];
     for (path, data) in entries.iter() {
-        zip.start_file(path.as_str(), opts).map_err(|e| e.to_string())?;
+        zip.start_file(path.as_str(), opts)
+            .map_err(|e| e.to_string())?;
         zip.write_all(data).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
@@ -74,7 +79,11 @@ fn package(fmu: &Fmu, lib_dir: &Path, out_dir: &Path, xml: &str) -> Result<PathB
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let write = args.iter().any(|a| a == "--write-descriptions");
-    let profile = if args.iter().any(|a| a == "--debug") { "debug" } else { "release" };
+    let profile = if args.iter().any(|a| a == "--debug") {
+        "debug"
+    } else {
+        "release"
+    };
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root().join("target"));
@@ -86,7 +95,8 @@ fn run() -> Result<(), String> {
         let xml = model_description(&fmu.info);
         let committed = root().join(format!("modelDescriptions/{}.xml", fmu.info.name));
         if write {
-            std::fs::write(&committed, &xml).map_err(|e| format!("{}: {e}", committed.display()))?;
+            std::fs::write(&committed, &xml)
+                .map_err(|e| format!("{}: {e}", committed.display()))?;
             println!("wrote {}", committed.display());
             continue;
         }

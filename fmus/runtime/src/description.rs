@@ -130,7 +130,11 @@ fn body(info: &ModelInfo) -> String {
         r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" {caps}/>"#,
         info.name
     );
-    let mut units: Vec<&str> = vars.iter().map(|v| v.unit).filter(|u| !u.is_empty()).collect();
+    let mut units: Vec<&str> = vars
+        .iter()
+        .map(|v| v.unit)
+        .filter(|u| !u.is_empty())
+        .collect();
     units.sort_unstable();
     units.dedup();
     if !units.is_empty() {

@@ -133,7 +133,9 @@ pub unsafe fn instantiate<M: Model>(
 /// `c` from this library's `fmi2Instantiate`, not used afterwards.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
     if !c.is_null() {
-        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(c as *mut Instance<M>))));
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            drop(Box::from_raw(c as *mut Instance<M>))
+        }));
     }
 }
 
@@ -268,33 +270,60 @@ unsafe fn set_ints<M: Model>(
 
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const u32, n: usize, out: *mut i32) -> fmi2Status {
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    out: *mut i32,
+) -> fmi2Status {
     get_ints::<M>(c, "fmi2GetInteger", VarType::Integer, vr, n, out)
 }
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const u32, n: usize, v: *const i32) -> fmi2Status {
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    v: *const i32,
+) -> fmi2Status {
     set_ints::<M>(c, "fmi2SetInteger", VarType::Integer, vr, n, v)
 }
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const u32, n: usize, out: *mut i32) -> fmi2Status {
+pub unsafe fn get_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    out: *mut i32,
+) -> fmi2Status {
     get_ints::<M>(c, "fmi2GetBoolean", VarType::Boolean, vr, n, out)
 }
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const u32, n: usize, v: *const i32) -> fmi2Status {
+pub unsafe fn set_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    v: *const i32,
+) -> fmi2Status {
     set_ints::<M>(c, "fmi2SetBoolean", VarType::Boolean, vr, n, v)
 }
 
 /// Our models have no String variables: any value reference is unknown.
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn strings<M: Model>(c: fmi2Component, name: &str, vr: *const u32, n: usize) -> fmi2Status {
+pub unsafe fn strings<M: Model>(
+    c: fmi2Component,
+    name: &str,
+    vr: *const u32,
+    n: usize,
+) -> fmi2Status {
     with::<M>(c, name, |_| {
         let vrs = slice("vr", vr, n)?;
         match vrs.first() {
-            Some(v) => Err(Fail::Refused(format!("{name}: unknown String value reference {v}"))),
+            Some(v) => Err(Fail::Refused(format!(
+                "{name}: unknown String value reference {v}"
+            ))),
             None => Ok(()),
         }
     })
@@ -305,7 +334,9 @@ pub unsafe fn strings<M: Model>(c: fmi2Component, name: &str, vr: *const u32, n:
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with::<M>(c, "fmi2GetFMUstate", |i| {
         if state.is_null() {
-            return Err(Fail::Refused("fmi2GetFMUstate: FMUstate is a null pointer".into()));
+            return Err(Fail::Refused(
+                "fmi2GetFMUstate: FMUstate is a null pointer".into(),
+            ));
         }
         let snap = i.snapshot();
         if (*state).is_null() {
@@ -322,7 +353,9 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     with::<M>(c, "fmi2SetFMUstate", |i| {
         if state.is_null() {
-            return Err(Fail::Refused("fmi2SetFMUstate: FMUstate is a null pointer".into()));
+            return Err(Fail::Refused(
+                "fmi2SetFMUstate: FMUstate is a null pointer".into(),
+            ));
         }
         i.restore(&*(state as *const Snapshot<M>))
     })
@@ -342,10 +375,16 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
 
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn serialized_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn serialized_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     with::<M>(c, "fmi2SerializedFMUstateSize", |_| {
         if state.is_null() || size.is_null() {
-            return Err(Fail::Refused("fmi2SerializedFMUstateSize: null pointer".into()));
+            return Err(Fail::Refused(
+                "fmi2SerializedFMUstateSize: null pointer".into(),
+            ));
         }
         *size = Instance::<M>::serialize(&*(state as *const Snapshot<M>))?.len();
         Ok(())
@@ -354,10 +393,17 @@ pub unsafe fn serialized_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, s
 
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn serialize<M: Model>(c: fmi2Component, state: fmi2FMUstate, buf: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe fn serialize<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    buf: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     with::<M>(c, "fmi2SerializeFMUstate", |_| {
         if state.is_null() {
-            return Err(Fail::Refused("fmi2SerializeFMUstate: FMUstate is a null pointer".into()));
+            return Err(Fail::Refused(
+                "fmi2SerializeFMUstate: FMUstate is a null pointer".into(),
+            ));
         }
         let bytes = Instance::<M>::serialize(&*(state as *const Snapshot<M>))?;
         if bytes.len() > size {
@@ -374,10 +420,17 @@ pub unsafe fn serialize<M: Model>(c: fmi2Component, state: fmi2FMUstate, buf: *m
 
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn deserialize<M: Model>(c: fmi2Component, buf: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn deserialize<M: Model>(
+    c: fmi2Component,
+    buf: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     with::<M>(c, "fmi2DeSerializeFMUstate", |_| {
         if state.is_null() {
-            return Err(Fail::Refused("fmi2DeSerializeFMUstate: FMUstate is a null pointer".into()));
+            return Err(Fail::Refused(
+                "fmi2DeSerializeFMUstate: FMUstate is a null pointer".into(),
+            ));
         }
         let bytes = slice("serializedState", buf as *const u8, size)?;
         let snap = Instance::<M>::deserialize(bytes)?;
@@ -415,10 +468,15 @@ pub unsafe fn directional_derivative<M: Model>(
 
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
+pub unsafe fn new_discrete_states<M: Model>(
+    c: fmi2Component,
+    info: *mut fmi2EventInfo,
+) -> fmi2Status {
     with::<M>(c, "fmi2NewDiscreteStates", |i| {
         if info.is_null() {
-            return Err(Fail::Refused("fmi2NewDiscreteStates: eventInfo is a null pointer".into()));
+            return Err(Fail::Refused(
+                "fmi2NewDiscreteStates: eventInfo is a null pointer".into(),
+            ));
         }
         i.new_discrete_states(&mut *info)
     })
@@ -434,7 +492,9 @@ pub unsafe fn completed_integrator_step<M: Model>(
 ) -> fmi2Status {
     with::<M>(c, "fmi2CompletedIntegratorStep", |i| {
         if enter_event.is_null() || terminate.is_null() {
-            return Err(Fail::Refused("fmi2CompletedIntegratorStep: null pointer".into()));
+            return Err(Fail::Refused(
+                "fmi2CompletedIntegratorStep: null pointer".into(),
+            ));
         }
         i.completed_integrator_step()?;
         *enter_event = FMI2_FALSE;
@@ -451,8 +511,14 @@ pub unsafe fn set_time<M: Model>(c: fmi2Component, t: f64) -> fmi2Status {
 
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn set_continuous_states<M: Model>(c: fmi2Component, x: *const f64, n: usize) -> fmi2Status {
-    with::<M>(c, "fmi2SetContinuousStates", |i| i.set_continuous_states(slice("x", x, n)?))
+pub unsafe fn set_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *const f64,
+    n: usize,
+) -> fmi2Status {
+    with::<M>(c, "fmi2SetContinuousStates", |i| {
+        i.set_continuous_states(slice("x", x, n)?)
+    })
 }
 
 /// # Safety
@@ -465,7 +531,11 @@ pub unsafe fn get_derivatives<M: Model>(c: fmi2Component, dx: *mut f64, n: usize
 
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn get_continuous_states<M: Model>(c: fmi2Component, x: *mut f64, n: usize) -> fmi2Status {
+pub unsafe fn get_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *mut f64,
+    n: usize,
+) -> fmi2Status {
     with::<M>(c, "fmi2GetContinuousStates", |i| {
         i.get_states("fmi2GetContinuousStates", false, slice_mut("x", x, n)?)
     })
@@ -474,16 +544,24 @@ pub unsafe fn get_continuous_states<M: Model>(c: fmi2Component, x: *mut f64, n: 
 /// # Safety
 /// FMI 2.0 argument contract.
 pub unsafe fn get_nominals<M: Model>(c: fmi2Component, x: *mut f64, n: usize) -> fmi2Status {
-    with::<M>(c, "fmi2GetNominalsOfContinuousStates", |i| i.nominals(slice_mut("x_nominal", x, n)?))
+    with::<M>(c, "fmi2GetNominalsOfContinuousStates", |i| {
+        i.nominals(slice_mut("x_nominal", x, n)?)
+    })
 }
 
 /// The models have no event indicators.
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn get_event_indicators<M: Model>(c: fmi2Component, _z: *mut f64, n: usize) -> fmi2Status {
+pub unsafe fn get_event_indicators<M: Model>(
+    c: fmi2Component,
+    _z: *mut f64,
+    n: usize,
+) -> fmi2Status {
     with::<M>(c, "fmi2GetEventIndicators", |_| match n {
         0 => Ok(()),
-        _ => Err(Fail::Refused(format!("fmi2GetEventIndicators: ni = {n}, the model has none"))),
+        _ => Err(Fail::Refused(format!(
+            "fmi2GetEventIndicators: ni = {n}, the model has none"
+        ))),
     })
 }
 
@@ -499,23 +577,38 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
     values: *const f64,
 ) -> fmi2Status {
     with::<M>(c, "fmi2SetRealInputDerivatives", |i| {
-        i.set_input_derivatives(slice("vr", vr, n)?, slice("order", order, n)?, slice("value", values, n)?)
+        i.set_input_derivatives(
+            slice("vr", vr, n)?,
+            slice("order", order, n)?,
+            slice("value", values, n)?,
+        )
     })
 }
 
 /// maxOutputDerivativeOrder is 0: only an empty request succeeds.
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn get_real_output_derivatives<M: Model>(c: fmi2Component, _vr: *const u32, n: usize) -> fmi2Status {
-    with::<M>(c, "fmi2GetRealOutputDerivatives", |_| match n {
+pub unsafe fn get_real_output_derivatives<M: Model>(
+    c: fmi2Component,
+    _vr: *const u32,
+    n: usize,
+) -> fmi2Status {
+    with::<M>(c, "fmi2GetRealOutputDerivatives", |_| {
+        match n {
         0 => Ok(()),
         _ => Err(Fail::Refused("fmi2GetRealOutputDerivatives: output derivatives are not provided (maxOutputDerivativeOrder = 0)".into())),
+    }
     })
 }
 
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_prior: fmi2Boolean) -> fmi2Status {
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    t: f64,
+    h: f64,
+    _no_prior: fmi2Boolean,
+) -> fmi2Status {
     with::<M>(c, "fmi2DoStep", |i| i.do_step(t, h))
 }
 
@@ -524,6 +617,8 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_prior: fmi
 /// FMI 2.0 argument contract.
 pub unsafe fn no_async<M: Model>(c: fmi2Component, name: &str) -> fmi2Status {
     with::<M>(c, name, |_| {
-        Err(Fail::Refused(format!("{name}: steps are synchronous; no asynchronous status exists")))
+        Err(Fail::Refused(format!(
+            "{name}: steps are synchronous; no asynchronous status exists"
+        )))
     })
 }

@@ -37,7 +37,12 @@ fn refuse<T>(msg: impl Into<String>) -> Outcome<T> {
 }
 
 /// Log categories, in the order of the modelDescription's LogCategories.
-pub const CATEGORIES: [&str; 4] = ["logStatusError", "logStatusWarning", "logEvents", "logCalls"];
+pub const CATEGORIES: [&str; 4] = [
+    "logStatusError",
+    "logStatusWarning",
+    "logEvents",
+    "logCalls",
+];
 
 /// Everything an FMU state (fmi2GetFMUstate) captures.
 #[derive(Clone, serde::Serialize, serde::Deserialize)]
@@ -73,7 +78,12 @@ pub struct Instance<M: Model> {
 unsafe impl<M: Model> Send for Instance<M> {}
 
 impl<M: Model> Instance<M> {
-    pub fn new(name: &str, kind: fmi2Type, callbacks: fmi2CallbackFunctions, logging: bool) -> Self {
+    pub fn new(
+        name: &str,
+        kind: fmi2Type,
+        callbacks: fmi2CallbackFunctions,
+        logging: bool,
+    ) -> Self {
         let table = M::INFO.variables;
         let derivatives: Vec<usize> = (0..table.len())
             .filter(|&i| table[i].derivative_of.is_some())
@@ -175,7 +185,7 @@ impl<M: Model> Instance<M> {
 
     pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Outcome {
         self.expect("fmi2SetupExperiment", &[Mode::Instantiated])?;
-        if !start.is_finite() || stop.is_some_and(|s| !(s >= start)) {
+        if !start.is_finite() || stop.is_some_and(|s| s.is_nan() || s < start) {
             return refuse(format!(
                 "fmi2SetupExperiment: bad time interval start = {start}, stop = {stop:?}"
             ));
@@ -227,7 +237,12 @@ impl<M: Model> Instance<M> {
     pub fn terminate(&mut self) -> Outcome {
         self.expect(
             "fmi2Terminate",
-            &[Mode::StepComplete, Mode::EventMode, Mode::ContinuousTimeMode, Mode::Error],
+            &[
+                Mode::StepComplete,
+                Mode::EventMode,
+                Mode::ContinuousTimeMode,
+                Mode::Error,
+            ],
         )?;
         self.s.mode = Mode::Terminated;
         Ok(())
@@ -251,7 +266,10 @@ impl<M: Model> Instance<M> {
     fn check_bounds(&self, vr: usize, x: f64) -> Outcome {
         let v = &M::INFO.variables[vr];
         if !x.is_finite() {
-            return refuse(format!("{} = {x} is not a finite number", fmi_name(M::INFO.variables, vr)));
+            return refuse(format!(
+                "{} = {x} is not a finite number",
+                fmi_name(M::INFO.variables, vr)
+            ));
         }
         if x < v.min || x > v.max {
             return refuse(format!(
@@ -303,7 +321,11 @@ impl<M: Model> Instance<M> {
                 self.s.values = v;
             }
             _ => {
-                let m = self.s.model.as_ref().ok_or_else(|| Fail::Failed("not initialised".into()))?;
+                let m = self
+                    .s
+                    .model
+                    .as_ref()
+                    .ok_or_else(|| Fail::Failed("not initialised".into()))?;
                 m.evaluate(&mut self.s.values, t).map_err(Fail::Failed)?;
             }
         }
@@ -311,7 +333,13 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn get(&mut self, function: &str, vrs: &[fmi2ValueReference], ty: VarType, out: &mut [f64]) -> Outcome {
+    pub fn get(
+        &mut self,
+        function: &str,
+        vrs: &[fmi2ValueReference],
+        ty: VarType,
+        out: &mut [f64],
+    ) -> Outcome {
         self.expect(
             function,
             &[
@@ -328,18 +356,33 @@ impl<M: Model> Instance<M> {
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {
             let i = self.lookup(function, vr, ty)?;
-            *o = if i == 0 { self.s.time } else { self.s.values.0[i] };
+            *o = if i == 0 {
+                self.s.time
+            } else {
+                self.s.values.0[i]
+            };
         }
         Ok(())
     }
 
-    pub fn set(&mut self, function: &str, vrs: &[fmi2ValueReference], ty: VarType, vals: &[f64]) -> Outcome {
+    pub fn set(
+        &mut self,
+        function: &str,
+        vrs: &[fmi2ValueReference],
+        ty: VarType,
+        vals: &[f64],
+    ) -> Outcome {
         let table = M::INFO.variables;
         let mode = self.s.mode;
         let before_init = matches!(mode, Mode::Instantiated | Mode::InitializationMode);
-        let running = matches!(mode, Mode::StepComplete | Mode::EventMode | Mode::ContinuousTimeMode);
+        let running = matches!(
+            mode,
+            Mode::StepComplete | Mode::EventMode | Mode::ContinuousTimeMode
+        );
         if !before_init && !running {
-            return refuse(format!("{function}: illegal call sequence (instance is in {mode:?})"));
+            return refuse(format!(
+                "{function}: illegal call sequence (instance is in {mode:?})"
+            ));
         }
         // Check everything first: a refused call changes nothing.
         for (&vr, &x) in vrs.iter().zip(vals) {
@@ -379,21 +422,38 @@ impl<M: Model> Instance<M> {
 
     // ---------------------------------------------------------------- co-simulation
 
-    pub fn set_input_derivatives(&mut self, vrs: &[fmi2ValueReference], orders: &[fmi2Integer], d: &[f64]) -> Outcome {
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        orders: &[fmi2Integer],
+        d: &[f64],
+    ) -> Outcome {
         self.expect(
             "fmi2SetRealInputDerivatives",
-            &[Mode::Instantiated, Mode::InitializationMode, Mode::StepComplete],
+            &[
+                Mode::Instantiated,
+                Mode::InitializationMode,
+                Mode::StepComplete,
+            ],
         )?;
         for ((&vr, &o), &x) in vrs.iter().zip(orders).zip(d) {
             let i = self.lookup("fmi2SetRealInputDerivatives", vr, VarType::Real)?;
             if M::INFO.variables[i].causality != Causality::Input {
-                return refuse(format!("fmi2SetRealInputDerivatives: {} is not an input", fmi_name(M::INFO.variables, i)));
+                return refuse(format!(
+                    "fmi2SetRealInputDerivatives: {} is not an input",
+                    fmi_name(M::INFO.variables, i)
+                ));
             }
             if o != 1 {
-                return refuse(format!("fmi2SetRealInputDerivatives: order {o} not supported (only 1)"));
+                return refuse(format!(
+                    "fmi2SetRealInputDerivatives: order {o} not supported (only 1)"
+                ));
             }
             if !x.is_finite() {
-                return refuse(format!("fmi2SetRealInputDerivatives: derivative of {} is {x}", fmi_name(M::INFO.variables, i)));
+                return refuse(format!(
+                    "fmi2SetRealInputDerivatives: derivative of {} is {x}",
+                    fmi_name(M::INFO.variables, i)
+                ));
             }
             self.s.input_derivatives[i] = x;
         }
@@ -402,8 +462,10 @@ impl<M: Model> Instance<M> {
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
         self.expect("fmi2DoStep", &[Mode::StepComplete])?;
-        if !(h > 0.0) || !h.is_finite() {
-            return refuse(format!("fmi2DoStep: communication step size {h} must be > 0"));
+        if h.is_nan() || h <= 0.0 || !h.is_finite() {
+            return refuse(format!(
+                "fmi2DoStep: communication step size {h} must be > 0"
+            ));
         }
         let tol = 1e-9 * h.max(t.abs() * 1e-3).max(1e-12);
         if (t - self.s.time).abs() > tol.max(1e-9 * self.s.time.abs()) {
@@ -413,7 +475,11 @@ impl<M: Model> Instance<M> {
             ));
         }
         let t1 = t + h;
-        let model = self.s.model.take().ok_or_else(|| Fail::Failed("not initialised".into()))?;
+        let model = self
+            .s
+            .model
+            .take()
+            .ok_or_else(|| Fail::Failed("not initialised".into()))?;
         let mut sys = StepSystem {
             model,
             values: self.s.values.clone(),
@@ -429,7 +495,10 @@ impl<M: Model> Instance<M> {
             // A model without states: evaluate at the step's end and record it.
             sys.rhs(t1, &y, &mut []).map(|_| sys.accepted(t1, &y))
         } else {
-            self.s.integrator.integrate(&mut sys, t, t1, &mut y).map(|_| ())
+            self.s
+                .integrator
+                .integrate(&mut sys, t, t1, &mut y)
+                .map(|_| ())
         };
         let StepSystem { model, values, .. } = sys;
         self.s.model = Some(model);
@@ -480,7 +549,10 @@ impl<M: Model> Instance<M> {
 
     fn check_len(&self, function: &str, n: usize) -> Outcome {
         if n != self.states.len() {
-            return refuse(format!("{function}: nx = {n}, the model has {} states", self.states.len()));
+            return refuse(format!(
+                "{function}: nx = {n}, the model has {} states",
+                self.states.len()
+            ));
         }
         Ok(())
     }
@@ -488,11 +560,21 @@ impl<M: Model> Instance<M> {
     pub fn get_states(&mut self, function: &str, derivatives: bool, out: &mut [f64]) -> Outcome {
         self.expect(
             function,
-            &[Mode::InitializationMode, Mode::EventMode, Mode::ContinuousTimeMode, Mode::Terminated, Mode::Error],
+            &[
+                Mode::InitializationMode,
+                Mode::EventMode,
+                Mode::ContinuousTimeMode,
+                Mode::Terminated,
+                Mode::Error,
+            ],
         )?;
         self.check_len(function, out.len())?;
         self.refresh()?;
-        let which = if derivatives { &self.derivatives } else { &self.states };
+        let which = if derivatives {
+            &self.derivatives
+        } else {
+            &self.states
+        };
         for (o, &i) in out.iter_mut().zip(which) {
             *o = self.s.values.0[i];
         }
@@ -514,7 +596,10 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn enter_event_mode(&mut self) -> Outcome {
-        self.expect("fmi2EnterEventMode", &[Mode::EventMode, Mode::ContinuousTimeMode])?;
+        self.expect(
+            "fmi2EnterEventMode",
+            &[Mode::EventMode, Mode::ContinuousTimeMode],
+        )?;
         self.s.mode = Mode::EventMode;
         Ok(())
     }
@@ -560,12 +645,16 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn serialize(s: &Snapshot<M>) -> Outcome<Vec<u8>> {
-        postcard::to_stdvec(s).map_err(|e| Fail::Refused(format!("cannot serialize FMU state: {e}")))
+        postcard::to_stdvec(s)
+            .map_err(|e| Fail::Refused(format!("cannot serialize FMU state: {e}")))
     }
 
     pub fn deserialize(bytes: &[u8]) -> Outcome<Snapshot<M>> {
-        let s: Snapshot<M> = postcard::from_bytes(bytes)
-            .map_err(|e| Fail::Refused(format!("fmi2DeSerializeFMUstate: corrupt or foreign state: {e}")))?;
+        let s: Snapshot<M> = postcard::from_bytes(bytes).map_err(|e| {
+            Fail::Refused(format!(
+                "fmi2DeSerializeFMUstate: corrupt or foreign state: {e}"
+            ))
+        })?;
         if s.model_name != M::INFO.name || s.values.0.len() != M::INFO.variables.len() {
             return refuse(format!(
                 "fmi2DeSerializeFMUstate: the state belongs to model {:?}, not {:?}",
@@ -589,7 +678,12 @@ impl<M: Model> Instance<M> {
     ) -> Outcome {
         self.expect(
             "fmi2GetDirectionalDerivative",
-            &[Mode::InitializationMode, Mode::StepComplete, Mode::EventMode, Mode::ContinuousTimeMode],
+            &[
+                Mode::InitializationMode,
+                Mode::StepComplete,
+                Mode::EventMode,
+                Mode::ContinuousTimeMode,
+            ],
         )?;
         self.refresh()?;
         let f = "fmi2GetDirectionalDerivative";

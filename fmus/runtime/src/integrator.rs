@@ -156,6 +156,7 @@ impl Dopri5 {
     ) -> Result<f64, String> {
         let n = y.len();
         for s in 1..7 {
+            #[allow(clippy::needless_range_loop)] // column i across the k vectors
             for i in 0..n {
                 let mut acc = 0.0;
                 for (j, a) in A[s][..s].iter().enumerate() {
@@ -169,6 +170,7 @@ impl Dopri5 {
             }
         }
         let mut sum = 0.0;
+        #[allow(clippy::needless_range_loop)] // column i across the k vectors
         for i in 0..n {
             let mut e = 0.0;
             for (s, w) in E.iter().enumerate() {

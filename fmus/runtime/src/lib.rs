@@ -13,10 +13,11 @@ pub mod ffi;
 pub mod instance;
 pub mod integrator;
 mod model;
+pub mod testing;
 mod variables;
 
 pub use model::{Experiment, Model, ModelInfo};
-pub use variables::{fmi_name, Causality, Initial, VarId, VarType, Values, Variability, Variable};
+pub use variables::{fmi_name, Causality, Initial, Values, VarId, VarType, Variability, Variable};
 
 /// Exports the FMI 2.0 C functions for model type `$m` from a `cdylib` crate. Call it once per
 /// shared library.
@@ -26,9 +27,9 @@ macro_rules! export_fmu {
         mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;
+            use std::ffi::c_char;
             use $crate::abi::*;
             use $crate::ffi as f;
-            use std::ffi::c_char;
             type M = $m;
 
             #[no_mangle]
@@ -171,7 +172,10 @@ macro_rules! export_fmu {
                 f::get_fmu_state::<M>(c, s)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+            ) -> fmi2Status {
                 f::set_fmu_state::<M>(c, s)
             }
             #[no_mangle]

@@ -193,10 +193,6 @@ impl Variable {
         !matches!(self.causality, Causality::Independent)
             && !matches!(self.initial, Some(Initial::Calculated))
     }
-
-    pub fn is_state(&self, vr: usize, table: &[Variable]) -> bool {
-        table.iter().any(|v| v.derivative_of == Some(vr))
-    }
 }
 
 /// The FMI name of variable `vr` in `table`: its identifier, or `der(<state>)`.

@@ -9,7 +9,8 @@ use serde::{Deserialize, Serialize};
 
 const MODES: &str = "Morse-cone constraint: 0 = internal (λ solved in the FMU, closed form with \
 Baumgarte drift control), 1 = external (λ is the input lambda_in; the master enforces g = 0)";
-const SPINDLE: &str = "Spindle motion: 0 = integrate the speed inputs v3, w3 (standalone, constant \
+const SPINDLE: &str =
+    "Spindle motion: 0 = integrate the speed inputs v3, w3 (standalone, constant \
 speeds by default), 1 = take the positions from the inputs x3, phi3 (coupled to a drill string)";
 
 variables! {
@@ -29,8 +30,8 @@ variables! {
         spindle_mode => Variable::integer(0, 0, 1, SPINDLE),
         F_bit => Variable::input(0.0, "N", "Axial force on the bit along +x (= -P of eq 13: a resisting WOB is negative)"),
         T_bit => Variable::input(0.0, "N.m", "Torque on the bit along +phi (= -M of eq 13: a resisting torque is negative)"),
-        v3 => Variable::input(2.7777777777777779e-3, "m/s", "Spindle axial speed (default 10 m/h rate of penetration)"),
-        w3 => Variable::input(6.283185307179586, "rad/s", "Spindle angular speed (default 60 rpm)"),
+        v3 => Variable::input(10.0 / 3600.0, "m/s", "Spindle axial speed (default 10 m/h rate of penetration)"),
+        w3 => Variable::input(std::f64::consts::TAU, "rad/s", "Spindle angular speed (default 60 rpm)"),
         x3 => Variable::input(0.0, "m", "Spindle axial position (used when spindle_mode = 1)"),
         phi3 => Variable::input(0.0, "rad", "Spindle angle (used when spindle_mode = 1)"),
         lambda_in => Variable::input(0.0, "N", "Morse-cone multiplier lambda (used when constraint = 1)"),
@@ -88,7 +89,12 @@ impl TwoMassTool {
         } else {
             (v[V::xs], v[V::phis])
         };
-        Spindle { x3, v3: v[V::v3], phi3, w3: v[V::w3] }
+        Spindle {
+            x3,
+            v3: v[V::v3],
+            phi3,
+            w3: v[V::w3],
+        }
     }
 }
 
@@ -111,9 +117,15 @@ pub fn params_from(v: &Values) -> Params {
 impl Model for TwoMassTool {
     const INFO: ModelInfo = ModelInfo {
         name: "TwoMassTool",
-        description: "Bit/pipe two-mass drilling tool with the Morse-cone connection (seed 000, eqs 5-13)",
+        description:
+            "Bit/pipe two-mass drilling tool with the Morse-cone connection (seed 000, eqs 5-13)",
         variables: V::TABLE,
-        experiment: Experiment { start: 0.0, stop: 10.0, step: 1e-3, tolerance: 1e-8 },
+        experiment: Experiment {
+            start: 0.0,
+            stop: 10.0,
+            step: 1e-3,
+            tolerance: 1e-8,
+        },
         max_step: 1e-3,
     };
 
@@ -137,9 +149,16 @@ impl Model for TwoMassTool {
         let p = &self.p;
         let s = Self::state(v);
         let top = self.spindle(v);
-        let load = BitLoads { force: v[V::F_bit], torque: v[V::T_bit] };
+        let load = BitLoads {
+            force: v[V::F_bit],
+            torque: v[V::T_bit],
+        };
         let f = p.forces(&s, &top, &load);
-        let lambda = if self.external { v[V::lambda_in] } else { p.lambda(&s, &f) };
+        let lambda = if self.external {
+            v[V::lambda_in]
+        } else {
+            p.lambda(&s, &f)
+        };
         let a = p.accelerations(&f, lambda);
         let (r, rdot) = p.residual(&s);
         let (kin, pot) = p.energy(&s, &top);

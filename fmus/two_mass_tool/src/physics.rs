@@ -101,9 +101,8 @@ impl Params {
 
     /// Generalised forces other than the constraint reaction.
     pub fn forces(&self, s: &State, top: &Spindle, load: &BitLoads) -> [f64; 4] {
-        let [x1, x2, f1, f2] = s.q;
+        let [x1, x2, _, f2] = s.q;
         let [v1, v2, _, _] = s.v;
-        let _ = f1;
         let joint = self.alpha1 * (v2 - v1) + self.k1 * (x2 - x1);
         [
             joint + load.force,
@@ -205,17 +204,38 @@ mod tests {
         p.project(&mut s);
         let (r, rdot) = p.residual(&s);
         assert!(r.abs() < 1e-15 && rdot.abs() < 1e-13, "{r} {rdot}");
-        let top = Spindle { x3: 0.01, phi3: 1.0, ..Default::default() };
-        let f = p.forces(&s, &top, &BitLoads { force: -1e4, torque: -50.0 });
+        let top = Spindle {
+            x3: 0.01,
+            phi3: 1.0,
+            ..Default::default()
+        };
+        let f = p.forces(
+            &s,
+            &top,
+            &BitLoads {
+                force: -1e4,
+                torque: -50.0,
+            },
+        );
         let a = p.accelerations(&f, p.lambda(&s, &f));
         let gdd: f64 = (0..4).map(|i| p.gradient()[i] * a[i]).sum();
-        assert!(gdd.abs() < 1e-9 * a.iter().fold(0.0f64, |m, x| m.max(x.abs())), "{gdd}");
+        assert!(
+            gdd.abs() < 1e-9 * a.iter().fold(0.0f64, |m, x| m.max(x.abs())),
+            "{gdd}"
+        );
     }
 
     #[test]
     fn baumgarte_pulls_drift_back() {
-        let p = Params { alpha1: 0.0, alpha2: 0.0, ..Params::default() };
-        let mut s = State { q: [1e-4, 0.0, 0.0, 0.0], v: [0.0; 4] };
+        let p = Params {
+            alpha1: 0.0,
+            alpha2: 0.0,
+            ..Params::default()
+        };
+        let mut s = State {
+            q: [1e-4, 0.0, 0.0, 0.0],
+            v: [0.0; 4],
+        };
         let (r0, _) = p.residual(&s);
         let top = Spindle::default();
         for _ in 0..2000 {
