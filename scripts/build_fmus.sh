@@ -3,4 +3,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --workspace --quiet
-./target/release/fmu_package
+./target/release/fmu_package "$@"

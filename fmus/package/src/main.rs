@@ -2,34 +2,89 @@
 //! binaries/linux64/<Model>.so and documentation/index.html. Run through
 //! `scripts/build_fmus.sh`, which builds the shared libraries first.
 //!
-//! The modelDescription.xml is generated from the model's variable table and must equal the
-//! committed `modelDescriptions/<Model>.xml`: `--write-descriptions` regenerates those files,
-//! any other run fails on a difference, so the two can never drift apart.
+//! The FMUs are the crates `fmus/<model>/fmu/`. Each shared library reports the
+//! modelDescription.xml generated from its own variable table (`drillcosim_model_description`),
+//! which must equal the committed `modelDescriptions/<Model>.xml`: `--write-descriptions`
+//! regenerates those files, any other run fails on a difference. So the XML shipped, the XML
+//! committed and the binary can never disagree.
 
-use fmu_runtime::description::model_description;
-use fmu_runtime::ModelInfo;
+use std::ffi::{c_char, CStr};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// One FMU to package: the model, its cdylib crate's library name and its documentation page.
+/// One FMU crate: its shared library and its documentation page.
 struct Fmu {
-    info: ModelInfo,
-    lib: &'static str,
-    doc: &'static str,
-}
-
-fn fmus() -> Vec<Fmu> {
-    vec![Fmu {
-        info: <two_mass_tool::TwoMassTool as fmu_runtime::Model>::INFO,
-        lib: "two_mass_tool_fmu",
-        doc: "fmus/two_mass_tool/README.md",
-    }]
+    library: PathBuf,
+    doc: PathBuf,
 }
 
 fn root() -> PathBuf {
     let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     p.canonicalize().unwrap_or(p)
+}
+
+/// The `name = "..."` of a Cargo.toml's [package].
+fn package_name(manifest: &Path) -> Result<String, String> {
+    let text =
+        std::fs::read_to_string(manifest).map_err(|e| format!("{}: {e}", manifest.display()))?;
+    text.lines()
+        .find_map(|l| {
+            l.trim()
+                .strip_prefix("name = \"")?
+                .strip_suffix('"')
+                .map(str::to_owned)
+        })
+        .ok_or_else(|| format!("{}: no package name", manifest.display()))
+}
+
+fn discover(lib_dir: &Path) -> Result<Vec<Fmu>, String> {
+    let mut out = Vec::new();
+    let fmus = root().join("fmus");
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(&fmus)
+        .map_err(|e| format!("{}: {e}", fmus.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.join("fmu/Cargo.toml").is_file())
+        .collect();
+    dirs.sort();
+    for dir in dirs {
+        let lib = package_name(&dir.join("fmu/Cargo.toml"))?;
+        out.push(Fmu {
+            library: lib_dir.join(format!("lib{lib}.so")),
+            doc: dir.join("README.md"),
+        });
+    }
+    Ok(out)
+}
+
+/// The modelDescription the library generates from its variable table.
+fn description_of(library: &Path) -> Result<String, String> {
+    // SAFETY: our own FMU library; loading runs no initialisers beyond Rust's std.
+    unsafe {
+        let lib = libloading::Library::new(library).map_err(|e| {
+            format!(
+                "{}: {e} (build the FMU libraries first: scripts/build_fmus.sh)",
+                library.display()
+            )
+        })?;
+        let f: libloading::Symbol<unsafe extern "C" fn() -> *const c_char> = lib
+            .get(b"drillcosim_model_description")
+            .map_err(|e| format!("{}: {e}", library.display()))?;
+        Ok(CStr::from_ptr(f()).to_string_lossy().into_owned())
+    }
+}
+
+/// The modelIdentifier attribute of the description.
+fn model_identifier(xml: &str) -> Result<String, String> {
+    let key = "modelIdentifier=\"";
+    let start = xml
+        .find(key)
+        .ok_or("modelDescription has no modelIdentifier")?
+        + key.len();
+    let end = xml[start..]
+        .find('"')
+        .ok_or("unterminated modelIdentifier")?;
+    Ok(xml[start..start + end].to_string())
 }
 
 fn html_page(title: &str, markdown: &str) -> String {
@@ -43,25 +98,18 @@ td,th{{border:1px solid #999;padding:2px 6px}}</style></head><body>\n{body}</bod
     )
 }
 
-fn package(fmu: &Fmu, lib_dir: &Path, out_dir: &Path, xml: &str) -> Result<PathBuf, String> {
-    let name = fmu.info.name;
-    let so = lib_dir.join(format!("lib{}.so", fmu.lib));
-    let binary = std::fs::read(&so).map_err(|e| {
-        format!(
-            "{}: {e} (build the FMU libraries first: scripts/build_fmus.sh)",
-            so.display()
-        )
-    })?;
-    let doc_path = root().join(fmu.doc);
+fn package(name: &str, fmu: &Fmu, xml: &str, out_dir: &Path) -> Result<PathBuf, String> {
+    let binary =
+        std::fs::read(&fmu.library).map_err(|e| format!("{}: {e}", fmu.library.display()))?;
     let doc =
-        std::fs::read_to_string(&doc_path).map_err(|e| format!("{}: {e}", doc_path.display()))?;
+        std::fs::read_to_string(&fmu.doc).map_err(|e| format!("{}: {e}", fmu.doc.display()))?;
+    let html = html_page(name, &doc);
     let out = out_dir.join(format!("{name}.fmu"));
     let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    let html = html_page(name, &doc);
     let entries: [(String, &[u8]); 3] = [
         ("modelDescription.xml".into(), xml.as_bytes()),
         (format!("binaries/linux64/{name}.so"), &binary),
@@ -87,30 +135,30 @@ fn run() -> Result<(), String> {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root().join("target"));
-    let lib_dir = target.join(profile);
     let out_dir = root().join("dist/fmi2");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let mut stale = Vec::new();
-    for fmu in fmus() {
-        let xml = model_description(&fmu.info);
-        let committed = root().join(format!("modelDescriptions/{}.xml", fmu.info.name));
+    for fmu in discover(&target.join(profile))? {
+        let xml = description_of(&fmu.library)?;
+        let name = model_identifier(&xml)?;
+        let committed = root().join(format!("modelDescriptions/{name}.xml"));
         if write {
             std::fs::write(&committed, &xml)
                 .map_err(|e| format!("{}: {e}", committed.display()))?;
             println!("wrote {}", committed.display());
-            continue;
-        }
-        if std::fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
+        } else if std::fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
             stale.push(committed.display().to_string());
-            continue;
+        } else {
+            println!(
+                "packaged {}",
+                package(&name, &fmu, &xml, &out_dir)?.display()
+            );
         }
-        let out = package(&fmu, &lib_dir, &out_dir, &xml)?;
-        println!("packaged {}", out.display());
     }
     if !stale.is_empty() {
         return Err(format!(
             "the variable tables changed but these committed descriptions did not: {}\n\
-             regenerate them with: cargo run --release -p fmu_package -- --write-descriptions",
+             regenerate them with: scripts/build_fmus.sh --write-descriptions",
             stale.join(", ")
         ));
     }

@@ -108,7 +108,7 @@ pub fn model_description(info: &ModelInfo) -> String {
 }
 
 fn body(info: &ModelInfo) -> String {
-    let vars = info.variables;
+    let vars = info.vars();
     let mut x = String::new();
     let e = info.experiment;
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);

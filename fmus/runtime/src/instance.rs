@@ -84,7 +84,7 @@ impl<M: Model> Instance<M> {
         callbacks: fmi2CallbackFunctions,
         logging: bool,
     ) -> Self {
-        let table = M::INFO.variables;
+        let table = M::INFO.vars();
         let derivatives: Vec<usize> = (0..table.len())
             .filter(|&i| table[i].derivative_of.is_some())
             .collect();
@@ -264,17 +264,17 @@ impl<M: Model> Instance<M> {
     // ---------------------------------------------------------------- values
 
     fn check_bounds(&self, vr: usize, x: f64) -> Outcome {
-        let v = &M::INFO.variables[vr];
+        let v = &M::INFO.vars()[vr];
         if !x.is_finite() {
             return refuse(format!(
                 "{} = {x} is not a finite number",
-                fmi_name(M::INFO.variables, vr)
+                fmi_name(M::INFO.vars(), vr)
             ));
         }
         if x < v.min || x > v.max {
             return refuse(format!(
                 "{} = {x} is outside its range [{}, {}] {}",
-                fmi_name(M::INFO.variables, vr),
+                fmi_name(M::INFO.vars(), vr),
                 v.min,
                 v.max,
                 v.unit
@@ -284,7 +284,7 @@ impl<M: Model> Instance<M> {
     }
 
     fn check_all_bounds(&self) -> Outcome {
-        for (vr, v) in M::INFO.variables.iter().enumerate() {
+        for (vr, v) in M::INFO.vars().iter().enumerate() {
             if matches!(v.causality, Causality::Parameter | Causality::Input) {
                 self.check_bounds(vr, self.s.values.0[vr])?;
             }
@@ -293,7 +293,7 @@ impl<M: Model> Instance<M> {
     }
 
     fn lookup(&self, function: &str, vr: fmi2ValueReference, ty: VarType) -> Outcome<usize> {
-        let table = M::INFO.variables;
+        let table = M::INFO.vars();
         let i = vr as usize;
         match table.get(i) {
             None => refuse(format!("{function}: unknown value reference {vr}")),
@@ -372,7 +372,7 @@ impl<M: Model> Instance<M> {
         ty: VarType,
         vals: &[f64],
     ) -> Outcome {
-        let table = M::INFO.variables;
+        let table = M::INFO.vars();
         let mode = self.s.mode;
         let before_init = matches!(mode, Mode::Instantiated | Mode::InitializationMode);
         let running = matches!(
@@ -438,10 +438,10 @@ impl<M: Model> Instance<M> {
         )?;
         for ((&vr, &o), &x) in vrs.iter().zip(orders).zip(d) {
             let i = self.lookup("fmi2SetRealInputDerivatives", vr, VarType::Real)?;
-            if M::INFO.variables[i].causality != Causality::Input {
+            if M::INFO.vars()[i].causality != Causality::Input {
                 return refuse(format!(
                     "fmi2SetRealInputDerivatives: {} is not an input",
-                    fmi_name(M::INFO.variables, i)
+                    fmi_name(M::INFO.vars(), i)
                 ));
             }
             if o != 1 {
@@ -452,7 +452,7 @@ impl<M: Model> Instance<M> {
             if !x.is_finite() {
                 return refuse(format!(
                     "fmi2SetRealInputDerivatives: derivative of {} is {x}",
-                    fmi_name(M::INFO.variables, i)
+                    fmi_name(M::INFO.vars(), i)
                 ));
             }
             self.s.input_derivatives[i] = x;
@@ -506,7 +506,7 @@ impl<M: Model> Instance<M> {
         if let Some(bad) = values.0.iter().position(|x| !x.is_finite()) {
             return Err(Fail::Failed(format!(
                 "fmi2DoStep: {} became {} at t = {t1} s",
-                fmi_name(M::INFO.variables, bad),
+                fmi_name(M::INFO.vars(), bad),
                 values.0[bad]
             )));
         }
@@ -536,7 +536,7 @@ impl<M: Model> Instance<M> {
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             return refuse(format!(
                 "fmi2SetContinuousStates: {} = {} is not finite",
-                fmi_name(M::INFO.variables, self.states[k]),
+                fmi_name(M::INFO.vars(), self.states[k]),
                 x[k]
             ));
         }
@@ -581,7 +581,7 @@ impl<M: Model> Instance<M> {
         if let Some(k) = out.iter().position(|v| !v.is_finite()) {
             return Err(Fail::Failed(format!(
                 "{function}: {} = {} at t = {} s",
-                fmi_name(M::INFO.variables, which[k]),
+                fmi_name(M::INFO.vars(), which[k]),
                 out[k],
                 self.s.time
             )));
@@ -633,7 +633,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn restore(&mut self, s: &Snapshot<M>) -> Outcome {
-        if s.model_name != M::INFO.name || s.values.0.len() != M::INFO.variables.len() {
+        if s.model_name != M::INFO.name || s.values.0.len() != M::INFO.vars().len() {
             return refuse(format!(
                 "fmi2SetFMUstate: the state belongs to model {:?}, not {:?}",
                 s.model_name,
@@ -655,7 +655,7 @@ impl<M: Model> Instance<M> {
                 "fmi2DeSerializeFMUstate: corrupt or foreign state: {e}"
             ))
         })?;
-        if s.model_name != M::INFO.name || s.values.0.len() != M::INFO.variables.len() {
+        if s.model_name != M::INFO.name || s.values.0.len() != M::INFO.vars().len() {
             return refuse(format!(
                 "fmi2DeSerializeFMUstate: the state belongs to model {:?}, not {:?}",
                 s.model_name,

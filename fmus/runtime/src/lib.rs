@@ -32,6 +32,17 @@ macro_rules! export_fmu {
             use $crate::ffi as f;
             type M = $m;
 
+            /// The modelDescription.xml generated from this binary's own variable table: the
+            /// packager reads it here, so the shipped XML always matches the binary.
+            #[no_mangle]
+            pub extern "C" fn drillcosim_model_description() -> *const c_char {
+                static XML: std::sync::OnceLock<std::ffi::CString> = std::sync::OnceLock::new();
+                XML.get_or_init(|| {
+                    let xml = $crate::description::model_description(&<M as $crate::Model>::INFO);
+                    std::ffi::CString::new(xml).unwrap_or_default()
+                })
+                .as_ptr()
+            }
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
                 f::get_types_platform()

@@ -20,10 +20,18 @@ pub struct ModelInfo {
     /// modelName and modelIdentifier (the shared library's name).
     pub name: &'static str,
     pub description: &'static str,
-    pub variables: &'static [Variable],
+    /// The variable table (value reference = index). A function so that models whose variable
+    /// count depends on a structural constant can build their table once at run time.
+    pub variables: fn() -> &'static [Variable],
     pub experiment: Experiment,
     /// Largest internal step of the co-simulation integrator, s (resolves the fastest dynamics).
     pub max_step: f64,
+}
+
+impl ModelInfo {
+    pub fn vars(&self) -> &'static [Variable] {
+        (self.variables)()
+    }
 }
 
 pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {

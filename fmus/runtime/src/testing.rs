@@ -24,7 +24,7 @@ pub fn cosim<M: Model, I: VarId>(tolerance: f64, set: &[(I, f64)]) -> Result<Ins
         .map_err(describe)?;
     i.enter_initialization_mode().map_err(describe)?;
     for &(id, x) in set {
-        let ty = M::INFO.variables[id.vr()].ty;
+        let ty = M::INFO.vars()[id.vr()].ty;
         i.set("set", &[id.vr() as u32], ty, &[x])
             .map_err(describe)?;
     }
@@ -36,7 +36,7 @@ impl<M: Model> Instance<M> {
     /// Current value of a variable (evaluated outputs included).
     pub fn value(&mut self, id: impl VarId) -> f64 {
         let mut out = [0.0];
-        let ty = M::INFO.variables[id.vr()].ty;
+        let ty = M::INFO.vars()[id.vr()].ty;
         let _ = self.get("value", &[id.vr() as u32], ty, &mut out);
         out[0]
     }

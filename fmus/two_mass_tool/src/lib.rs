@@ -119,7 +119,7 @@ impl Model for TwoMassTool {
         name: "TwoMassTool",
         description:
             "Bit/pipe two-mass drilling tool with the Morse-cone connection (seed 000, eqs 5-13)",
-        variables: V::TABLE,
+        variables: || V::TABLE,
         experiment: Experiment {
             start: 0.0,
             stop: 10.0,
