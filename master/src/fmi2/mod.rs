@@ -1,0 +1,164 @@
+//! Dynamic binding to an FMI 2.0 shared library: the function table, and a logger that
+//! collects the FMU's messages. The table is raw on purpose: the conformance tests drive illegal
+//! call sequences through it; the master's safe wrapper sits on top.
+
+use fmu_runtime::abi::*;
+use std::ffi::{c_char, CStr};
+use std::path::Path;
+use std::sync::Mutex;
+
+macro_rules! api {
+    ($( $field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)? ;)*) => {
+        /// The FMI 2.0 functions of one loaded library (kept alive with it).
+        pub struct Api {
+            $( pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?, )*
+            _lib: libloading::Library,
+        }
+
+        impl Api {
+            /// Loads the library and resolves every function; a missing one is an error naming it.
+            ///
+            /// # Safety
+            /// Loading runs the library's initialisers: only load FMU binaries.
+            pub unsafe fn load(path: &Path) -> Result<Api, String> {
+                let lib = libloading::Library::new(path)
+                    .map_err(|e| format!("{}: cannot load: {e}", path.display()))?;
+                Ok(Api {
+                    $( $field: *lib.get(concat!($sym, "\0").as_bytes()).map_err(|e| {
+                        format!("{}: missing FMI function {}: {e}", path.display(), $sym)
+                    })?, )*
+                    _lib: lib,
+                })
+            }
+        }
+    };
+}
+
+api! {
+    get_version: "fmi2GetVersion" => fn() -> *const c_char;
+    set_debug_logging: "fmi2SetDebugLogging" => fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status;
+    instantiate: "fmi2Instantiate" => fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component;
+    free_instance: "fmi2FreeInstance" => fn(fmi2Component);
+    setup_experiment: "fmi2SetupExperiment" => fn(fmi2Component, fmi2Boolean, f64, f64, fmi2Boolean, f64) -> fmi2Status;
+    enter_initialization_mode: "fmi2EnterInitializationMode" => fn(fmi2Component) -> fmi2Status;
+    exit_initialization_mode: "fmi2ExitInitializationMode" => fn(fmi2Component) -> fmi2Status;
+    terminate: "fmi2Terminate" => fn(fmi2Component) -> fmi2Status;
+    reset: "fmi2Reset" => fn(fmi2Component) -> fmi2Status;
+    get_real: "fmi2GetReal" => fn(fmi2Component, *const u32, usize, *mut f64) -> fmi2Status;
+    get_integer: "fmi2GetInteger" => fn(fmi2Component, *const u32, usize, *mut i32) -> fmi2Status;
+    get_boolean: "fmi2GetBoolean" => fn(fmi2Component, *const u32, usize, *mut i32) -> fmi2Status;
+    set_real: "fmi2SetReal" => fn(fmi2Component, *const u32, usize, *const f64) -> fmi2Status;
+    set_integer: "fmi2SetInteger" => fn(fmi2Component, *const u32, usize, *const i32) -> fmi2Status;
+    set_boolean: "fmi2SetBoolean" => fn(fmi2Component, *const u32, usize, *const i32) -> fmi2Status;
+    get_fmu_state: "fmi2GetFMUstate" => fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
+    set_fmu_state: "fmi2SetFMUstate" => fn(fmi2Component, fmi2FMUstate) -> fmi2Status;
+    free_fmu_state: "fmi2FreeFMUstate" => fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
+    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status;
+    serialize_fmu_state: "fmi2SerializeFMUstate" => fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status;
+    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status;
+    get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(fmi2Component, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> fmi2Status;
+    enter_event_mode: "fmi2EnterEventMode" => fn(fmi2Component) -> fmi2Status;
+    new_discrete_states: "fmi2NewDiscreteStates" => fn(fmi2Component, *mut fmi2EventInfo) -> fmi2Status;
+    enter_continuous_time_mode: "fmi2EnterContinuousTimeMode" => fn(fmi2Component) -> fmi2Status;
+    completed_integrator_step: "fmi2CompletedIntegratorStep" => fn(fmi2Component, fmi2Boolean, *mut fmi2Boolean, *mut fmi2Boolean) -> fmi2Status;
+    set_time: "fmi2SetTime" => fn(fmi2Component, f64) -> fmi2Status;
+    set_continuous_states: "fmi2SetContinuousStates" => fn(fmi2Component, *const f64, usize) -> fmi2Status;
+    get_derivatives: "fmi2GetDerivatives" => fn(fmi2Component, *mut f64, usize) -> fmi2Status;
+    get_continuous_states: "fmi2GetContinuousStates" => fn(fmi2Component, *mut f64, usize) -> fmi2Status;
+    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fn(fmi2Component, *const u32, usize, *const i32, *const f64) -> fmi2Status;
+    do_step: "fmi2DoStep" => fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status;
+}
+
+/// One message an FMU sent to the logger.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LogMessage {
+    pub status: fmi2Status,
+    pub category: String,
+    pub message: String,
+}
+
+/// Where an instance's log messages go: its `componentEnvironment` points here, so it must
+/// outlive the instance (the master keeps it boxed beside it).
+#[derive(Debug, Default)]
+pub struct LogSink {
+    pub messages: Mutex<Vec<LogMessage>>,
+}
+
+unsafe fn text(p: fmi2String) -> String {
+    if p.is_null() {
+        String::new()
+    } else {
+        CStr::from_ptr(p).to_string_lossy().into_owned()
+    }
+}
+
+/// The logger we hand to FMUs. FMI declares it variadic; Rust cannot define variadic functions
+/// on stable, so this takes the fixed arguments only and reads the message as the final text:
+/// printf escapes (`%%`) are undone, other format directives are kept verbatim. Calling a
+/// non-variadic function through a variadic pointer is sound on the x86_64 and aarch64 C ABIs
+/// for these (integer/pointer) fixed arguments.
+unsafe extern "C" fn collect(
+    env: fmi2ComponentEnvironment,
+    _instance: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    message: fmi2String,
+) {
+    if env.is_null() {
+        return;
+    }
+    let sink = &*(env as *const LogSink);
+    let m = LogMessage {
+        status,
+        category: text(category),
+        message: text(message).replace("%%", "%"),
+    };
+    if let Ok(mut v) = sink.messages.lock() {
+        v.push(m);
+    }
+}
+
+/// Callback functions whose logger appends to `sink`.
+pub fn callbacks(sink: &LogSink) -> fmi2CallbackFunctions {
+    type Fixed = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+    );
+    // SAFETY: see `collect`: the variadic tail is never read.
+    let logger = unsafe {
+        std::mem::transmute::<
+            Fixed,
+            unsafe extern "C" fn(
+                fmi2ComponentEnvironment,
+                fmi2String,
+                fmi2Status,
+                fmi2String,
+                fmi2String,
+                ...
+            ),
+        >(collect)
+    };
+    fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: Some(calloc),
+        freeMemory: Some(free),
+        stepFinished: None,
+        componentEnvironment: sink as *const LogSink as *mut _,
+    }
+}
+
+unsafe extern "C" fn calloc(n: usize, size: usize) -> *mut std::ffi::c_void {
+    libc_calloc(n, size)
+}
+unsafe extern "C" fn free(p: *mut std::ffi::c_void) {
+    libc_free(p)
+}
+extern "C" {
+    #[link_name = "calloc"]
+    fn libc_calloc(n: usize, size: usize) -> *mut std::ffi::c_void;
+    #[link_name = "free"]
+    fn libc_free(p: *mut std::ffi::c_void);
+}

@@ -1,0 +1,193 @@
+//! Shared harness: every packaged FMU in `dist/fmi2/`, loaded through the master's importer, and
+//! a thin instance type that exposes raw statuses so tests can drive illegal sequences.
+
+use drillcosim::fmi2::{callbacks, Api, LogSink};
+use drillcosim::fmu_file::FmuFile;
+use drillcosim::model_description::{ModelDescription, Type};
+use fmu_runtime::abi::*;
+use std::ffi::CString;
+use std::path::PathBuf;
+
+pub fn dist() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../dist/fmi2")
+}
+
+/// Every `.fmu` in dist/fmi2 (built by scripts/build_fmus.sh). Panics with the fix if none.
+pub fn all_fmus() -> Vec<Loaded> {
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(dist())
+        .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
+        .unwrap_or_default();
+    paths.retain(|p| p.extension().is_some_and(|e| e == "fmu"));
+    paths.sort();
+    assert!(
+        !paths.is_empty(),
+        "no FMUs in {}: run scripts/build_fmus.sh",
+        dist().display()
+    );
+    paths.iter().map(|p| Loaded::open(p)).collect()
+}
+
+pub struct Loaded {
+    pub name: String,
+    pub file: FmuFile,
+    pub api: Api,
+}
+
+impl Loaded {
+    pub fn open(path: &std::path::Path) -> Loaded {
+        let file = FmuFile::open(path).unwrap();
+        let id = file
+            .description
+            .co_simulation
+            .as_ref()
+            .unwrap()
+            .model_identifier
+            .clone();
+        let api = unsafe { Api::load(&file.binary(&id).unwrap()).unwrap() };
+        Loaded {
+            name: file.description.model_name.clone(),
+            file,
+            api,
+        }
+    }
+
+    pub fn md(&self) -> &ModelDescription {
+        &self.file.description
+    }
+
+    pub fn instance(&self, kind: fmi2Type) -> Inst<'_> {
+        self.instance_with_guid(kind, &self.md().guid.clone())
+            .expect("instantiate")
+    }
+
+    pub fn instance_with_guid(&self, kind: fmi2Type, guid: &str) -> Option<Inst<'_>> {
+        let log = Box::new(LogSink::default());
+        let cb = callbacks(&log);
+        let name = CString::new(format!("{}-test", self.name)).unwrap();
+        let guid = CString::new(guid).unwrap();
+        let res = CString::new(self.file.resource_uri()).unwrap();
+        let c = unsafe {
+            (self.api.instantiate)(name.as_ptr(), kind, guid.as_ptr(), res.as_ptr(), &cb, 0, 0)
+        };
+        if c.is_null() {
+            None
+        } else {
+            Some(Inst {
+                fmu: self,
+                c,
+                log,
+                kind,
+            })
+        }
+    }
+
+    /// Value references of variables with this causality/variability/type.
+    pub fn vrs(&self, causality: &str, variability: Option<&str>, ty: Type) -> Vec<u32> {
+        self.md()
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| {
+                v.causality == causality
+                    && variability.is_none_or(|x| v.variability == x)
+                    && v.ty() == ty
+            })
+            .map(|v| v.value_reference)
+            .collect()
+    }
+
+    pub fn outputs(&self) -> Vec<u32> {
+        self.vrs("output", None, Type::Real)
+    }
+}
+
+pub struct Inst<'a> {
+    pub fmu: &'a Loaded,
+    pub c: fmi2Component,
+    pub log: Box<LogSink>,
+    pub kind: fmi2Type,
+}
+
+// An instance is used by one thread at a time (FMI 2.0 allows any thread).
+unsafe impl Send for Inst<'_> {}
+
+impl Inst<'_> {
+    pub fn api(&self) -> &Api {
+        &self.fmu.api
+    }
+
+    /// setup + enter + exit initialisation with the default experiment's start time.
+    pub fn init(&self) -> fmi2Status {
+        unsafe {
+            let a = self.api();
+            let s = (a.setup_experiment)(self.c, 0, 0.0, 0.0, 0, 0.0);
+            if s != FMI2_OK {
+                return s;
+            }
+            let s = (a.enter_initialization_mode)(self.c);
+            if s != FMI2_OK {
+                return s;
+            }
+            (a.exit_initialization_mode)(self.c)
+        }
+    }
+
+    pub fn get(&self, vrs: &[u32]) -> (fmi2Status, Vec<f64>) {
+        let mut out = vec![0.0; vrs.len()];
+        let s = unsafe { (self.api().get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        (s, out)
+    }
+
+    pub fn set(&self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
+        unsafe { (self.api().set_real)(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
+    }
+
+    pub fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { (self.api().do_step)(self.c, t, h, 1) }
+    }
+
+    /// Runs `n` steps of `h` from `t0`, returning all outputs after each step.
+    pub fn run(&self, t0: f64, h: f64, n: usize) -> Vec<Vec<f64>> {
+        let outs = self.fmu.outputs();
+        (0..n)
+            .map(|k| {
+                assert_eq!(
+                    self.step(t0 + k as f64 * h, h),
+                    FMI2_OK,
+                    "{}: doStep {k}: {:?}",
+                    self.fmu.name,
+                    self.messages()
+                );
+                self.get(&outs).1
+            })
+            .collect()
+    }
+
+    pub fn messages(&self) -> Vec<String> {
+        self.log
+            .messages
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|m| format!("[{}] {}", m.category, m.message))
+            .collect()
+    }
+
+    /// The last error message logged, if any.
+    pub fn last_error(&self) -> Option<String> {
+        self.log
+            .messages
+            .lock()
+            .unwrap()
+            .iter()
+            .rev()
+            .find(|m| m.status == FMI2_ERROR)
+            .map(|m| m.message.clone())
+    }
+}
+
+impl Drop for Inst<'_> {
+    fn drop(&mut self) {
+        unsafe { (self.fmu.api.free_instance)(self.c) }
+    }
+}

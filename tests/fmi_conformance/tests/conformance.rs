@@ -1,0 +1,377 @@
+//! FMI 2.0 conformance of every FMU in dist/fmi2, through its C ABI as any importer sees it:
+//! illegal call sequences and bad arguments are refused with fmi2Error and a logged message,
+//! FMU state round-trips exactly, instances are independent across threads, nothing leaks.
+
+use drillcosim::model_description::Type;
+use fmi_conformance::{all_fmus, Inst, Loaded};
+use fmu_runtime::abi::*;
+
+/// Asserts `status` is fmi2Error and that the FMU logged an error mentioning `needle`.
+fn refused(inst: &Inst, status: fmi2Status, needle: &str) {
+    assert_eq!(
+        status, FMI2_ERROR,
+        "{}: expected fmi2Error for {needle}",
+        inst.fmu.name
+    );
+    let msg = inst.last_error().unwrap_or_default();
+    assert!(
+        msg.contains(needle),
+        "{}: logged {msg:?}, expected it to mention {needle:?}",
+        inst.fmu.name
+    );
+}
+
+fn step_size(f: &Loaded) -> f64 {
+    f.md()
+        .default_experiment
+        .as_ref()
+        .and_then(|e| e.step_size)
+        .unwrap_or(1e-3)
+}
+
+#[test]
+fn illegal_call_sequences_are_refused() {
+    for f in all_fmus() {
+        let outs = f.outputs();
+        let i = f.instance(FMI2_CO_SIMULATION);
+        refused(&i, i.step(0.0, 0.01), "fmi2DoStep");
+        refused(&i, i.get(&outs[..1]).0, "fmi2GetReal");
+        unsafe {
+            refused(
+                &i,
+                (f.api.exit_initialization_mode)(i.c),
+                "fmi2ExitInitializationMode",
+            );
+        }
+        assert_eq!(i.init(), FMI2_OK, "{}: {:?}", f.name, i.messages());
+        unsafe {
+            refused(
+                &i,
+                (f.api.enter_initialization_mode)(i.c),
+                "fmi2EnterInitializationMode",
+            );
+            refused(
+                &i,
+                (f.api.exit_initialization_mode)(i.c),
+                "fmi2ExitInitializationMode",
+            );
+            refused(
+                &i,
+                (f.api.setup_experiment)(i.c, 0, 0.0, 0.0, 0, 0.0),
+                "fmi2SetupExperiment",
+            );
+            let x = [0.0];
+            refused(
+                &i,
+                (f.api.set_continuous_states)(i.c, x.as_ptr(), 1),
+                "fmi2SetContinuousStates",
+            );
+        }
+        // A fixed parameter cannot change once initialised.
+        let fixed = f.vrs("parameter", Some("fixed"), Type::Real);
+        if let Some(&p) = fixed.first() {
+            let (_, v) = i.get(&[p]);
+            refused(&i, i.set(&[p], &v), "cannot be set");
+        }
+        // Outputs are never settable.
+        refused(&i, i.set(&outs[..1], &[0.0]), "cannot be set");
+        // Still usable after refused calls: a legal step works.
+        assert_eq!(
+            i.step(0.0, step_size(&f)),
+            FMI2_OK,
+            "{}: {:?}",
+            f.name,
+            i.messages()
+        );
+        // The communication point must be the instance's time.
+        refused(&i, i.step(5.0, 0.01), "currentCommunicationPoint");
+        refused(&i, i.step(step_size(&f), -1.0), "step size");
+        unsafe {
+            assert_eq!((f.api.terminate)(i.c), FMI2_OK);
+        }
+        refused(&i, i.step(step_size(&f), 0.01), "fmi2DoStep");
+    }
+}
+
+#[test]
+fn model_exchange_calls_are_checked_too() {
+    for f in all_fmus() {
+        let i = f.instance(FMI2_MODEL_EXCHANGE);
+        assert_eq!(i.init(), FMI2_OK, "{}: {:?}", f.name, i.messages());
+        // ME has no doStep; continuous-time calls need continuous-time mode.
+        refused(&i, i.step(0.0, 0.01), "fmi2DoStep");
+        let n = f.md().n_states();
+        let mut x = vec![0.0; n];
+        unsafe {
+            if n > 0 {
+                refused(
+                    &i,
+                    (f.api.set_continuous_states)(i.c, x.as_ptr(), n),
+                    "fmi2SetContinuousStates",
+                );
+            }
+            let mut info = fmi2EventInfo::default();
+            assert_eq!((f.api.new_discrete_states)(i.c, &mut info), FMI2_OK);
+            assert_eq!((f.api.enter_continuous_time_mode)(i.c), FMI2_OK);
+            assert_eq!(
+                (f.api.get_continuous_states)(i.c, x.as_mut_ptr(), n),
+                FMI2_OK
+            );
+            let mut dx = vec![f64::NAN; n];
+            assert_eq!((f.api.get_derivatives)(i.c, dx.as_mut_ptr(), n), FMI2_OK);
+            assert!(
+                dx.iter().all(|d| d.is_finite()),
+                "{}: derivatives {dx:?}",
+                f.name
+            );
+            // Wrong state count is an error, not a buffer overrun.
+            let mut big = vec![0.0; n + 3];
+            refused(
+                &i,
+                (f.api.get_derivatives)(i.c, big.as_mut_ptr(), n + 3),
+                "states",
+            );
+            assert_eq!((f.api.set_time)(i.c, 1e-3), FMI2_OK);
+            let bad = vec![f64::NAN; n];
+            if n > 0 {
+                refused(
+                    &i,
+                    (f.api.set_continuous_states)(i.c, bad.as_ptr(), n),
+                    "not finite",
+                );
+            }
+            assert_eq!((f.api.set_continuous_states)(i.c, x.as_ptr(), n), FMI2_OK);
+            let (mut ev, mut term) = (1, 1);
+            assert_eq!(
+                (f.api.completed_integrator_step)(i.c, 1, &mut ev, &mut term),
+                FMI2_OK
+            );
+            assert_eq!((ev, term), (0, 0));
+        }
+    }
+}
+
+#[test]
+fn bad_arguments_are_errors_not_crashes() {
+    for f in all_fmus() {
+        assert!(
+            f.instance_with_guid(FMI2_CO_SIMULATION, "{not-the-guid}")
+                .is_none(),
+            "{}: wrong GUID accepted",
+            f.name
+        );
+        let i = f.instance(FMI2_CO_SIMULATION);
+        let n_vars = f.md().model_variables.variables.len() as u32;
+        unsafe {
+            assert_eq!((f.api.enter_initialization_mode)(i.c), FMI2_OK);
+            let mut out = [0.0; 2];
+            refused(
+                &i,
+                (f.api.get_real)(i.c, std::ptr::null(), 2, out.as_mut_ptr()),
+                "null pointer",
+            );
+            refused(
+                &i,
+                (f.api.get_real)(i.c, [n_vars + 7].as_ptr(), 1, out.as_mut_ptr()),
+                "unknown value reference",
+            );
+            // Time (vr 0) is a Real: asking for it as an Integer is a type error.
+            let mut iv = [0i32];
+            refused(
+                &i,
+                (f.api.get_integer)(i.c, [0u32].as_ptr(), 1, iv.as_mut_ptr()),
+                "not a Integer",
+            );
+            assert_eq!(
+                (f.api.get_real)(i.c, std::ptr::null(), 0, std::ptr::null_mut()),
+                FMI2_OK,
+                "n = 0 with null pointers is legal"
+            );
+        }
+        let params = f.vrs("parameter", None, Type::Real);
+        refused(&i, i.set(&params[..1], &[f64::NAN]), "not a finite number");
+        // A parameter with a finite minimum, set below it: refused, naming the variable.
+        let bounded = f
+            .md()
+            .model_variables
+            .variables
+            .iter()
+            .find(|v| {
+                v.causality == "parameter"
+                    && v.real
+                        .as_ref()
+                        .is_some_and(|r| r.min.is_some_and(f64::is_finite))
+            })
+            .expect("every model has a bounded parameter");
+        let min = bounded.real.as_ref().unwrap().min.unwrap();
+        refused(
+            &i,
+            i.set(&[bounded.value_reference], &[min - 1.0 - min.abs()]),
+            &bounded.name,
+        );
+        // Nothing was changed by the refused calls: initialisation still succeeds.
+        unsafe {
+            assert_eq!(
+                (f.api.exit_initialization_mode)(i.c),
+                FMI2_OK,
+                "{}: {:?}",
+                f.name,
+                i.messages()
+            );
+        }
+    }
+}
+
+/// Runs to t1, saves the state, runs on to t2 (reference), restores and reruns: bitwise equal.
+#[test]
+fn fmu_state_round_trips_exactly() {
+    for f in all_fmus() {
+        let h = step_size(&f);
+        let i = f.instance(FMI2_CO_SIMULATION);
+        assert_eq!(i.init(), FMI2_OK);
+        i.run(0.0, h, 50);
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        unsafe { assert_eq!((f.api.get_fmu_state)(i.c, &mut state), FMI2_OK) };
+        let reference = i.run(50.0 * h, h, 50);
+        unsafe { assert_eq!((f.api.set_fmu_state)(i.c, state), FMI2_OK) };
+        assert_eq!(
+            i.run(50.0 * h, h, 50),
+            reference,
+            "{}: rollback differs",
+            f.name
+        );
+
+        // Serialize, free, deserialize into a fresh state: the same again.
+        let mut size = 0usize;
+        unsafe {
+            assert_eq!(
+                (f.api.serialized_fmu_state_size)(i.c, state, &mut size),
+                FMI2_OK
+            );
+            let mut buf = vec![0 as fmi2Byte; size];
+            assert_eq!(
+                (f.api.serialize_fmu_state)(i.c, state, buf.as_mut_ptr(), size),
+                FMI2_OK
+            );
+            let small = size.saturating_sub(1);
+            refused(
+                &i,
+                (f.api.serialize_fmu_state)(i.c, state, buf.as_mut_ptr(), small),
+                "buffer",
+            );
+            assert_eq!((f.api.free_fmu_state)(i.c, &mut state), FMI2_OK);
+            assert!(state.is_null());
+            let mut back: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(
+                (f.api.deserialize_fmu_state)(i.c, buf.as_ptr(), size, &mut back),
+                FMI2_OK
+            );
+            // A fresh instance restored from the bytes continues identically.
+            let j = f.instance(FMI2_CO_SIMULATION);
+            assert_eq!(j.init(), FMI2_OK);
+            assert_eq!((f.api.set_fmu_state)(j.c, back), FMI2_OK);
+            assert_eq!(
+                j.run(50.0 * h, h, 50),
+                reference,
+                "{}: deserialized state differs",
+                f.name
+            );
+            let garbage = [0x7f as fmi2Byte; 16];
+            let mut junk: fmi2FMUstate = std::ptr::null_mut();
+            refused(
+                &j,
+                (f.api.deserialize_fmu_state)(j.c, garbage.as_ptr(), garbage.len(), &mut junk),
+                "state",
+            );
+            assert_eq!((f.api.free_fmu_state)(j.c, &mut back), FMI2_OK);
+        }
+    }
+}
+
+#[test]
+fn instances_in_two_threads_match_one_alone() {
+    for f in all_fmus() {
+        let h = step_size(&f);
+        let alone = {
+            let i = f.instance(FMI2_CO_SIMULATION);
+            assert_eq!(i.init(), FMI2_OK);
+            i.run(0.0, h, 300)
+        };
+        let results: Vec<Vec<Vec<f64>>> = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..2)
+                .map(|_| {
+                    s.spawn(|| {
+                        let i = f.instance(FMI2_CO_SIMULATION);
+                        assert_eq!(i.init(), FMI2_OK);
+                        i.run(0.0, h, 300)
+                    })
+                })
+                .collect();
+            handles.into_iter().map(|t| t.join().unwrap()).collect()
+        });
+        for r in results {
+            assert_eq!(
+                r, alone,
+                "{}: a threaded instance differs from one alone",
+                f.name
+            );
+        }
+    }
+}
+
+fn rss_bytes() -> usize {
+    let statm = std::fs::read_to_string("/proc/self/statm").unwrap();
+    let pages: usize = statm.split_whitespace().nth(1).unwrap().parse().unwrap();
+    pages * 4096
+}
+
+/// One full life cycle: instantiate, initialise, step, save and free a state, free.
+fn cycle(f: &Loaded, free: bool) {
+    let i = f.instance(FMI2_CO_SIMULATION);
+    assert_eq!(i.init(), FMI2_OK);
+    assert_eq!(i.step(0.0, step_size(f)), FMI2_OK);
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    unsafe {
+        (f.api.get_fmu_state)(i.c, &mut s);
+        (f.api.free_fmu_state)(i.c, &mut s);
+    }
+    if !free {
+        std::mem::forget(i);
+    }
+}
+
+#[test]
+fn a_thousand_instantiate_free_cycles_do_not_grow_memory() {
+    for f in all_fmus() {
+        for _ in 0..200 {
+            cycle(&f, true); // warm the allocator's pools
+        }
+        let before = rss_bytes();
+        for _ in 0..1000 {
+            cycle(&f, true);
+        }
+        let growth = rss_bytes().saturating_sub(before);
+        // Calibration: the same cycles without fmi2FreeInstance, to show what a leak looks like.
+        let before_leak = rss_bytes();
+        for _ in 0..1000 {
+            cycle(&f, false);
+        }
+        let leak = rss_bytes().saturating_sub(before_leak);
+        eprintln!(
+            "{}: RSS growth over 1000 cycles {growth} B; leaking instances instead: {leak} B",
+            f.name
+        );
+        // RSS moves in pages and the allocator keeps some slack: allow 256 KiB, which is far
+        // below what leaking the instances costs (asserted too, so the test can fail).
+        assert!(
+            leak > 4 * 256 * 1024,
+            "{}: the leak calibration grew only {leak} B",
+            f.name
+        );
+        assert!(
+            growth < 256 * 1024,
+            "{}: RSS grew {growth} B over 1000 cycles",
+            f.name
+        );
+    }
+}
