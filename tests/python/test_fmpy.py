@@ -10,7 +10,7 @@ from fmpy.validation import validate_fmu
 
 # Horizon for the CS-vs-ME comparison where the default experiment is chaotic: shorter than the
 # Lyapunov time, so that a difference is numerical error and not physics (MODELS.md).
-COMPARE_STOP = {}
+COMPARE_STOP = {"FluidPipe": 4.0}  # default ω = 8 is chaotic: λ ≈ 1.2 per τ
 # Outputs whose every value is below this (SI units) are rounding noise, compared absolutely.
 ABS_FLOOR = 1e-10
 

@@ -1,0 +1,253 @@
+//! The FluidPipe FMU: variable table and the [`Model`] mapping FMU values <-> physics.
+//!
+//! Everything is dimensionless (seed 001 eq 4): every variable has unit "" and the FMI time is
+//! the dimensionless τ (the FMI independent variable still says "s", because the runtime
+//! declares it so for every model).
+//!
+//! The number of Galerkin modes N is structural: FMI 2.0 fixes the number of continuous states
+//! in the modelDescription, so N is a constant of the binary ([`N`]). The table is the named
+//! variables of [`V`] (value references independent of N) followed by the N-dependent modal
+//! block built once at run time ([`Modal`]).
+//!
+//! A variant binary (e.g. `FluidPipe_N4`) needs only [`N`] and [`NAME`] to come from the build,
+//! e.g. `option_env!("FLUID_PIPE_N")` parsed in a `const fn`, and a second `fmu/` crate;
+//! nothing else here depends on the value 2.
+
+use crate::{
+    derivatives, displacement, dissipation, energy, flow, velocity, FlowMode, Inputs, Params,
+};
+use fmu_runtime::{variables, Experiment, Model, ModelInfo, Values, VarId, Variable};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+use std::sync::OnceLock;
+
+/// Galerkin modes of this binary (MODELS.md: N is fixed per binary; N = 2 as the seed).
+pub const N: usize = 2;
+
+/// modelName / modelIdentifier of this binary.
+pub const NAME: &str = "FluidPipe";
+
+/// Largest internal CS step: a quarter of the period-scale 1/λ_N² of the fastest mode
+/// (N = 2: λ_2² = 39.5, so 6.3e-3 τ, ~25 steps per period of mode 2).
+const MAX_STEP: f64 = 0.25 / ((N as f64 * PI) * (N as f64 * PI));
+
+const N_MODES: &str = "Number of Galerkin modes N (structural: fixed per binary, it sets the 2N \
+states; build a variant FMU for another N). Seed 001 uses N = 2";
+const FLOW_MODE: &str = "Flow source: 0 = pulsating, u = u0 (1 + mu sin(omega tau)) from the \
+inputs u0, mu, omega (seed 001 eq 6); 1 = direct, u and du/dtau from the inputs u_in, u_dot_in";
+
+variables! {
+    pub enum V {
+        n_modes => Variable::integer(N as i32, N as i32, N as i32, N_MODES),
+        beta => Variable::parameter(0.06, "", "Mass ratio beta = m_f/(m_f + m_d) (eq 4). Default 0.06: seed Table 1 densities with d_in = 76.8 mm, d_out = 127 mm (the table prints d1 > d2)").range(0.0, 1.0),
+        alpha => Variable::parameter(0.005, "", "Dimensionless Kelvin-Voigt damping alpha (eq 4). Default 0.005: chosen, the seed gives no value").range(0.0, 1.0),
+        kappa => Variable::parameter(5000.0, "", "Mid-plane stretching nonlinearity kappa = A l^2/(2 I) (eq 4). Default 5000: chosen (Table 1 section, span l = 3.7 m)").range(0.0, 1e8),
+        xi_a => Variable::parameter(0.3, "", "Position xi_a = x_a/l of cubic constraint a (eqs 2-3). Default 0.3: chosen, the seed gives none").range(0.0, 1.0),
+        xi_b => Variable::parameter(0.7, "", "Position xi_b = x_b/l of cubic constraint b (eqs 2-3). Default 0.7: chosen, the seed gives none").range(0.0, 1.0),
+        k_a => Variable::parameter(0.0, "", "Cubic stiffness k_a = K_a l^5/(EI) of constraint a (eq 4). Default 0 as seed Figs 3, 4a, 10b").range(0.0, 1e9),
+        k_b => Variable::parameter(0.0, "", "Cubic stiffness k_b = K_b l^5/(EI) of constraint b (eq 4). Default 0 as seed Figs 3, 4a, 10b").range(0.0, 1e9),
+        flow_mode => Variable::integer(0, 0, 1, FLOW_MODE),
+        u0 => Variable::input(4.0, "", "Mean dimensionless flow speed u0 (eq 6; flow_mode = 0). Default 4, above the divergence speed pi (seed Fig. 10 range 1.5-4.5)"),
+        mu => Variable::input(0.4, "", "Pulsation amplitude mu (eq 6; flow_mode = 0). Default 0.4 (seed Fig. 6 range 0.2-0.6)"),
+        omega => Variable::input(8.0, "", "Pulsation frequency omega per unit tau (eq 6; flow_mode = 0; the phase is omega*tau with the current omega). Default 8: chaotic, seed Fig. 5a"),
+        u_in => Variable::input(0.0, "", "Flow speed u (flow_mode = 1)"),
+        u_dot_in => Variable::input(0.0, "", "Flow rate du/dtau (flow_mode = 1; enters through the (1 - xi) du/dtau term of eq 5)"),
+        eta_025 => Variable::output("", "Displacement eta = y/l at xi = 0.25"),
+        eta_050 => Variable::output("", "Midspan displacement eta at xi = 0.5 (the seed's bifurcation diagrams)"),
+        eta_075 => Variable::output("", "Displacement eta at xi = 0.75"),
+        eta_dot_050 => Variable::output("", "Midspan velocity d(eta)/dtau at xi = 0.5 (the seed's phase diagrams)"),
+        eta_a => Variable::output("", "Displacement eta at constraint a (xi = xi_a)"),
+        eta_b => Variable::output("", "Displacement eta at constraint b (xi = xi_b)"),
+        u => Variable::output("", "Flow speed u in use (from u0, mu, omega or from u_in)"),
+        u_dot => Variable::output("", "Flow rate du/dtau in use"),
+        E => Variable::output("", "Mechanical energy: kinetic + bending + stretching + constraints - u^2 S/2 with the current u (conserved for steady flow and alpha = 0)"),
+        P_diss => Variable::output("", "Power dissipated by Kelvin-Voigt damping (dE/dtau = -P_diss for steady flow)"),
+    }
+}
+
+/// The N-dependent variables, 1-based mode number r as in the paper. They follow the named
+/// variables of [`V`] in the table: q[1..N], q_dot[1..N], der(q[1..N]), der(q_dot[1..N]), so the
+/// state vector is [q, q_dot] as in the physics crate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Modal {
+    /// q_r, modal coordinate (state, output).
+    Q(usize),
+    /// dq_r/dτ, modal velocity (state, output).
+    QDot(usize),
+    /// der(q[r]).
+    DerQ(usize),
+    /// der(q_dot[r]).
+    DerQDot(usize),
+}
+
+impl VarId for Modal {
+    fn vr(self) -> usize {
+        let (block, r) = match self {
+            Modal::Q(r) => (0, r),
+            Modal::QDot(r) => (1, r),
+            Modal::DerQ(r) => (2, r),
+            Modal::DerQDot(r) => (3, r),
+        };
+        assert!((1..=N).contains(&r), "mode number {r} not in 1..={N}");
+        V::TABLE.len() + block * N + (r - 1)
+    }
+}
+
+/// Any variable of the table by value reference: lets one list mix [`V`] and [`Modal`]
+/// (e.g. the start values given to `fmu_runtime::testing::cosim`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Id(pub usize);
+
+impl VarId for Id {
+    fn vr(self) -> usize {
+        self.0
+    }
+}
+
+impl From<V> for Id {
+    fn from(v: V) -> Self {
+        Id(v.vr())
+    }
+}
+
+impl From<Modal> for Id {
+    fn from(m: Modal) -> Self {
+        Id(m.vr())
+    }
+}
+
+fn leak(s: String) -> &'static str {
+    Box::leak(s.into_boxed_str())
+}
+
+/// The full table, built once: named variables, then the modal block.
+fn table() -> &'static [Variable] {
+    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut t = V::TABLE.to_vec();
+        let start = Params::default().q1_init;
+        for r in 1..=N {
+            let q0 = if r == 1 { start } else { 0.0 };
+            t.push(Variable {
+                ident: leak(format!("q[{r}]")),
+                ..Variable::state(
+                    q0,
+                    "",
+                    leak(format!(
+                        "Modal coordinate q_{r} of mode phi_{r} = sqrt(2) sin({r} pi xi) (eq 7)"
+                    )),
+                )
+            });
+        }
+        for r in 1..=N {
+            t.push(Variable {
+                ident: leak(format!("q_dot[{r}]")),
+                ..Variable::state(0.0, "", leak(format!("Modal velocity dq_{r}/dtau")))
+            });
+        }
+        for r in 1..=N {
+            t.push(Variable {
+                ident: leak(format!("der_q[{r}]")),
+                ..Variable::derivative(Modal::Q(r).vr(), "", leak(format!("dq_{r}/dtau")))
+            });
+        }
+        for r in 1..=N {
+            t.push(Variable {
+                ident: leak(format!("der_q_dot[{r}]")),
+                ..Variable::derivative(
+                    Modal::QDot(r).vr(),
+                    "",
+                    leak(format!("Modal acceleration d2q_{r}/dtau2 (eq 8)")),
+                )
+            });
+        }
+        t
+    })
+}
+
+/// The physics parameters held by the values (N from the binary).
+pub fn params_from(v: &Values) -> Params {
+    Params {
+        n_modes: N,
+        beta: v[V::beta],
+        alpha: v[V::alpha],
+        kappa: v[V::kappa],
+        xi_a: v[V::xi_a],
+        xi_b: v[V::xi_b],
+        k_a: v[V::k_a],
+        k_b: v[V::k_b],
+        flow_mode: if v.int(V::flow_mode) == 1 {
+            FlowMode::Direct
+        } else {
+            FlowMode::Pulsating
+        },
+        // The FMU's initial state is the start values of the states themselves.
+        q1_init: v[Modal::Q(1)],
+    }
+}
+
+fn inputs_from(v: &Values) -> Inputs {
+    Inputs {
+        u0: v[V::u0],
+        mu: v[V::mu],
+        omega: v[V::omega],
+        u: v[V::u_in],
+        u_dot: v[V::u_dot_in],
+    }
+}
+
+/// The FMU model: the parameters, fixed at initialisation.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct FluidPipe {
+    p: Params,
+}
+
+impl Model for FluidPipe {
+    const INFO: ModelInfo = ModelInfo {
+        name: NAME,
+        description: "Simply supported pipe conveying pulsating fluid, N-mode Galerkin model \
+(seed 001, eqs 5-13). Dimensionless: time is tau = t sqrt(EI/(m_f + m_d))/l^2",
+        variables: table,
+        experiment: Experiment {
+            start: 0.0,
+            stop: 20.0,
+            step: 0.02,
+            tolerance: 1e-8,
+        },
+        max_step: MAX_STEP,
+    };
+
+    fn initialize(v: &mut Values) -> Result<Self, String> {
+        let p = params_from(v);
+        p.validate()?;
+        Ok(FluidPipe { p })
+    }
+
+    fn evaluate(&self, v: &mut Values, t: f64) -> Result<(), String> {
+        let p = &self.p;
+        let inp = inputs_from(v);
+        let mut x = [0.0; 2 * N];
+        for r in 1..=N {
+            x[r - 1] = v[Modal::Q(r)];
+            x[N + r - 1] = v[Modal::QDot(r)];
+        }
+        let mut dx = [0.0; 2 * N];
+        derivatives(p, t, &x, &inp, &mut dx);
+        for r in 1..=N {
+            v[Modal::DerQ(r)] = dx[r - 1];
+            v[Modal::DerQDot(r)] = dx[N + r - 1];
+        }
+        let fl = flow(p, t, &inp);
+        v[V::eta_025] = displacement(p, &x, 0.25);
+        v[V::eta_050] = displacement(p, &x, 0.5);
+        v[V::eta_075] = displacement(p, &x, 0.75);
+        v[V::eta_dot_050] = velocity(p, &x, 0.5);
+        v[V::eta_a] = displacement(p, &x, p.xi_a);
+        v[V::eta_b] = displacement(p, &x, p.xi_b);
+        v[V::u] = fl.u;
+        v[V::u_dot] = fl.u_dot;
+        v[V::E] = energy(p, &x, fl.u).total;
+        v[V::P_diss] = dissipation(p, &x);
+        Ok(())
+    }
+}
