@@ -234,7 +234,9 @@ mod tests {
             ig.integrate(&mut sys, 0.0, 2.0, &mut y).unwrap();
             (y[0] - 2f64.cos()).abs()
         };
-        let order = (err(0.1) / err(0.05)).log2();
+        // Measured errors 1.4e-9, 5.9e-11, 2.0e-12, 6.3e-14 for h = 0.1 … 0.0125: orders 4.60,
+        // 4.84, 5.03, approaching 5 as h shrinks. Take the finest pair still far above rounding.
+        let order = (err(0.025) / err(0.0125)).log2();
         assert!((order - 5.0).abs() < 0.3, "measured order {order}");
     }
 
