@@ -6,7 +6,8 @@
 //!
 //! The model has **no continuous states**: it is an algebraic map from bit kinematics to bit
 //! loads plus a history (the bottom-hole profile), recorded at accepted steps with
-//! [`ProfileMemory::record`].
+//! [`ProfileMemory::record`]. The FMU ([`BitRock`], in `model`) adds two hidden states only for
+//! its standalone "prescribed kinematics" mode, which integrates x1 and φ1 from the speeds.
 //!
 //! Sign convention (MODELS.md): x positive into the rock, φ positive in the drilling rotation;
 //! `force_bit` and `torque_bit` are the loads *on the bit* along +x and +φ, so they are
@@ -15,11 +16,13 @@
 
 mod cutting_friction;
 mod hermite;
+mod model;
 mod params;
 mod profile_memory;
 mod smooth;
 mod spanos;
 
+pub use model::{params_from, BitRock, Kinematics, V};
 pub use params::{DelaySource, DepthRule, Law, Params};
 pub use profile_memory::{MemoryConfig, ProfileMemory, Sample};
 pub use smooth::{friction_magnitude, smooth_sign, step};

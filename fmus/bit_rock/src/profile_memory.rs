@@ -367,6 +367,21 @@ impl ProfileMemory {
         best
     }
 
+    /// The cubic Hermite segment (φ1, x1) from the newest sample to `current`, if time passed.
+    fn present_segment(&self, current: &Sample) -> Option<(Cubic, Cubic)> {
+        let last = self.last();
+        let dt = current.t - last.t;
+        let finite = [current.phi, current.x, current.omega, current.v]
+            .iter()
+            .all(|v| v.is_finite());
+        (dt > 0.0 && finite).then(|| {
+            (
+                Cubic::hermite(last.phi, last.omega, current.phi, current.omega, dt),
+                Cubic::hermite(last.x, last.v, current.x, current.v, dt),
+            )
+        })
+    }
+
     /// x1 at time τ: the initial surface before t0, Hermite between the recorded samples and
     /// then between the newest sample and `current` (the not yet recorded present), `current.x`
     /// from `current.t` on. Before the oldest kept sample (only after truncation): its x1.
@@ -395,11 +410,38 @@ impl ProfileMemory {
 
     /// The x1 of the rock surface ahead of the cutter, for a delay source held in this memory.
     /// `External` has no meaning here and returns `current.x` (h = 0).
+    ///
+    /// The present segment, from the newest sample to `current`, is part of the history too:
+    /// when more than a pitch turned since the last record (a long step, or a communication
+    /// step longer than t_n in a coupled run), the crossing lies there.
     pub fn reference_x(&self, p: &Params, current: &Sample) -> f64 {
         match p.delay_source {
             DelaySource::ProfileAngle => match p.depth_rule {
-                DepthRule::Latest => self.latest_x_at_angle(current.phi - self.cfg.pitch),
-                DepthRule::Deepest => self.deepest_surface(current.phi),
+                DepthRule::Latest => {
+                    let angle = current.phi - self.cfg.pitch;
+                    if let Some((phi, x)) = self.present_segment(current) {
+                        if let Some(&s) = phi.solve(angle).as_slice().last() {
+                            return x.eval(s);
+                        }
+                    }
+                    self.latest_x_at_angle(angle)
+                }
+                DepthRule::Deepest => {
+                    let mut best = self.deepest_surface(current.phi);
+                    if let Some((phi, x)) = self.present_segment(current) {
+                        // Earlier passages only (k ≥ 1): the segment is the current run.
+                        let (lo, _) = phi.hull();
+                        let pitch = self.cfg.pitch;
+                        let k_max = ((current.phi - lo) / pitch).floor() as i64;
+                        for k in 1.max(k_max - 8)..=k_max {
+                            let a = current.phi - k as f64 * pitch;
+                            for &s in phi.solve(a).as_slice() {
+                                best = best.max(x.eval(s));
+                            }
+                        }
+                    }
+                    best
+                }
             },
             DelaySource::FixedDelay => self.x_at_time(current.t - p.t_delay, current),
             DelaySource::External => current.x,

@@ -401,3 +401,29 @@ fn no_nan_from_bad_inputs() {
     let o = outputs(&p, 1e-3, &[], &u, &mem);
     assert!(o.wob.is_finite() && o.torque_bit.is_finite());
 }
+
+/// More than a pitch turned since the last record (a long step): the crossing lies in the
+/// present segment, newest sample → current, and is found there (before that segment was
+/// searched, the latest rule fell back on the initial flat bottom, h = x1 − x1(0) = 5e-4 m,
+/// and the deepest rule on a passage three pitches back, h = 4.7e-4 m).
+#[test]
+fn crossing_in_the_unrecorded_present_segment() {
+    let (v, w) = (1e-3, 10.0);
+    let m = move |t: f64| (w * t, w, v * t, v);
+    let h_exact = v * 2.0 * PI / (4.0 * w);
+    for rule in [DepthRule::Latest, DepthRule::Deepest] {
+        let p = with_rule(rule);
+        let mem = record(&p, &m, 1e-3, 0.1);
+        // t_n = 0.157 s: the target angle φ1(0.5) − π/2 was passed at t = 0.343 s > 0.1 s.
+        let h = depth_of_cut(&p, 0.5, &inputs_of(&m, 0.5), &mem);
+        // Hermite is exact on the straight line; rounding only.
+        assert!((h - h_exact).abs() < 1e-15, "{rule:?}: {h} vs {h_exact}");
+        // The recorded history alone answers differently (the fallbacks above).
+        let old = match rule {
+            DepthRule::Latest => mem.latest_x_at_angle(5.0 - PI / 2.0),
+            DepthRule::Deepest => mem.deepest_surface(5.0),
+        };
+        let h_old = v * 0.5 - old;
+        assert!((h_old - h_exact).abs() > 3e-4, "{rule:?}: {h_old}");
+    }
+}
