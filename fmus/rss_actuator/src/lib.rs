@@ -10,12 +10,14 @@
 //! negative for ω > 0 (it resists rotation).
 
 pub mod actuator;
+pub mod model;
 pub mod pads;
 mod params;
 
 pub use actuator::{
     derivatives, f_f_consistent, f_f_literal, initial_state, n_states, state_names,
 };
+pub use model::{RssActuator, V};
 pub use pads::{pad_friction, pad_phase, pad_torque, steering_force};
 pub use params::{PadPhase, Params};
 

@@ -314,11 +314,17 @@ impl<M: Model> Instance<M> {
         let t = self.s.time;
         match self.s.mode {
             Mode::Instantiated | Mode::InitializationMode => {
-                // Before initialisation ends there is no model yet: evaluate a trial one.
+                // Before initialisation ends there is no model yet: evaluate a trial one and
+                // take only the calculated values from it, so what the importer set stays as set
+                // (and `initialize` sees the same inputs again when initialisation ends).
                 let mut v = self.s.values.clone();
                 let m = M::initialize(&mut v).map_err(Fail::Refused)?;
                 m.evaluate(&mut v, t).map_err(Fail::Refused)?;
-                self.s.values = v;
+                for (i, var) in M::INFO.vars().iter().enumerate() {
+                    if var.initial == Some(crate::Initial::Calculated) {
+                        self.s.values.0[i] = v.0[i];
+                    }
+                }
             }
             _ => {
                 let m = self

@@ -39,7 +39,9 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
 
     /// Checks the parameters beyond their declared bounds and builds the model's internal state
     /// from the values. May overwrite values (e.g. make initial states consistent). Called when
-    /// initialisation ends. An `Err` names the variable and value at fault.
+    /// initialisation ends, and on a scratch copy whenever an importer reads calculated values
+    /// during initialisation mode (only calculated values are taken from that copy). An `Err`
+    /// names the variable and value at fault.
     fn initialize(v: &mut Values) -> Result<Self, String>;
 
     /// Computes every state derivative and every calculated output/local from the parameters,

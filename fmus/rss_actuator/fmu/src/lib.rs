@@ -1,0 +1,2 @@
+//! The RssActuator FMU: FMI 2.0 Co-Simulation and Model Exchange in one shared library.
+fmu_runtime::export_fmu!(rss_actuator::RssActuator);
