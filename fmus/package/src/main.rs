@@ -13,11 +13,14 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// One FMU crate: its shared library and its documentation page.
+/// One FMU crate: its shared library and its documentation folder (README.md, and the
+/// default experiment's plot `default_experiment.png` once `scripts/document_fmus.sh` made it).
 struct Fmu {
     library: PathBuf,
     doc: PathBuf,
 }
+
+const PLOT: &str = "default_experiment.png";
 
 fn root() -> PathBuf {
     let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
@@ -51,7 +54,7 @@ fn discover(lib_dir: &Path) -> Result<Vec<Fmu>, String> {
         let lib = package_name(&dir.join("fmu/Cargo.toml"))?;
         out.push(Fmu {
             library: lib_dir.join(format!("lib{lib}.so")),
-            doc: dir.join("README.md"),
+            doc: dir,
         });
     }
     Ok(out)
@@ -101,20 +104,24 @@ td,th{{border:1px solid #999;padding:2px 6px}}</style></head><body>\n{body}</bod
 fn package(name: &str, fmu: &Fmu, xml: &str, out_dir: &Path) -> Result<PathBuf, String> {
     let binary =
         std::fs::read(&fmu.library).map_err(|e| format!("{}: {e}", fmu.library.display()))?;
-    let doc =
-        std::fs::read_to_string(&fmu.doc).map_err(|e| format!("{}: {e}", fmu.doc.display()))?;
+    let readme = fmu.doc.join("README.md");
+    let doc = std::fs::read_to_string(&readme).map_err(|e| format!("{}: {e}", readme.display()))?;
     let html = html_page(name, &doc);
+    let plot = std::fs::read(fmu.doc.join(PLOT)).unwrap_or_default();
     let out = out_dir.join(format!("{name}.fmu"));
     let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    let entries: [(String, &[u8]); 3] = [
+    let mut entries: Vec<(String, &[u8])> = vec![
         ("modelDescription.xml".into(), xml.as_bytes()),
         (format!("binaries/linux64/{name}.so"), &binary),
         ("documentation/index.html".into(), html.as_bytes()),
     ];
+    if !plot.is_empty() {
+        entries.push((format!("documentation/{PLOT}"), &plot));
+    }
     for (path, data) in entries.iter() {
         zip.start_file(path.as_str(), opts)
             .map_err(|e| e.to_string())?;
@@ -138,10 +145,12 @@ fn run() -> Result<(), String> {
     let out_dir = root().join("dist/fmi2");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let mut stale = Vec::new();
+    let mut index = String::new();
     for fmu in discover(&target.join(profile))? {
         let xml = description_of(&fmu.library)?;
         let name = model_identifier(&xml)?;
         let committed = root().join(format!("modelDescriptions/{name}.xml"));
+        index.push_str(&format!("{name}\t{}\n", fmu.doc.display()));
         if write {
             std::fs::write(&committed, &xml)
                 .map_err(|e| format!("{}: {e}", committed.display()))?;
@@ -155,6 +164,9 @@ fn run() -> Result<(), String> {
             );
         }
     }
+    // Model name → crate folder, for scripts (e.g. document_fmus.sh).
+    let index_path = out_dir.join("index.tsv");
+    std::fs::write(&index_path, index).map_err(|e| format!("{}: {e}", index_path.display()))?;
     if !stale.is_empty() {
         return Err(format!(
             "the variable tables changed but these committed descriptions did not: {}\n\
