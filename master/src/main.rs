@@ -1,0 +1,190 @@
+//! `drillcosim`: run, validate and inspect co-simulation scenarios and FMUs.
+//!
+//! Exit codes: 0 success, 1 the simulation failed (results so far are kept), 2 bad input
+//! (arguments, scenario, FMU).
+
+use clap::{Parser, Subcommand};
+use drillcosim::model_description::ModelDescription;
+use drillcosim::scenario;
+use drillcosim::slave::Fmu;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "drillcosim",
+    version,
+    about = "Co-simulation master for drill-string FMUs"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a scenario and stream the results to CSV.
+    Run {
+        scenario: PathBuf,
+        /// Results file (default: the scenario's output.file, else results/<scenario>.csv).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// No progress bar.
+        #[arg(long, short)]
+        quiet: bool,
+    },
+    /// Check a scenario against its FMUs without running it.
+    Validate { scenario: PathBuf },
+    /// Show an FMU's variables, units and capabilities.
+    Info { fmu: PathBuf },
+}
+
+enum Failure {
+    Input(String),
+    Run(String),
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Input(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Run(e)) => {
+            eprintln!("simulation failed: {e}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<(), Failure> {
+    match cli.command {
+        Command::Run {
+            scenario,
+            out,
+            quiet,
+        } => {
+            let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            let out = out.unwrap_or_else(|| plan.output_file.clone());
+            let steps = plan.steps();
+            let bar = if quiet {
+                indicatif::ProgressBar::hidden()
+            } else {
+                let b = indicatif::ProgressBar::new(steps as u64);
+                b.set_style(
+                    indicatif::ProgressStyle::with_template(
+                        "{bar:40} {pos}/{len} steps, {elapsed} (eta {eta})",
+                    )
+                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+                );
+                b
+            };
+            let every = (steps / 200).max(1);
+            let start = std::time::Instant::now();
+            let stats = drillcosim::run(&plan, &out, &mut |k| {
+                if k % every == 0 {
+                    bar.set_position(k as u64)
+                }
+            })
+            .map_err(Failure::Run)?;
+            bar.finish_and_clear();
+            eprintln!(
+                "{}: {} steps, {} rows written to {} in {:.2} s",
+                scenario.display(),
+                stats.steps,
+                stats.rows + 1,
+                out.display(),
+                start.elapsed().as_secs_f64()
+            );
+            if stats.unconverged > 0 {
+                eprintln!(
+                    "warning: the iterative coupling hit its cap of {} sweeps without converging in {} of {} steps",
+                    plan.sim.iterations, stats.unconverged, stats.steps
+                );
+            }
+            Ok(())
+        }
+        Command::Validate { scenario } => {
+            let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            println!("{}: valid", scenario.display());
+            if !plan.description.is_empty() {
+                println!("  {}", plan.description);
+            }
+            let names: Vec<&str> = plan
+                .order
+                .iter()
+                .map(|&i| plan.instances[i].name.as_str())
+                .collect();
+            println!(
+                "  {} instances, {} connections, {} steps of {} s, {:?}; Gauss-Seidel order: {}",
+                plan.instances.len(),
+                plan.connections.len(),
+                plan.steps(),
+                plan.sim.step,
+                plan.sim.algorithm,
+                names.join(" → ")
+            );
+            for c in &plan.connections {
+                println!("  {}", c.label);
+            }
+            println!(
+                "  {} variables recorded to {}",
+                plan.recorded.len(),
+                plan.output_file.display()
+            );
+            Ok(())
+        }
+        Command::Info { fmu } => {
+            let f = Fmu::open(&fmu).map_err(Failure::Input)?;
+            print_info(f.md());
+            Ok(())
+        }
+    }
+}
+
+fn print_info(md: &ModelDescription) {
+    println!(
+        "{} (FMI {}): {}",
+        md.model_name, md.fmi_version, md.description
+    );
+    for (kind, i) in [
+        ("Co-Simulation", &md.co_simulation),
+        ("Model Exchange", &md.model_exchange),
+    ] {
+        if let Some(i) = i {
+            println!(
+                "  {kind}: {} (FMU state: {}, serialize: {}, interpolates inputs: {})",
+                i.model_identifier,
+                i.can_get_and_set_fmu_state,
+                i.can_serialize_fmu_state,
+                i.can_interpolate_inputs
+            );
+        }
+    }
+    if let Some(e) = &md.default_experiment {
+        println!(
+            "  default experiment: {:?} … {:?} s, step {:?}, tolerance {:?}",
+            e.start_time, e.stop_time, e.step_size, e.tolerance
+        );
+    }
+    println!(
+        "  {:<18} {:<11} {:<10} {:<8} {:<10} {:>12}  description",
+        "name", "causality", "variability", "type", "unit", "start"
+    );
+    for v in &md.model_variables.variables {
+        if v.causality == "local" {
+            continue;
+        }
+        println!(
+            "  {:<18} {:<11} {:<10} {:<8} {:<10} {:>12}  {}",
+            v.name,
+            v.causality,
+            v.variability,
+            format!("{:?}", v.ty()),
+            v.unit(),
+            v.attrs().start.as_deref().unwrap_or(""),
+            v.description
+        );
+    }
+}

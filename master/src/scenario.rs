@@ -1,0 +1,500 @@
+//! Scenario files (TOML, see `scenarios/README.md`): parsed with serde, then resolved against
+//! the FMUs' model descriptions into a [`Plan`] the algorithms run. Every error names the file,
+//! the line where it can be found, and the instance/variable at fault.
+
+use crate::model_description::{ScalarVariable, Type};
+use crate::slave::Fmu;
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    #[serde(default)]
+    description: String,
+    #[serde(default)]
+    connections: Vec<String>,
+    #[serde(default, rename = "connection")]
+    connection_tables: Vec<ConnectionTable>,
+    simulation: Simulation,
+    fmus: toml::Table,
+    #[serde(default)]
+    output: Output,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ConnectionTable {
+    from: String,
+    to: String,
+    gain: Option<f64>,
+    #[serde(default)]
+    offset: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FmuEntry {
+    path: PathBuf,
+    #[serde(default)]
+    start: toml::Table,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Algorithm {
+    #[default]
+    GaussSeidel,
+    Jacobi,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Extrapolation {
+    #[default]
+    Zoh,
+    Foh,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Simulation {
+    #[serde(default)]
+    pub start: f64,
+    pub stop: f64,
+    pub step: f64,
+    #[serde(default)]
+    pub algorithm: Algorithm,
+    #[serde(default)]
+    pub extrapolation: Extrapolation,
+    #[serde(default = "one")]
+    pub iterations: usize,
+    #[serde(default = "tolerance")]
+    pub tolerance: f64,
+}
+
+fn one() -> usize {
+    1
+}
+fn tolerance() -> f64 {
+    1e-8
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Output {
+    file: Option<PathBuf>,
+    #[serde(default = "one")]
+    every: usize,
+    variables: Option<Vec<String>>,
+}
+
+/// One FMU instance of the plan.
+pub struct Instance {
+    pub name: String,
+    pub fmu: Fmu,
+    pub starts: Vec<(ScalarVariable, f64)>,
+}
+
+/// A resolved connection: `to = gain · from + offset`.
+#[derive(Clone, Debug)]
+pub struct Connection {
+    pub from: (usize, u32),
+    pub to: (usize, u32),
+    pub gain: f64,
+    pub offset: f64,
+    pub label: String,
+}
+
+/// A recorded variable.
+#[derive(Clone, Debug)]
+pub struct Recorded {
+    pub instance: usize,
+    pub vr: u32,
+    pub header: String,
+}
+
+pub struct Plan {
+    pub source: PathBuf,
+    pub description: String,
+    pub sim: Simulation,
+    pub instances: Vec<Instance>,
+    pub connections: Vec<Connection>,
+    /// Gauss–Seidel order of the instances (indices).
+    pub order: Vec<usize>,
+    pub recorded: Vec<Recorded>,
+    pub output_file: PathBuf,
+    pub every: usize,
+}
+
+impl Plan {
+    pub fn steps(&self) -> usize {
+        ((self.sim.stop - self.sim.start) / self.sim.step).round() as usize
+    }
+}
+
+/// Line (1-based) of the first occurrence of `needle` in `text`, for error messages.
+fn line_of(text: &str, needle: &str) -> Option<usize> {
+    text.find(needle).map(|i| text[..i].lines().count().max(1))
+}
+
+struct Ctx<'a> {
+    path: &'a Path,
+    text: &'a str,
+}
+
+impl Ctx<'_> {
+    fn err(&self, near: &str, msg: impl std::fmt::Display) -> String {
+        match line_of(self.text, near) {
+            Some(l) => format!("{}:{l}: {msg}", self.path.display()),
+            None => format!("{}: {msg}", self.path.display()),
+        }
+    }
+}
+
+/// Reads, parses and resolves a scenario (opening every FMU it names).
+pub fn load(path: &Path) -> Result<Plan, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let file: File = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let ctx = Ctx { path, text: &text };
+    let base = path.parent().unwrap_or(Path::new("."));
+    check_simulation(&ctx, &file.simulation)?;
+
+    let mut instances = Vec::new();
+    for (name, value) in &file.fmus {
+        if name.is_empty() || name.contains('.') || name.contains(char::is_whitespace) {
+            return Err(ctx.err(
+                name,
+                format!("instance name {name:?} must be non-empty, without dots or spaces"),
+            ));
+        }
+        let entry: FmuEntry = value
+            .clone()
+            .try_into()
+            .map_err(|e| ctx.err(&format!("[fmus.{name}"), format!("[fmus.{name}]: {e}")))?;
+        let fmu_path = base.join(&entry.path);
+        let fmu = Fmu::open(&fmu_path).map_err(|e| {
+            ctx.err(
+                &entry.path.display().to_string(),
+                format!("fmus.{name}: {e}"),
+            )
+        })?;
+        let mut starts = Vec::new();
+        for (var, val) in &entry.start {
+            let v = fmu.md().variable(var).ok_or_else(|| {
+                ctx.err(
+                    var,
+                    format!(
+                        "fmus.{name}.start: {:?} has no variable {var:?}",
+                        fmu.md().model_name
+                    ),
+                )
+            })?;
+            let x = start_value(v, val)
+                .map_err(|e| ctx.err(var, format!("fmus.{name}.start.{var}: {e}")))?;
+            if !matches!(v.causality.as_str(), "parameter" | "input")
+                && !matches!(v.initial.as_deref(), Some("exact") | Some("approx"))
+            {
+                return Err(ctx.err(
+                    var,
+                    format!("{name}.{var} ({}) has no settable start value", v.causality),
+                ));
+            }
+            starts.push((v.clone(), x));
+        }
+        instances.push(Instance {
+            name: name.clone(),
+            fmu,
+            starts,
+        });
+    }
+    if instances.is_empty() {
+        return Err(ctx.err(
+            "[fmus",
+            "the scenario declares no FMU ([fmus.<name>] tables)",
+        ));
+    }
+
+    let mut connections = Vec::new();
+    let specs = file
+        .connections
+        .iter()
+        .map(|c| parse_arrow(c).map_err(|e| ctx.err(c, e)))
+        .collect::<Result<Vec<_>, _>>()?
+        .into_iter()
+        .map(|(f, t)| (f, t, None, 0.0))
+        .chain(
+            file.connection_tables
+                .iter()
+                .map(|c| (c.from.clone(), c.to.clone(), c.gain, c.offset)),
+        );
+    for (from, to, gain, offset) in specs {
+        let label = format!("{from} -> {to}");
+        let (fi, fv) = resolve(&ctx, &instances, &from, &from)?;
+        let (ti, tv) = resolve(&ctx, &instances, &to, &to)?;
+        let fvar = &instances[fi].fmu.md().model_variables.variables[fv];
+        let tvar = &instances[ti].fmu.md().model_variables.variables[tv];
+        if !matches!(fvar.causality.as_str(), "output") {
+            return Err(ctx.err(
+                &from,
+                format!("{label}: {from} is a {}, not an output", fvar.causality),
+            ));
+        }
+        if tvar.causality != "input" {
+            return Err(ctx.err(
+                &to,
+                format!("{label}: {to} is a {}, not an input", tvar.causality),
+            ));
+        }
+        if fvar.ty() != Type::Real || tvar.ty() != Type::Real {
+            return Err(ctx.err(
+                &to,
+                format!(
+                    "{label}: type mismatch ({:?} -> {:?}); only Real connections are supported",
+                    fvar.ty(),
+                    tvar.ty()
+                ),
+            ));
+        }
+        if gain.is_none() && fvar.unit() != tvar.unit() {
+            return Err(ctx.err(
+                &to,
+                format!("{label}: unit mismatch ({:?} -> {:?}); give an explicit conversion with a [[connection]] gain", fvar.unit(), tvar.unit()),
+            ));
+        }
+        let (gain, offset) = (gain.unwrap_or(1.0), offset);
+        if !gain.is_finite() || !offset.is_finite() {
+            return Err(ctx.err(&to, format!("{label}: gain and offset must be finite")));
+        }
+        let to_key = (ti, tvar.value_reference);
+        if let Some(other) = connections.iter().find(|c: &&Connection| c.to == to_key) {
+            return Err(ctx.err(
+                &to,
+                format!("{to} is driven twice: by {} and by {from}", other.label),
+            ));
+        }
+        connections.push(Connection {
+            from: (fi, fvar.value_reference),
+            to: to_key,
+            gain,
+            offset,
+            label,
+        });
+    }
+
+    let recorded = match &file.output.variables {
+        Some(list) => list
+            .iter()
+            .map(|full| {
+                let (i, v) = resolve(&ctx, &instances, full, full)?;
+                let var = &instances[i].fmu.md().model_variables.variables[v];
+                if var.ty() != Type::Real {
+                    return Err(ctx.err(full, format!("output.variables: {full} is not a Real")));
+                }
+                Ok(recorded(&instances[i].name, i, var))
+            })
+            .collect::<Result<Vec<_>, _>>()?,
+        None => instances
+            .iter()
+            .enumerate()
+            .flat_map(|(i, inst)| {
+                inst.fmu
+                    .md()
+                    .model_variables
+                    .variables
+                    .iter()
+                    .filter(|v| v.causality == "output" && v.ty() == Type::Real)
+                    .map(move |v| recorded(&inst.name, i, v))
+            })
+            .collect(),
+    };
+    if file.output.every == 0 {
+        return Err(ctx.err("every", "output.every must be ≥ 1"));
+    }
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or("run".into());
+    let output_file = match &file.output.file {
+        Some(f) => base.join(f),
+        None => PathBuf::from("results").join(format!("{stem}.csv")),
+    };
+    let order = gauss_seidel_order(instances.len(), &connections);
+    Ok(Plan {
+        source: path.to_path_buf(),
+        description: file.description,
+        sim: file.simulation,
+        instances,
+        connections,
+        order,
+        recorded,
+        output_file,
+        every: file.output.every,
+    })
+}
+
+fn recorded(instance: &str, i: usize, v: &ScalarVariable) -> Recorded {
+    let unit = if v.unit().is_empty() { "1" } else { v.unit() };
+    Recorded {
+        instance: i,
+        vr: v.value_reference,
+        header: format!("{instance}.{} [{unit}]", v.name),
+    }
+}
+
+fn check_simulation(ctx: &Ctx, s: &Simulation) -> Result<(), String> {
+    if !(s.start.is_finite() && s.stop.is_finite() && s.stop > s.start) {
+        return Err(ctx.err(
+            "stop",
+            format!(
+                "simulation: stop = {} must be after start = {}",
+                s.stop, s.start
+            ),
+        ));
+    }
+    if !(s.step.is_finite() && s.step > 0.0 && s.step <= s.stop - s.start) {
+        return Err(ctx.err(
+            "step",
+            format!(
+                "simulation: step = {} must be > 0 and ≤ stop − start",
+                s.step
+            ),
+        ));
+    }
+    if s.iterations == 0 {
+        return Err(ctx.err("iterations", "simulation: iterations must be ≥ 1"));
+    }
+    if !(s.tolerance.is_finite() && s.tolerance > 0.0) {
+        return Err(ctx.err(
+            "tolerance",
+            format!("simulation: tolerance = {} must be > 0", s.tolerance),
+        ));
+    }
+    Ok(())
+}
+
+/// `"a.x -> b.u"` → ("a.x", "b.u").
+fn parse_arrow(s: &str) -> Result<(String, String), String> {
+    let (a, b) = s.split_once("->").ok_or_else(|| {
+        format!("connection {s:?} is not of the form \"instance.output -> instance.input\"")
+    })?;
+    Ok((a.trim().to_string(), b.trim().to_string()))
+}
+
+/// `"instance.variable"` → (instance index, variable index).
+fn resolve(
+    ctx: &Ctx,
+    instances: &[Instance],
+    full: &str,
+    near: &str,
+) -> Result<(usize, usize), String> {
+    let (inst, var) = full
+        .split_once('.')
+        .ok_or_else(|| ctx.err(near, format!("{full:?} must be \"instance.variable\"")))?;
+    let i = instances
+        .iter()
+        .position(|x| x.name == inst)
+        .ok_or_else(|| ctx.err(near, format!("{full}: no instance named {inst:?}")))?;
+    let vars = &instances[i].fmu.md().model_variables.variables;
+    let v = vars.iter().position(|v| v.name == var).ok_or_else(|| {
+        ctx.err(
+            near,
+            format!(
+                "{full}: {:?} has no variable {var:?}",
+                instances[i].fmu.md().model_name
+            ),
+        )
+    })?;
+    Ok((i, v))
+}
+
+fn start_value(v: &ScalarVariable, val: &toml::Value) -> Result<f64, String> {
+    let x = match (v.ty(), val) {
+        (Type::Real, toml::Value::Float(x)) => *x,
+        (Type::Real, toml::Value::Integer(x)) => *x as f64,
+        (Type::Integer | Type::Enumeration, toml::Value::Integer(x)) => {
+            i32::try_from(*x).map_err(|_| format!("{x} does not fit an FMI Integer"))? as f64
+        }
+        (Type::Boolean, toml::Value::Boolean(b)) => *b as i32 as f64,
+        (t, other) => return Err(format!("a {t:?} variable cannot take the value {other}")),
+    };
+    if !x.is_finite() {
+        return Err(format!("{x} is not finite"));
+    }
+    Ok(x)
+}
+
+/// Kahn's topological order of the instance graph; ties and cycles broken by declaration order.
+pub fn gauss_seidel_order(n: usize, connections: &[Connection]) -> Vec<usize> {
+    let mut indeg = vec![0usize; n];
+    let edges: Vec<(usize, usize)> = connections
+        .iter()
+        .map(|c| (c.from.0, c.to.0))
+        .filter(|(a, b)| a != b)
+        .collect();
+    for &(_, b) in &edges {
+        indeg[b] += 1;
+    }
+    let mut done = vec![false; n];
+    let mut order = Vec::with_capacity(n);
+    while order.len() < n {
+        let next = (0..n)
+            .find(|&i| !done[i] && indeg[i] == 0)
+            .or_else(|| (0..n).find(|&i| !done[i]))
+            .unwrap_or(0);
+        done[next] = true;
+        order.push(next);
+        for &(a, b) in &edges {
+            if a == next && !done[b] {
+                indeg[b] = indeg[b].saturating_sub(1);
+            }
+        }
+    }
+    order
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn conn(a: usize, b: usize) -> Connection {
+        Connection {
+            from: (a, 0),
+            to: (b, 0),
+            gain: 1.0,
+            offset: 0.0,
+            label: String::new(),
+        }
+    }
+
+    #[test]
+    fn gauss_seidel_order_follows_the_graph() {
+        // 2 → 0 → 1: order 2, 0, 1.
+        assert_eq!(
+            gauss_seidel_order(3, &[conn(2, 0), conn(0, 1)]),
+            vec![2, 0, 1]
+        );
+        // A cycle 0 ⇄ 1 with 2 → 0: 2 first (ready), then the cycle by declaration order.
+        assert_eq!(
+            gauss_seidel_order(3, &[conn(0, 1), conn(1, 0), conn(2, 0)]),
+            vec![2, 0, 1]
+        );
+        // A pure cycle: declaration order.
+        assert_eq!(gauss_seidel_order(2, &[conn(1, 0), conn(0, 1)]), vec![0, 1]);
+    }
+
+    #[test]
+    fn arrows_parse_and_errors_name_the_line() {
+        assert_eq!(
+            parse_arrow(" a.x ->b.u ").unwrap(),
+            ("a.x".into(), "b.u".into())
+        );
+        assert!(parse_arrow("a.x => b.u").is_err());
+        let text = "x = 1\n\nconnections = [\"a.y -> b.u\"]\n";
+        let ctx = Ctx {
+            path: Path::new("s.toml"),
+            text,
+        };
+        assert_eq!(ctx.err("a.y", "bad"), "s.toml:3: bad");
+    }
+}
