@@ -171,16 +171,17 @@ pub fn run<U: Unit>(
         buf: Vec::new(),
     };
     // Initial propagation in Gauss–Seidel order, inside initialisation mode.
+    let during_init = |e: String| format!("{e} (during initialisation, t = {} s)", sim.start);
     for &i in &c.order {
         for &(u, _, _, _) in &c.sources[i] {
-            read(units, c, &mut s, u, sim.start, names)?;
+            read(units, c, &mut s, u, sim.start, names).map_err(during_init)?;
         }
         if !c.inputs[i].is_empty() {
             let u = input_values(c, &s, i);
-            units[i].set(&c.inputs[i], &u)?;
+            units[i].set(&c.inputs[i], &u).map_err(during_init)?;
         }
     }
-    exit_init(units)?;
+    exit_init(units).map_err(during_init)?;
     for i in 0..n {
         read(units, c, &mut s, i, sim.start, names)?;
     }
@@ -189,31 +190,41 @@ pub fn run<U: Unit>(
     let steps = ((sim.stop - sim.start) / h).round() as usize;
     for k in 0..steps {
         let t = sim.start + k as f64 * h;
-        if sim.iterations > 1 {
-            iterate(units, c, &mut s, t, h, sim, &mut stats, names)?;
-        } else {
-            match sim.algorithm {
-                Algorithm::Jacobi => {
-                    for i in 0..n {
-                        set_inputs(units, c, &mut s, i, h, foh)?;
+        let mut one_step = || -> Result<(), String> {
+            if sim.iterations > 1 {
+                iterate(units, c, &mut s, t, h, sim, &mut stats, names)?;
+            } else {
+                match sim.algorithm {
+                    Algorithm::Jacobi => {
+                        for i in 0..n {
+                            set_inputs(units, c, &mut s, i, h, foh)?;
+                        }
+                        for u in units.iter_mut() {
+                            u.do_step(t, h)?;
+                        }
+                        for i in 0..n {
+                            read(units, c, &mut s, i, t + h, names)?;
+                        }
                     }
-                    for u in units.iter_mut() {
-                        u.do_step(t, h)?;
-                    }
-                    for i in 0..n {
-                        read(units, c, &mut s, i, t + h, names)?;
+                    Algorithm::GaussSeidel => {
+                        for &i in &c.order {
+                            set_inputs(units, c, &mut s, i, h, foh)?;
+                            units[i].do_step(t, h)?;
+                            read(units, c, &mut s, i, t + h, names)?;
+                        }
                     }
                 }
-                Algorithm::GaussSeidel => {
-                    for &i in &c.order {
-                        set_inputs(units, c, &mut s, i, h, foh)?;
-                        units[i].do_step(t, h)?;
-                        read(units, c, &mut s, i, t + h, names)?;
-                    }
-                }
+                s.have_last = true;
             }
-            s.have_last = true;
-        }
+            Ok(())
+        };
+        one_step().map_err(|e| {
+            if e.contains(" at t = ") {
+                e
+            } else {
+                format!("{e} (step from t = {t} s)")
+            }
+        })?;
         stats.steps = k + 1;
         if (k + 1) % every == 0 || k + 1 == steps {
             record(c, &mut s, sim.start + (k + 1) as f64 * h, obs)?;

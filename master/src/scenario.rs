@@ -73,6 +73,16 @@ pub struct Simulation {
     pub tolerance: f64,
 }
 
+impl Default for Output {
+    fn default() -> Self {
+        Output {
+            file: None,
+            every: 1,
+            variables: None,
+        }
+    }
+}
+
 fn one() -> usize {
     1
 }
@@ -80,7 +90,7 @@ fn tolerance() -> f64 {
     1e-8
 }
 
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Output {
     file: Option<PathBuf>,

@@ -1,0 +1,224 @@
+//! Bad inputs get a clear error naming the file, line, element or variable at fault — and a
+//! run that fails keeps the results written so far. Needs dist/fmi2 (scripts/build_fmus.sh).
+
+use drillcosim::fmu_file::FmuFile;
+use drillcosim::scenario;
+use drillcosim::slave::Fmu;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+fn dist(name: &str) -> PathBuf {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../dist/fmi2")
+        .join(name);
+    assert!(
+        p.is_file(),
+        "{} missing: run scripts/build_fmus.sh",
+        p.display()
+    );
+    p
+}
+
+fn zip_with(path: &Path, entries: &[(&str, &[u8])]) {
+    let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
+    for (name, data) in entries {
+        z.start_file(*name, zip::write::SimpleFileOptions::default())
+            .unwrap();
+        z.write_all(data).unwrap();
+    }
+    z.finish().unwrap();
+}
+
+fn err_of<T>(r: Result<T, String>) -> String {
+    match r {
+        Ok(_) => panic!("expected an error"),
+        Err(e) => e,
+    }
+}
+
+fn model_description() -> Vec<u8> {
+    std::fs::read(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../modelDescriptions/TwoMassTool.xml"),
+    )
+    .unwrap()
+}
+
+#[test]
+fn a_truncated_fmu_is_not_a_valid_zip() {
+    let dir = tempfile::tempdir().unwrap();
+    let bytes = std::fs::read(dist("TwoMassTool.fmu")).unwrap();
+    let p = dir.path().join("cut.fmu");
+    std::fs::write(&p, &bytes[..bytes.len() / 3]).unwrap();
+    let e = err_of(FmuFile::open(&p));
+    assert!(
+        e.contains("cut.fmu") && e.contains("not a valid FMU"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_zip_with_path_traversal_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("evil.fmu");
+    zip_with(
+        &p,
+        &[
+            ("modelDescription.xml", &model_description()),
+            ("../../escaped.txt", b"x"),
+        ],
+    );
+    let e = err_of(FmuFile::open(&p));
+    assert!(e.contains("escape") && e.contains("escaped.txt"), "{e}");
+    assert!(!dir.path().join("escaped.txt").exists() && !Path::new("/tmp/escaped.txt").exists());
+}
+
+#[test]
+fn malformed_xml_names_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("bad.fmu");
+    zip_with(
+        &p,
+        &[(
+            "modelDescription.xml",
+            b"<fmiModelDescription fmiVersion=\"2.0\" modelName=",
+        )],
+    );
+    let e = err_of(FmuFile::open(&p));
+    assert!(
+        e.contains("bad.fmu!/modelDescription.xml") && e.contains("invalid modelDescription.xml"),
+        "{e}"
+    );
+    // Well-formed but missing a required attribute: the attribute is named.
+    zip_with(&p, &[("modelDescription.xml", b"<fmiModelDescription fmiVersion=\"2.0\" modelName=\"x\"><ModelVariables/></fmiModelDescription>")]);
+    let e = err_of(FmuFile::open(&p));
+    assert!(e.contains("guid"), "{e}");
+    // FMI 3.0 is not this importer's.
+    let v3 = String::from_utf8(model_description())
+        .unwrap()
+        .replace("fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"");
+    zip_with(&p, &[("modelDescription.xml", v3.as_bytes())]);
+    assert!(err_of(FmuFile::open(&p)).contains("fmiVersion=\"3.0\""));
+}
+
+#[test]
+fn a_missing_binary_for_this_platform_is_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("nobin.fmu");
+    zip_with(
+        &p,
+        &[
+            ("modelDescription.xml", &model_description()),
+            ("binaries/win64/TwoMassTool.dll", b"MZ"),
+        ],
+    );
+    let e = err_of(Fmu::open(&p).map(|_| ()));
+    assert!(
+        e.contains("no binary for this platform") && e.contains("binaries/linux64/TwoMassTool.so"),
+        "{e}"
+    );
+}
+
+/// A scenario in a temp dir pointing at the real FMUs; returns its path.
+fn scenario(dir: &Path, body: &str) -> PathBuf {
+    let text = format!(
+        "{body}\n[simulation]\nstop = 0.1\nstep = 0.01\n\n[fmus.chain]\npath = \"{}\"\n\n[fmus.bit]\npath = \"{}\"\n[fmus.bit.start]\nlaw = 1\nkinematics = 0\n",
+        dist("TorsionChain.fmu").display(),
+        dist("BitRock.fmu").display()
+    );
+    let p = dir.join("s.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn load_err(body: &str) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    err_of(scenario::load(&scenario(dir.path(), body)).map(|_| ()))
+}
+
+#[test]
+fn an_unknown_variable_in_a_connection_names_line_and_variable() {
+    let e = load_err(
+        "connections = [\n  \"chain.omega -> bit.omega\",\n  \"chain.nope -> bit.omega_top\",\n]",
+    );
+    assert!(
+        e.contains("s.toml:3:") && e.contains("\"nope\"") && e.contains("TorsionChain"),
+        "{e}"
+    );
+    let e = load_err("connections = [\"chain.omega -> drill.omega\"]");
+    assert!(e.contains("no instance named \"drill\""), "{e}");
+}
+
+#[test]
+fn causality_type_and_unit_mismatches_are_errors() {
+    let e = load_err("connections = [\"bit.omega -> chain.T_bit\"]");
+    assert!(e.contains("bit.omega is a input, not an output"), "{e}");
+    let e = load_err("connections = [\"chain.omega -> bit.F_w\"]");
+    assert!(
+        e.contains("unit mismatch") && e.contains("rad/s") && e.contains("\"N\""),
+        "{e}"
+    );
+    let e = load_err("connections = [\"chain.omega -> bit.omega\", \"chain.Omega -> bit.omega\"]");
+    assert!(e.contains("driven twice"), "{e}");
+    // A Real where an Integer is declared: the variable and the value are named.
+    let dir = tempfile::tempdir().unwrap();
+    let p = scenario(dir.path(), "");
+    let text = std::fs::read_to_string(&p)
+        .unwrap()
+        .replace("law = 1", "law = 1.5");
+    std::fs::write(&p, text).unwrap();
+    let e = err_of(scenario::load(&p).map(|_| ()));
+    assert!(
+        e.contains("fmus.bit.start.law") && e.contains("Integer") && e.contains("1.5"),
+        "{e}"
+    );
+}
+
+#[test]
+fn broken_toml_and_bad_settings_name_the_line() {
+    let e = load_err("connections = [\"chain.omega -> bit.omega\"\n");
+    assert!(e.contains("s.toml") && e.contains("line"), "{e}");
+    let dir = tempfile::tempdir().unwrap();
+    let p = scenario(dir.path(), "");
+    std::fs::write(
+        &p,
+        std::fs::read_to_string(&p)
+            .unwrap()
+            .replace("step = 0.01", "step = -1.0"),
+    )
+    .unwrap();
+    let e = err_of(scenario::load(&p).map(|_| ()));
+    assert!(e.contains("s.toml:") && e.contains("step = -1"), "{e}");
+    std::fs::write(
+        &p,
+        std::fs::read_to_string(&p)
+            .unwrap()
+            .replace("step = -1.0", "step = 0.01\nalgoritm = \"jacobi\""),
+    )
+    .unwrap();
+    let e = err_of(scenario::load(&p).map(|_| ()));
+    assert!(e.contains("algoritm"), "unknown keys are errors: {e}");
+}
+
+#[test]
+fn a_failing_run_names_instance_variable_and_time_and_keeps_results() {
+    // An overflowing conversion gain: the BHA starts at rest (0 · 1e308 = 0), so the first
+    // rows are fine; once it turns, the bit's speed input becomes infinite and is refused.
+    let dir = tempfile::tempdir().unwrap();
+    let body = "connections = [\"chain.Omega -> bit.omega_top\", \"bit.T_bit -> chain.T_bit\"]\n\
+                [[connection]]\nfrom = \"chain.omega\"\nto = \"bit.omega\"\ngain = 1e308\n";
+    let p = scenario(dir.path(), body);
+    let plan = scenario::load(&p).unwrap();
+    let out = dir.path().join("r.csv");
+    let e = err_of(drillcosim::run(&plan, &out, &mut |_| {}).map(|_| ()));
+    assert!(
+        e.contains("bit:") && e.contains("omega = -inf") && e.contains("(step from t = "),
+        "{e}"
+    );
+    assert!(e.contains("results so far kept"), "{e}");
+    let csv = std::fs::read_to_string(&out).unwrap();
+    assert!(csv.starts_with("time [s],chain."), "{csv}");
+    assert!(
+        csv.lines().count() >= 2,
+        "the rows before the failure are kept: {csv}"
+    );
+}
