@@ -16,6 +16,8 @@ cargo test --release --workspace 2>&1 | tee target/cargo-test.log
 [ "${PIPESTATUS[0]}" -eq 0 ] || status=1
 echo "== Rust test summary"
 grep -E "^test result:" target/cargo-test.log | awk '{p+=$4; f+=$6; i+=$8} END {printf "%d passed, %d failed, %d skipped\n", p, f, i}'
+echo "== fmi-rs (an independent Rust importer) loads every FMU"
+scripts/fmi_rs_check.sh || status=1
 echo "== fmpy cross-checks (pytest)"
 .venv/bin/python -m pytest -q tests/python
 rc=$?

@@ -3,6 +3,7 @@
 //! drilling.
 
 pub mod algorithm;
+pub mod constraint;
 pub mod delay;
 pub mod fmi2;
 pub mod fmu_file;

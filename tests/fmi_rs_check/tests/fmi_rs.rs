@@ -1,0 +1,599 @@
+//! drillcosim's FMI 2.0 FMUs imported by a third-party importer: the `fmi` crate (fmi-rs).
+//!
+//! For every `dist/fmi2/*.fmu`, fmi-rs unpacks it, parses its modelDescription.xml with its own
+//! schema (fmi-schema), loads the binary and runs it:
+//!
+//! * **Co-Simulation** over the default experiment (stop time or start + 1 s, step = `stepSize`),
+//!   on exactly the communication grid fmpy's `simulate_fmu` uses, reading every output by value
+//!   reference after every step, checking that all are finite;
+//! * **Model Exchange** with a fixed-step classic RK4 written here (step = `stepSize` /
+//!   `FMI_RS_CHECK_ME_SUBSTEPS`, default 1, outputs on the CS grid), the same checks; for
+//!   information it also prints how far that lands from the CS run (max |ME − CS| / range).
+//!
+//! Each run is compared, row by row and bit for bit, with fmpy driving the same FMU file with the
+//! same call sequence (`support/reference.py`, run with the project's venv Python). Same binary,
+//! same f64 arguments in the same order, deterministic single-threaded code: the results must be
+//! identical, so the tolerance is **zero** (0 ULP). Any difference means the two importers do not
+//! make the same calls — i.e. a real finding, not round-off.
+//!
+//! Environment: `DRILLCOSIM_PYTHON` (default `<repo>/.venv/bin/python`), `FMI_RS_CHECK_FMUS`
+//! (default `<repo>/dist/fmi2`).
+
+use std::{
+    fmt::Write as _,
+    path::{Path, PathBuf},
+    process::{Child, Command, Stdio},
+    time::Instant,
+};
+
+use fmi::{
+    fmi2::{
+        import::Fmi2Import,
+        instance::{CoSimulation, Common, ModelExchange},
+        schema::{Causality, Fmi2ModelDescription, ScalarVariableElement},
+    },
+    import,
+    traits::FmiImport,
+    EventFlags,
+};
+
+type Rows = Vec<Vec<f64>>;
+
+fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .expect("repo root")
+}
+
+fn python() -> PathBuf {
+    std::env::var_os("DRILLCOSIM_PYTHON")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| repo_root().join(".venv/bin/python"))
+}
+
+fn reference_script() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/support/reference.py")
+}
+
+/// The FMUs to check. Each is copied to a private temp file first, so that fmi-rs and fmpy
+/// load the very same bytes even if someone rebuilds dist/ while the test runs.
+fn fmus() -> Vec<(String, tempfile::TempDir, PathBuf)> {
+    let dir = std::env::var_os("FMI_RS_CHECK_FMUS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| repo_root().join("dist/fmi2"));
+    let mut found: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| {
+            panic!(
+                "{}: {e} (build the FMUs: scripts/build_fmus.sh)",
+                dir.display()
+            )
+        })
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "fmu"))
+        .collect();
+    found.sort();
+    assert!(
+        !found.is_empty(),
+        "no .fmu in {} (run scripts/build_fmus.sh)",
+        dir.display()
+    );
+    found
+        .into_iter()
+        .map(|p| {
+            let name = p.file_stem().unwrap().to_string_lossy().into_owned();
+            let tmp = tempfile::tempdir().unwrap();
+            let copy = tmp.path().join(p.file_name().unwrap());
+            std::fs::copy(&p, &copy).unwrap();
+            (name, tmp, copy)
+        })
+        .collect()
+}
+
+/// What both importers need to run the same experiment.
+struct Setup {
+    start: f64,
+    stop: f64,
+    tolerance: Option<f64>,
+    step: f64,
+    variable_step: bool,
+    names: Vec<String>,
+    vrs: Vec<u32>,
+}
+
+fn setup(md: &Fmi2ModelDescription) -> Setup {
+    let exp = md.default_experiment.as_ref();
+    let start = exp.and_then(|e| e.start_time).unwrap_or(0.0);
+    let stop = exp.and_then(|e| e.stop_time).unwrap_or(start + 1.0);
+    let tolerance = exp.and_then(|e| e.tolerance);
+    let step = exp
+        .and_then(|e| e.step_size)
+        .unwrap_or((stop - start) / 1000.0);
+    let variable_step = md
+        .co_simulation
+        .as_ref()
+        .and_then(|cs| cs.can_handle_variable_communication_step_size)
+        .unwrap_or(false);
+    let mut names = Vec::new();
+    let mut vrs = Vec::new();
+    for v in md.get_model_variables() {
+        if v.causality != Causality::Output {
+            continue;
+        }
+        assert!(
+            matches!(v.elem, ScalarVariableElement::Real(_)),
+            "{}: output {} is not Real; this check reads Real outputs only",
+            md.model_name,
+            v.name
+        );
+        names.push(v.name.clone());
+        vrs.push(v.value_reference);
+    }
+    assert!(!vrs.is_empty(), "{}: no outputs", md.model_name);
+    Setup {
+        start,
+        stop,
+        tolerance,
+        step,
+        variable_step,
+        names,
+        vrs,
+    }
+}
+
+/// Python's `math.isclose` with its defaults (rel_tol = 1e-9, abs_tol = 0), as fmpy uses it.
+fn isclose(a: f64, b: f64) -> bool {
+    a == b || (a - b).abs() <= 1e-9 * a.abs().max(b.abs())
+}
+
+fn spawn_reference(mode: &str, fmu: &Path, s: &Setup, step: f64, extra: &[String]) -> Child {
+    let mut cmd = Command::new(python());
+    cmd.arg(reference_script())
+        .arg(mode)
+        .arg(fmu)
+        // `{:?}` prints the shortest decimal that round-trips, so Python parses the same f64.
+        .arg(format!("{:?}", s.start))
+        .arg(format!("{:?}", s.stop))
+        .arg(s.tolerance.map_or("none".into(), |t| format!("{t:?}")))
+        .arg(format!("{step:?}"))
+        .args(extra)
+        .args(&s.names)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped());
+    cmd.spawn().unwrap_or_else(|e| {
+        panic!(
+            "cannot run {} ({e}); set DRILLCOSIM_PYTHON or run scripts/setup_venv.sh",
+            python().display()
+        )
+    })
+}
+
+fn collect_reference(child: Child, what: &str) -> Rows {
+    let out = child.wait_with_output().unwrap();
+    assert!(
+        out.status.success(),
+        "fmpy reference for {what} failed: {}\n{}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| {
+            l.split_whitespace()
+                .map(|h| f64::from_bits(u64::from_str_radix(h, 16).expect("hex bits")))
+                .collect()
+        })
+        .collect()
+}
+
+/// Largest distance in units in the last place between two f64 of the same sign (∞ if signs
+/// differ or one is NaN), and the largest absolute difference.
+fn ulps(a: f64, b: f64) -> u64 {
+    if a.to_bits() == b.to_bits() {
+        return 0;
+    }
+    if a.is_nan() || b.is_nan() || (a.is_sign_negative() != b.is_sign_negative() && a != b) {
+        return u64::MAX;
+    }
+    (a.abs().to_bits() as i64 - b.abs().to_bits() as i64).unsigned_abs()
+}
+
+struct Diff {
+    rows: usize,
+    max_ulps: u64,
+    max_abs: f64,
+    worst: String,
+}
+
+fn compare(ours: &Rows, theirs: &Rows, names: &[String]) -> Result<Diff, String> {
+    if ours.len() != theirs.len() {
+        return Err(format!(
+            "{} rows via fmi-rs, {} via fmpy",
+            ours.len(),
+            theirs.len()
+        ));
+    }
+    let mut d = Diff {
+        rows: ours.len(),
+        max_ulps: 0,
+        max_abs: 0.0,
+        worst: String::new(),
+    };
+    for (i, (a, b)) in ours.iter().zip(theirs).enumerate() {
+        if a.len() != b.len() {
+            return Err(format!(
+                "row {i}: {} columns via fmi-rs, {} via fmpy",
+                a.len(),
+                b.len()
+            ));
+        }
+        for (j, (&x, &y)) in a.iter().zip(b).enumerate() {
+            let u = ulps(x, y);
+            if u > d.max_ulps {
+                d.max_ulps = u;
+                d.max_abs = d.max_abs.max((x - y).abs());
+                let col = if j == 0 { "time" } else { &names[j - 1] };
+                d.worst = format!("{col} at row {i} (t = {}): fmi-rs {x:e}, fmpy {y:e}", a[0]);
+            }
+        }
+    }
+    Ok(d)
+}
+
+/// Largest |a - b| over all rows divided by the column's range in `b`; the worst column.
+fn max_rel_range_diff(a: &Rows, b: &Rows) -> (f64, usize) {
+    let ncol = b[0].len();
+    let mut worst = (0.0f64, 0);
+    for j in 1..ncol {
+        let (lo, hi) = b
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+                (lo.min(r[j]), hi.max(r[j]))
+            });
+        let range = hi - lo;
+        if range < 1e-12 {
+            continue; // constant, or round-off noise (e.g. a constraint residual held at 0)
+        }
+        for (ra, rb) in a.iter().zip(b) {
+            let r = (ra[j] - rb[j]).abs() / range;
+            if r > worst.0 {
+                worst = (r, j);
+            }
+        }
+    }
+    worst
+}
+
+fn check_finite(rows: &Rows, names: &[String], model: &str, mode: &str) -> Result<(), String> {
+    for row in rows {
+        for (j, v) in row.iter().enumerate().skip(1) {
+            if !v.is_finite() {
+                return Err(format!(
+                    "{model} {mode}: {} = {v} at t = {}",
+                    names[j - 1],
+                    row[0]
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn load(fmu: &Path) -> Result<Fmi2Import, String> {
+    import::from_path::<Fmi2Import>(fmu)
+        .map_err(|e| format!("fmi-rs cannot import {}: {e}", fmu.display()))
+}
+
+/// Co-Simulation through fmi-rs, on fmpy's `simulateCS` communication grid.
+fn run_cs(imp: &Fmi2Import, s: &Setup) -> Result<Rows, String> {
+    let e = |what: &'static str| move |err: fmi::fmi2::Fmi2Error| format!("{what}: {err:?}");
+    let mut cs = imp
+        .instantiate_cs("fmi_rs_cs", false, false)
+        .map_err(|err| format!("instantiate_cs: {err}"))?;
+    Common::setup_experiment(&mut cs, s.tolerance, s.start, Some(s.stop))
+        .map_err(e("setup_experiment"))?;
+    Common::enter_initialization_mode(&mut cs).map_err(e("enter_initialization_mode"))?;
+    Common::exit_initialization_mode(&mut cs).map_err(e("exit_initialization_mode"))?;
+
+    let mut values = vec![0.0; s.vrs.len()];
+    let mut record = |cs: &mut fmi::fmi2::instance::InstanceCS, t: f64, rows: &mut Rows| {
+        Common::get_real(cs, &s.vrs, &mut values).map_err(e("get_real"))?;
+        let mut row = Vec::with_capacity(values.len() + 1);
+        row.push(t);
+        row.extend_from_slice(&values);
+        rows.push(row);
+        Ok::<(), String>(())
+    };
+    let mut rows = Rows::new();
+    let mut time = s.start;
+    record(&mut cs, time, &mut rows)?;
+    let mut n: u64 = 0;
+    loop {
+        if time > s.stop || isclose(time, s.stop) {
+            break;
+        }
+        let next_regular = s.start + (n + 1) as f64 * s.step;
+        let mut next = next_regular;
+        if next > s.stop && !isclose(next, s.stop) {
+            if !s.variable_step {
+                break;
+            }
+            next = s.stop;
+        }
+        cs.do_step(time, next - time, true)
+            .map_err(|err| format!("do_step at t = {time}: {err:?}"))?;
+        time = next;
+        record(&mut cs, time, &mut rows)?;
+        if isclose(time, next_regular) {
+            n += 1;
+        }
+    }
+    Common::terminate(&mut cs).map_err(e("terminate"))?;
+    Ok(rows)
+}
+
+/// Fixed-step RK4 for Model Exchange: `substeps` RK4 steps per communication step of the
+/// default experiment (env `FMI_RS_CHECK_ME_SUBSTEPS`, default 1), recording every
+/// `substeps`-th step, over the default experiment's span.
+struct MeGrid {
+    h: f64,
+    nsteps: usize,
+    every: usize,
+}
+
+fn me_grid(s: &Setup) -> MeGrid {
+    let every: usize = std::env::var("FMI_RS_CHECK_ME_SUBSTEPS")
+        .ok()
+        .map_or(1, |v| v.parse().expect("substeps"));
+    let comm = ((s.stop - s.start) / s.step).round() as usize;
+    MeGrid {
+        h: s.step / every as f64,
+        nsteps: comm * every,
+        every,
+    }
+}
+
+fn event_iteration(me: &mut fmi::fmi2::instance::InstanceME) -> Result<(), String> {
+    let mut flags = EventFlags::default();
+    loop {
+        flags.reset();
+        me.new_discrete_states(&mut flags)
+            .map_err(|err| format!("new_discrete_states: {err:?}"))?;
+        if flags.terminate_simulation {
+            return Err("FMU requested termination in event mode".into());
+        }
+        if !flags.discrete_states_need_update {
+            return Ok(());
+        }
+    }
+}
+
+/// Model Exchange through fmi-rs: fixed-step classic RK4, arithmetic identical to reference.py.
+fn run_me(imp: &Fmi2Import, s: &Setup, g: &MeGrid) -> Result<Rows, String> {
+    let e = |what: &'static str| move |err: fmi::fmi2::Fmi2Error| format!("{what}: {err:?}");
+    let nx = imp.model_description().num_states();
+    let mut me = imp
+        .instantiate_me("fmi_rs_me", false, false)
+        .map_err(|err| format!("instantiate_me: {err}"))?;
+    Common::setup_experiment(&mut me, s.tolerance, s.start, Some(s.stop))
+        .map_err(e("setup_experiment"))?;
+    Common::enter_initialization_mode(&mut me).map_err(e("enter_initialization_mode"))?;
+    Common::exit_initialization_mode(&mut me).map_err(e("exit_initialization_mode"))?;
+    event_iteration(&mut me)?;
+    me.enter_continuous_time_mode()
+        .map_err(e("enter_continuous_time_mode"))?;
+
+    let mut x = vec![0.0; nx];
+    me.get_continuous_states(&mut x)
+        .map_err(e("get_continuous_states"))?;
+
+    let f = |me: &mut fmi::fmi2::instance::InstanceME,
+             t: f64,
+             xs: &[f64]|
+     -> Result<Vec<f64>, String> {
+        let mut d = vec![0.0; nx];
+        me.set_time(t).map_err(e("set_time"))?;
+        me.set_continuous_states(xs)
+            .map_err(e("set_continuous_states"))?;
+        me.get_derivatives(&mut d).map_err(e("get_derivatives"))?;
+        Ok(d)
+    };
+    let axpy = |a: f64, k: &[f64], x: &[f64]| -> Vec<f64> {
+        x.iter().zip(k).map(|(xi, ki)| xi + a * ki).collect()
+    };
+
+    let mut values = vec![0.0; s.vrs.len()];
+    let mut rows = Rows::new();
+    Common::get_real(&mut me, &s.vrs, &mut values).map_err(e("get_real"))?;
+    rows.push(
+        std::iter::once(s.start)
+            .chain(values.iter().copied())
+            .collect(),
+    );
+    let h = g.h;
+    let h2 = 0.5 * h;
+    let h6 = h / 6.0;
+    for n in 0..g.nsteps {
+        let t = s.start + n as f64 * h;
+        let t1 = s.start + (n + 1) as f64 * h;
+        let k1 = f(&mut me, t, &x)?;
+        let k2 = f(&mut me, t + h2, &axpy(h2, &k1, &x))?;
+        let k3 = f(&mut me, t + h2, &axpy(h2, &k2, &x))?;
+        let k4 = f(&mut me, t1, &axpy(h, &k3, &x))?;
+        for i in 0..nx {
+            x[i] += h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        me.set_time(t1).map_err(e("set_time"))?;
+        me.set_continuous_states(&x)
+            .map_err(e("set_continuous_states"))?;
+        let (mut enter_event, mut terminate) = (false, false);
+        me.completed_integrator_step(true, &mut enter_event, &mut terminate)
+            .map_err(e("completed_integrator_step"))?;
+        if terminate {
+            return Err(format!("FMU requested termination at t = {t1}"));
+        }
+        if enter_event {
+            ModelExchange::enter_event_mode(&mut me).map_err(e("enter_event_mode"))?;
+            event_iteration(&mut me)?;
+            me.enter_continuous_time_mode()
+                .map_err(e("enter_continuous_time_mode"))?;
+            me.get_continuous_states(&mut x)
+                .map_err(e("get_continuous_states"))?;
+        }
+        if (n + 1) % g.every == 0 {
+            Common::get_real(&mut me, &s.vrs, &mut values).map_err(e("get_real"))?;
+            rows.push(std::iter::once(t1).chain(values.iter().copied()).collect());
+        }
+    }
+    Common::terminate(&mut me).map_err(e("terminate"))?;
+    Ok(rows)
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Mode {
+    Cs,
+    Me,
+}
+
+/// Runs one interface for every FMU; collects failures so one bad FMU doesn't hide the others.
+fn check_all(mode: Mode) {
+    let label = if mode == Mode::Cs { "CS" } else { "ME" };
+    let mut report = String::new();
+    let mut failures = Vec::new();
+    for (model, _keep, fmu) in fmus() {
+        let t0 = Instant::now();
+        let result = (|| -> Result<String, String> {
+            let imp = load(&fmu)?;
+            let md = imp.model_description();
+            assert_eq!(md.fmi_version, "2.0");
+            let s = setup(md);
+            let (child, ours) = match mode {
+                Mode::Cs => {
+                    let child = spawn_reference("cs", &fmu, &s, s.step, &[]);
+                    (child, run_cs(&imp, &s))
+                }
+                Mode::Me => {
+                    let g = me_grid(&s);
+                    let child = spawn_reference(
+                        "me",
+                        &fmu,
+                        &s,
+                        g.h,
+                        &[g.nsteps.to_string(), g.every.to_string()],
+                    );
+                    (child, run_me(&imp, &s, &g))
+                }
+            };
+            let theirs = collect_reference(child, &format!("{model} {label}"));
+            let ours = ours?;
+            check_finite(&ours, &s.names, &model, label)?;
+            let d = compare(&ours, &theirs, &s.names)?;
+            let last = ours.last().unwrap();
+            // Information only: how far the fixed-step RK4 (ME) lands from the FMU's own
+            // adaptive CS integrator, relative to each output's range over the run.
+            let me_vs_cs = if mode == Mode::Me {
+                let cs = run_cs(&imp, &s)?;
+                if cs.len() == ours.len() {
+                    let (r, j) = max_rel_range_diff(&ours, &cs);
+                    format!(
+                        ", ME-RK4 vs CS max |diff|/range {r:.1e} ({})",
+                        s.names[j.max(1) - 1]
+                    )
+                } else {
+                    String::new()
+                }
+            } else {
+                String::new()
+            };
+            let summary = format!(
+                "{model:<13} {label}: {} rows to t = {} ({} outputs), vs fmpy max {} ulp, max |diff| {:e}{}{me_vs_cs}  [{:.1} s]",
+                d.rows,
+                last[0],
+                s.names.len(),
+                d.max_ulps,
+                d.max_abs,
+                if d.worst.is_empty() { String::new() } else { format!(" — worst: {}", d.worst) },
+                t0.elapsed().as_secs_f64()
+            );
+            if d.max_ulps != 0 {
+                return Err(summary);
+            }
+            Ok(summary)
+        })();
+        match result {
+            Ok(line) => writeln!(report, "ok   {line}").unwrap(),
+            Err(msg) => {
+                writeln!(report, "FAIL {msg}").unwrap();
+                failures.push(msg);
+            }
+        }
+    }
+    eprintln!("fmi-rs {label} check:\n{report}");
+    assert!(
+        failures.is_empty(),
+        "{} FMU(s) failed the fmi-rs {label} check:\n{report}",
+        failures.len()
+    );
+}
+
+#[test]
+fn model_descriptions_parse_with_fmi_schema() {
+    for (model, _keep, fmu) in fmus() {
+        let imp = load(&fmu).unwrap();
+        let md = imp.model_description();
+        assert_eq!(md.model_name, model);
+        assert_eq!(md.fmi_version, "2.0");
+        let cs = md.co_simulation.as_ref().expect("CoSimulation element");
+        let me = md.model_exchange.as_ref().expect("ModelExchange element");
+        assert_eq!(cs.model_identifier, model);
+        assert_eq!(me.model_identifier, model);
+        // Every derivative listed in ModelStructure is a Real with a `derivative` attribute.
+        for u in &md.model_structure.derivatives.unknowns {
+            let v = &md.model_variables.variables[u.index as usize - 1];
+            match &v.elem {
+                ScalarVariableElement::Real(r) => assert!(
+                    r.derivative.is_some(),
+                    "{model}: {} has no derivative=",
+                    v.name
+                ),
+                _ => panic!("{model}: derivative {} is not Real", v.name),
+            }
+        }
+        let s = setup(md);
+        eprintln!(
+            "{model:<13} parsed: {} variables, {} states, {} outputs, experiment [{}, {}] step {} tol {:?}",
+            md.num_variables(),
+            md.num_states(),
+            s.names.len(),
+            s.start,
+            s.stop,
+            s.step,
+            s.tolerance
+        );
+    }
+}
+
+#[test]
+fn co_simulation_matches_fmpy_bit_for_bit() {
+    check_all(Mode::Cs);
+}
+
+#[test]
+fn model_exchange_rk4_matches_fmpy_bit_for_bit() {
+    check_all(Mode::Me);
+}
+
+#[test]
+fn comparison_detects_a_one_ulp_difference() {
+    let names = vec!["y".to_string()];
+    let a: Rows = vec![vec![0.0, 1.0], vec![0.1, -2.5]];
+    let mut b = a.clone();
+    assert_eq!(compare(&a, &b, &names).unwrap().max_ulps, 0);
+    b[1][1] = f64::from_bits(b[1][1].to_bits() + 1);
+    let d = compare(&a, &b, &names).unwrap();
+    assert_eq!(d.max_ulps, 1);
+    assert!(d.worst.starts_with("y at row 1"));
+    b.pop();
+    assert!(compare(&a, &b, &names).is_err());
+}
