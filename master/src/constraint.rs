@@ -12,6 +12,9 @@
 
 use nalgebra::{DMatrix, DVector};
 
+/// Redoes a communication step for the given unknowns and returns the residuals at its end.
+pub type StepMap<'a> = dyn FnMut(&[f64]) -> Result<Vec<f64>, String> + 'a;
+
 /// The Newton–Broyden solver of one group of constraints; keeps its Jacobian between steps.
 #[derive(Clone, Debug)]
 pub struct Solver {
@@ -47,7 +50,7 @@ impl Solver {
         h: f64,
         rate_mode: bool,
         tol: &[f64],
-        eval: &mut dyn FnMut(&[f64]) -> Result<Vec<f64>, String>,
+        eval: &mut StepMap,
     ) -> Result<(), String> {
         let n = self.p.len();
         let mut p = self.p.clone();
@@ -114,11 +117,7 @@ impl Solver {
         Ok(())
     }
 
-    fn eval(
-        &mut self,
-        eval: &mut dyn FnMut(&[f64]) -> Result<Vec<f64>, String>,
-        p: &[f64],
-    ) -> Result<Vec<f64>, String> {
+    fn eval(&mut self, eval: &mut StepMap, p: &[f64]) -> Result<Vec<f64>, String> {
         self.evaluations += 1;
         eval(p)
     }
