@@ -397,7 +397,7 @@ class _Logger:
         lines = self.messages.setdefault(name, [])
         lines.append(f"[{label}] {text}")
         del lines[:-5]
-        if self.verbose or status >= 1:
+        if self.verbose or status in (1, 2):  # errors are quoted in the exception instead
             print(f"{name}: [{label}] {text}", file=sys.stderr)
 
     def last(self, name: str) -> str:
@@ -485,7 +485,7 @@ class Master:
             return fn(*args)
         except FMICallException as e:
             raise SimulationError(
-                f"{self.sc.file}: instance '{slave.name}': {what} at t = {t!r} s failed: {e}"
+                f"{self.sc.file}: instance '{slave.name}': {what} at t = {t!r} s failed ({e})"
                 f"{self.logger.last(slave.name)}"
             ) from None
 

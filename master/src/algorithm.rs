@@ -214,8 +214,8 @@ pub fn run<U: Unit>(
                         }
                     }
                 }
-                s.have_last = true;
             }
+            s.have_last = true;
             Ok(())
         };
         one_step().map_err(|e| {
@@ -276,10 +276,10 @@ fn iterate<U: Unit>(
                 }
             }
         } else {
+            // The first sweep is an ordinary step with the scenario's extrapolation.
+            let foh = sim.extrapolation == Extrapolation::Foh;
             for i in 0..n {
-                if !c.inputs[i].is_empty() {
-                    units[i].set(&c.inputs[i], &start_inputs[i])?;
-                }
+                set_inputs(units, c, s, i, h, foh)?;
             }
         }
         for u in units.iter_mut() {

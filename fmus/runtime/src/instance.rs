@@ -314,14 +314,14 @@ impl<M: Model> Instance<M> {
         let t = self.s.time;
         match self.s.mode {
             Mode::Instantiated | Mode::InitializationMode => {
-                // Before initialisation ends there is no model yet: evaluate a trial one and
-                // take only the calculated values from it, so what the importer set stays as set
-                // (and `initialize` sees the same inputs again when initialisation ends).
+                // Before initialisation ends there is no model yet: evaluate a trial one. Its
+                // states and outputs are what the importer reads now (e.g. a chain's initial
+                // speed); parameters and inputs stay exactly as the importer set them.
                 let mut v = self.s.values.clone();
                 let m = M::initialize(&mut v).map_err(Fail::Refused)?;
                 m.evaluate(&mut v, t).map_err(Fail::Refused)?;
                 for (i, var) in M::INFO.vars().iter().enumerate() {
-                    if var.initial == Some(crate::Initial::Calculated) {
+                    if !matches!(var.causality, Causality::Parameter | Causality::Input) {
                         self.s.values.0[i] = v.0[i];
                     }
                 }

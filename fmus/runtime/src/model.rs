@@ -39,9 +39,10 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
 
     /// Checks the parameters beyond their declared bounds and builds the model's internal state
     /// from the values. May overwrite values (e.g. make initial states consistent). Called when
-    /// initialisation ends, and on a scratch copy whenever an importer reads calculated values
-    /// during initialisation mode (only calculated values are taken from that copy). An `Err`
-    /// names the variable and value at fault.
+    /// initialisation ends, and also whenever an importer reads values during initialisation
+    /// mode (the states and outputs it computes are shown then): so it must be idempotent,
+    /// `initialize` applied to its own result changes nothing. An `Err` names the variable and
+    /// value at fault.
     fn initialize(v: &mut Values) -> Result<Self, String>;
 
     /// Computes every state derivative and every calculated output/local from the parameters,
