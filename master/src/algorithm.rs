@@ -1,59 +1,155 @@
 //! The master algorithms over [`Unit`]s: fixed-step Jacobi and Gauss–Seidel with zero- or
-//! first-order hold, and iterative (strong) coupling with rollback. The exact call sequence is
-//! the contract in `scenarios/README.md`, which the independent Python master reproduces.
+//! first-order hold, iterative (strong) coupling with rollback, and the two couplings ordinary
+//! masters lack: delay buffers and holonomic constraints. The exact call sequence is the
+//! contract in `scenarios/README.md`, which the independent Python master reproduces.
 
+use crate::constraint::Solver;
+use crate::delay::{self, DelayBuffer, Sample};
 use crate::recorder::Observer;
-use crate::scenario::{Algorithm, Connection, Extrapolation, Recorded, Simulation};
+use crate::scenario::{
+    Algorithm, Connection, Constraint, Delay, DelayKind, Extrapolation, Recorded, Simulation,
+};
 use crate::slave::Unit;
 
-/// Everything the loop needs about the coupling, precomputed once: for each unit the value
-/// references it reads and where its inputs come from.
+/// Where an input's value comes from.
+#[derive(Clone, Copy, Debug)]
+enum Src {
+    /// gain · (a unit's read k) + offset.
+    Output {
+        unit: usize,
+        k: usize,
+        gain: f64,
+        offset: f64,
+    },
+    /// gain · (delay buffer d's value) + offset.
+    Delay { d: usize, gain: f64, offset: f64 },
+}
+
+/// A read slot: (unit, index in its reads).
+type Slot = (usize, usize);
+
+struct DelayLink {
+    y: Slot,
+    dy: Option<Slot>,
+    /// Angle and its rate (angle kind).
+    angle: Option<(Slot, Option<Slot>)>,
+    kind: delay::Kind,
+}
+
+struct ConstraintLink {
+    terms: Vec<(f64, Slot, Option<Slot>)>,
+    constant: f64,
+    multipliers: Vec<(f64, usize, u32)>,
+    tolerance: f64,
+}
+
+/// Everything the loop needs about the coupling, precomputed once.
 pub struct Coupling {
-    /// Per unit: the output value references read after each step (sources and recorded).
+    /// Per unit: the value references read after each step.
     reads: Vec<Vec<u32>>,
-    /// Per unit: input value references and, for each, (source unit, index in its reads, gain, offset).
+    /// Per unit: its driven inputs and where each comes from.
     inputs: Vec<Vec<u32>>,
-    sources: Vec<Vec<(usize, usize, f64, f64)>>,
-    /// Recorded variables as (unit, index in its reads).
-    recorded: Vec<(usize, usize)>,
-    /// Connected source outputs as (unit, index in its reads): the iteration's convergence test.
-    coupled: Vec<(usize, usize)>,
+    sources: Vec<Vec<Src>>,
+    recorded: Vec<Slot>,
+    /// Connected source outputs: the iterative coupling's convergence test.
+    coupled: Vec<Slot>,
+    delays: Vec<DelayLink>,
+    constraints: Vec<ConstraintLink>,
+    /// Units receiving a constraint multiplier: stepped together by the constraint solver.
+    group: Vec<usize>,
     order: Vec<usize>,
 }
 
+/// The coupling elements of a scenario.
+pub struct Elements<'a> {
+    pub connections: &'a [Connection],
+    pub delays: &'a [Delay],
+    pub constraints: &'a [Constraint],
+    pub recorded: &'a [Recorded],
+    pub order: &'a [usize],
+}
+
 impl Coupling {
-    pub fn new(
-        n: usize,
-        connections: &[Connection],
-        recorded: &[Recorded],
-        order: &[usize],
-    ) -> Self {
+    pub fn new(n: usize, e: &Elements) -> Self {
         let mut reads: Vec<Vec<u32>> = vec![Vec::new(); n];
-        let slot = |reads: &mut Vec<Vec<u32>>, unit: usize, vr: u32| -> usize {
-            match reads[unit].iter().position(|&v| v == vr) {
-                Some(i) => i,
+        let mut slot = |unit: usize, vr: u32| -> Slot {
+            let k = match reads[unit].iter().position(|&v| v == vr) {
+                Some(k) => k,
                 None => {
                     reads[unit].push(vr);
                     reads[unit].len() - 1
                 }
-            }
+            };
+            (unit, k)
         };
         let mut inputs = vec![Vec::new(); n];
         let mut sources = vec![Vec::new(); n];
-        for c in connections {
-            let k = slot(&mut reads, c.from.0, c.from.1);
+        let mut coupled = Vec::new();
+        for c in e.connections {
+            let (unit, k) = slot(c.from.0, c.from.1);
+            coupled.push((unit, k));
             inputs[c.to.0].push(c.to.1);
-            sources[c.to.0].push((c.from.0, k, c.gain, c.offset));
+            sources[c.to.0].push(Src::Output {
+                unit,
+                k,
+                gain: c.gain,
+                offset: c.offset,
+            });
         }
-        let recorded = recorded
-            .iter()
-            .map(|r| (r.instance, slot(&mut reads, r.instance, r.vr)))
-            .collect();
-        let mut coupled: Vec<(usize, usize)> = sources
-            .iter()
-            .flatten()
-            .map(|&(u, k, _, _)| (u, k))
-            .collect();
+        let mut delays = Vec::new();
+        for (d, x) in e.delays.iter().enumerate() {
+            let y = slot(x.from.0, x.from.1);
+            let dy = x.from_rate.map(|vr| slot(x.from.0, vr));
+            let (kind, angle) = match &x.kind {
+                DelayKind::Time(tau) => (delay::Kind::Fixed { tau: *tau }, None),
+                DelayKind::Angle {
+                    var,
+                    rate,
+                    delta,
+                    reach,
+                } => {
+                    let a = slot(var.0, var.1);
+                    let da = rate.map(|vr| slot(var.0, vr));
+                    (
+                        delay::Kind::Angle {
+                            delta: *delta,
+                            reach: *reach,
+                        },
+                        Some((a, da)),
+                    )
+                }
+            };
+            delays.push(DelayLink { y, dy, angle, kind });
+            inputs[x.to.0].push(x.to.1);
+            sources[x.to.0].push(Src::Delay {
+                d,
+                gain: x.gain,
+                offset: x.offset,
+            });
+        }
+        let mut group = Vec::new();
+        let mut constraints = Vec::new();
+        for c in e.constraints {
+            let terms = c
+                .terms
+                .iter()
+                .map(|&(coef, u, vr, rate)| (coef, slot(u, vr), rate.map(|r| slot(u, r))))
+                .collect();
+            group.extend(c.multipliers.iter().map(|m| m.1));
+            constraints.push(ConstraintLink {
+                terms,
+                constant: c.constant,
+                multipliers: c.multipliers.clone(),
+                tolerance: c.tolerance,
+            });
+        }
+        // Units whose outputs the constraints read are stepped with the group, too.
+        for c in &constraints {
+            group.extend(c.terms.iter().map(|t| t.1 .0));
+        }
+        group.sort_unstable();
+        group.dedup();
+        let recorded = e.recorded.iter().map(|r| slot(r.instance, r.vr)).collect();
         coupled.sort_unstable();
         coupled.dedup();
         Coupling {
@@ -62,7 +158,10 @@ impl Coupling {
             sources,
             recorded,
             coupled,
-            order: order.to_vec(),
+            delays,
+            constraints,
+            group,
+            order: e.order.to_vec(),
         }
     }
 }
@@ -75,16 +174,29 @@ pub struct Stats {
     /// Iterative coupling: steps whose sweeps hit the cap without converging.
     pub unconverged: usize,
     pub sweeps: usize,
+    /// Constraint coupling: steps that ended above the tolerance, and step evaluations.
+    pub constraint_unconverged: usize,
+    pub constraint_evaluations: usize,
+    /// Delay buffers that dropped history a lookup might have needed (hard cap).
+    pub delay_truncated: usize,
 }
 
 struct State {
     /// Latest values of each unit's reads.
     out: Vec<Vec<f64>>,
-    /// Inputs last set (for first-order hold slopes) and scratch.
+    /// Inputs last set (for first-order hold slopes).
     last_in: Vec<Vec<f64>>,
     have_last: bool,
+    buffers: Vec<DelayBuffer>,
+    /// Latest sample of each delay's source (the "now" of its lookup) and the delayed value.
+    now: Vec<Sample>,
+    delayed: Vec<f64>,
+    solver: Option<Solver>,
     buf: Vec<f64>,
 }
+
+/// Names a unit's read for messages.
+pub type Namer<'a> = dyn Fn(usize, u32) -> String + 'a;
 
 fn read<U: Unit>(
     units: &mut [U],
@@ -92,7 +204,7 @@ fn read<U: Unit>(
     s: &mut State,
     i: usize,
     t: f64,
-    names: &dyn Fn(usize, u32) -> String,
+    names: &Namer,
 ) -> Result<(), String> {
     units[i].get(&c.reads[i], &mut s.out[i])?;
     if let Some(k) = s.out[i].iter().position(|x| !x.is_finite()) {
@@ -105,11 +217,23 @@ fn read<U: Unit>(
     Ok(())
 }
 
-/// Input values of unit `i` from the current outputs.
+fn value(s: &State, slot: Slot) -> f64 {
+    s.out[slot.0][slot.1]
+}
+
+/// Input values of unit `i` from the current outputs and delayed values.
 fn input_values(c: &Coupling, s: &State, i: usize) -> Vec<f64> {
     c.sources[i]
         .iter()
-        .map(|&(u, k, g, o)| g * s.out[u][k] + o)
+        .map(|src| match *src {
+            Src::Output {
+                unit,
+                k,
+                gain,
+                offset,
+            } => gain * s.out[unit][k] + offset,
+            Src::Delay { d, gain, offset } => gain * s.delayed[d] + offset,
+        })
         .collect()
 }
 
@@ -148,8 +272,177 @@ fn record(c: &Coupling, s: &mut State, t: f64, obs: &mut dyn Observer) -> Result
     obs.record(t, &s.buf)
 }
 
-/// Runs the initial propagation (units in initialisation mode), then `exit` initialises them;
-/// then steps from `sim.start` to `sim.stop`, recording every `every` steps.
+/// The current sample of delay `d`'s source; rates the FMU lacks come from the last sample.
+fn sample(c: &Coupling, s: &State, d: usize, t: f64) -> Sample {
+    let l = &c.delays[d];
+    let prev = s.now.get(d);
+    let fd = |x: f64, px: f64, pt: f64| if t > pt { (x - px) / (t - pt) } else { 0.0 };
+    let y = value(s, l.y);
+    let dy = match (l.dy, prev) {
+        (Some(k), _) => value(s, k),
+        (None, Some(p)) => fd(y, p.y, p.t),
+        (None, None) => 0.0,
+    };
+    let (a, da) = match l.angle {
+        None => (0.0, 0.0),
+        Some((ka, kda)) => {
+            let a = value(s, ka);
+            let da = match (kda, prev) {
+                (Some(k), _) => value(s, k),
+                (None, Some(p)) => fd(a, p.a, p.t),
+                (None, None) => 0.0,
+            };
+            (a, da)
+        }
+    };
+    Sample { t, y, dy, a, da }
+}
+
+/// Records the accepted point in every delay buffer and looks up the delayed values for the
+/// next step.
+fn advance_delays(c: &Coupling, s: &mut State, t: f64) {
+    for d in 0..c.delays.len() {
+        let x = sample(c, s, d, t);
+        s.buffers[d].push(x);
+        s.now[d] = x;
+        s.delayed[d] = s.buffers[d].value(&x).0;
+    }
+}
+
+/// Steps the constraint group from t to t + h with multipliers that meet every constraint at
+/// the step's end (the units' other inputs already set).
+fn solve_constraints<U: Unit>(
+    units: &mut [U],
+    c: &Coupling,
+    s: &mut State,
+    t: f64,
+    h: f64,
+    names: &Namer,
+) -> Result<(), String> {
+    let rate_mode = c
+        .constraints
+        .iter()
+        .all(|k| k.terms.iter().all(|t| t.2.is_some()))
+        && c.group.iter().all(|&u| units[u].can_interpolate());
+    let per = if rate_mode { 2 } else { 1 };
+    let n = per * c.constraints.len();
+    let mut solver = s.solver.take().unwrap_or_else(|| Solver::new(n));
+    let mut tol = Vec::with_capacity(n);
+    for k in &c.constraints {
+        tol.push(k.tolerance);
+        if rate_mode {
+            tol.push(k.tolerance / h);
+        }
+    }
+    for &u in &c.group {
+        units[u].save()?;
+    }
+    let mut fresh = true;
+    let result = {
+        let mut eval = |p: &[f64]| -> Result<Vec<f64>, String> {
+            if !fresh {
+                for &u in &c.group {
+                    units[u].restore()?;
+                }
+            }
+            fresh = false;
+            for (j, k) in c.constraints.iter().enumerate() {
+                let (l0, l1) = if rate_mode {
+                    (p[2 * j], p[2 * j + 1])
+                } else {
+                    (p[j], 0.0)
+                };
+                for &(g, u, vr) in &k.multipliers {
+                    units[u].set(&[vr], &[g * l0])?;
+                    if rate_mode {
+                        units[u].set_slopes(&[vr], &[g * l1])?;
+                    }
+                }
+            }
+            for &u in &c.group {
+                units[u].do_step(t, h)?;
+            }
+            for &u in &c.group {
+                read(units, c, s, u, t + h, names)?;
+            }
+            let mut r = Vec::with_capacity(n);
+            for k in &c.constraints {
+                r.push(
+                    k.constant
+                        + k.terms
+                            .iter()
+                            .map(|&(coef, y, _)| coef * value(s, y))
+                            .sum::<f64>(),
+                );
+                if rate_mode {
+                    r.push(
+                        k.terms
+                            .iter()
+                            .map(|&(coef, _, dy)| coef * dy.map_or(0.0, |d| value(s, d)))
+                            .sum(),
+                    );
+                }
+            }
+            Ok(r)
+        };
+        solver.solve(h, rate_mode, &tol, &mut eval)
+    };
+    s.solver = Some(solver);
+    result
+}
+
+/// One step of the non-iterative algorithms.
+fn step<U: Unit>(
+    units: &mut [U],
+    c: &Coupling,
+    s: &mut State,
+    t: f64,
+    h: f64,
+    sim: &Simulation,
+    names: &Namer,
+) -> Result<(), String> {
+    let n = units.len();
+    let foh = sim.extrapolation == Extrapolation::Foh;
+    let grouped = |i: usize| c.group.binary_search(&i).is_ok();
+    match sim.algorithm {
+        Algorithm::Jacobi => {
+            for i in 0..n {
+                set_inputs(units, c, s, i, h, foh)?;
+            }
+            for i in (0..n).filter(|&i| !grouped(i)) {
+                units[i].do_step(t, h)?;
+            }
+            if !c.group.is_empty() {
+                solve_constraints(units, c, s, t, h, names)?;
+            }
+            for i in (0..n).filter(|&i| !grouped(i)) {
+                read(units, c, s, i, t + h, names)?;
+            }
+        }
+        Algorithm::GaussSeidel => {
+            let mut group_done = false;
+            for &i in &c.order {
+                if grouped(i) {
+                    if !group_done {
+                        for &g in &c.group {
+                            set_inputs(units, c, s, g, h, foh)?;
+                        }
+                        solve_constraints(units, c, s, t, h, names)?;
+                        group_done = true;
+                    }
+                    continue;
+                }
+                set_inputs(units, c, s, i, h, foh)?;
+                units[i].do_step(t, h)?;
+                read(units, c, s, i, t + h, names)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Runs the initial propagation (units in initialisation mode), then `exit_init` initialises
+/// them; then steps from `sim.start` to `sim.stop`, recording every `every` steps.
 #[allow(clippy::too_many_arguments)]
 pub fn run<U: Unit>(
     units: &mut [U],
@@ -159,22 +452,33 @@ pub fn run<U: Unit>(
     exit_init: &mut dyn FnMut(&mut [U]) -> Result<(), String>,
     obs: &mut dyn Observer,
     progress: &mut dyn FnMut(usize),
-    names: &dyn Fn(usize, u32) -> String,
+    names: &Namer,
 ) -> Result<Stats, String> {
     let n = units.len();
     let h = sim.step;
-    let foh = sim.extrapolation == Extrapolation::Foh;
     let mut s = State {
         out: c.reads.iter().map(|r| vec![0.0; r.len()]).collect(),
         last_in: vec![Vec::new(); n],
         have_last: false,
+        buffers: Vec::new(),
+        now: Vec::new(),
+        delayed: vec![0.0; c.delays.len()],
+        solver: None,
         buf: Vec::new(),
     };
-    // Initial propagation in Gauss–Seidel order, inside initialisation mode.
+    // Initial propagation in Gauss–Seidel order, inside initialisation mode. A delayed input
+    // starts from its source's present value (the history before the start is that value).
     let during_init = |e: String| format!("{e} (during initialisation, t = {} s)", sim.start);
     for &i in &c.order {
-        for &(u, _, _, _) in &c.sources[i] {
+        for src in &c.sources[i] {
+            let u = match *src {
+                Src::Output { unit, .. } => unit,
+                Src::Delay { d, .. } => c.delays[d].y.0,
+            };
             read(units, c, &mut s, u, sim.start, names).map_err(during_init)?;
+        }
+        for (d, l) in c.delays.iter().enumerate() {
+            s.delayed[d] = value(&s, l.y);
         }
         if !c.inputs[i].is_empty() {
             let u = input_values(c, &s, i);
@@ -185,53 +489,44 @@ pub fn run<U: Unit>(
     for i in 0..n {
         read(units, c, &mut s, i, sim.start, names)?;
     }
+    for d in 0..c.delays.len() {
+        let x = sample(c, &s, d, sim.start);
+        s.buffers.push(DelayBuffer::new(c.delays[d].kind, x));
+        s.now.push(x);
+        s.delayed[d] = s.buffers[d].value(&x).0;
+    }
     record(c, &mut s, sim.start, obs)?;
     let mut stats = Stats::default();
     let steps = ((sim.stop - sim.start) / h).round() as usize;
     for k in 0..steps {
         let t = sim.start + k as f64 * h;
-        let mut one_step = || -> Result<(), String> {
-            if sim.iterations > 1 {
-                iterate(units, c, &mut s, t, h, sim, &mut stats, names)?;
-            } else {
-                match sim.algorithm {
-                    Algorithm::Jacobi => {
-                        for i in 0..n {
-                            set_inputs(units, c, &mut s, i, h, foh)?;
-                        }
-                        for u in units.iter_mut() {
-                            u.do_step(t, h)?;
-                        }
-                        for i in 0..n {
-                            read(units, c, &mut s, i, t + h, names)?;
-                        }
-                    }
-                    Algorithm::GaussSeidel => {
-                        for &i in &c.order {
-                            set_inputs(units, c, &mut s, i, h, foh)?;
-                            units[i].do_step(t, h)?;
-                            read(units, c, &mut s, i, t + h, names)?;
-                        }
-                    }
-                }
-            }
-            s.have_last = true;
-            Ok(())
+        let result = if sim.iterations > 1 {
+            iterate(units, c, &mut s, t, h, sim, &mut stats, names)
+        } else {
+            step(units, c, &mut s, t, h, sim, names)
         };
-        one_step().map_err(|e| {
+        result.map_err(|e| {
             if e.contains(" at t = ") {
                 e
             } else {
                 format!("{e} (step from t = {t} s)")
             }
         })?;
+        s.have_last = true;
+        let t1 = sim.start + (k + 1) as f64 * h;
+        advance_delays(c, &mut s, t1);
         stats.steps = k + 1;
         if (k + 1) % every == 0 || k + 1 == steps {
-            record(c, &mut s, sim.start + (k + 1) as f64 * h, obs)?;
+            record(c, &mut s, t1, obs)?;
             stats.rows += 1;
         }
         progress(k + 1);
     }
+    if let Some(solver) = &s.solver {
+        stats.constraint_unconverged = solver.unconverged;
+        stats.constraint_evaluations = solver.evaluations;
+    }
+    stats.delay_truncated = s.buffers.iter().filter(|b| b.truncated).count();
     Ok(stats)
 }
 
@@ -245,7 +540,7 @@ fn iterate<U: Unit>(
     h: f64,
     sim: &Simulation,
     stats: &mut Stats,
-    names: &dyn Fn(usize, u32) -> String,
+    names: &Namer,
 ) -> Result<(), String> {
     let n = units.len();
     for u in units.iter_mut() {

@@ -35,8 +35,14 @@ pub fn run(
     }
     let headers: Vec<String> = plan.recorded.iter().map(|r| r.header.clone()).collect();
     let mut csv = CsvRecorder::create(out, &headers)?;
-    let coupling =
-        algorithm::Coupling::new(units.len(), &plan.connections, &plan.recorded, &plan.order);
+    let elements = algorithm::Elements {
+        connections: &plan.connections,
+        delays: &plan.delays,
+        constraints: &plan.constraints,
+        recorded: &plan.recorded,
+        order: &plan.order,
+    };
+    let coupling = algorithm::Coupling::new(units.len(), &elements);
     let names = |i: usize, vr: u32| {
         let inst = &plan.instances[i];
         let var = inst

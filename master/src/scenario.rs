@@ -16,6 +16,12 @@ struct File {
     connections: Vec<String>,
     #[serde(default, rename = "connection")]
     connection_tables: Vec<ConnectionTable>,
+    #[serde(default, rename = "delay")]
+    delays: Vec<DelayTable>,
+    #[serde(default)]
+    constraints: Vec<String>,
+    #[serde(default, rename = "constraint")]
+    constraint_tables: Vec<ConstraintTable>,
     simulation: Simulation,
     fmus: toml::Table,
     #[serde(default)]
@@ -30,6 +36,36 @@ struct ConnectionTable {
     gain: Option<f64>,
     #[serde(default)]
     offset: f64,
+}
+
+/// `[[delay]]`: `to = gain · from(t*) + offset`, t* = t − time, or the latest past time at
+/// which `angle` was angle(t) − delta.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DelayTable {
+    from: String,
+    to: String,
+    time: Option<f64>,
+    angle: Option<String>,
+    delta: Option<f64>,
+    reach: Option<f64>,
+    #[serde(default = "unit_gain")]
+    gain: f64,
+    #[serde(default)]
+    offset: f64,
+}
+
+fn unit_gain() -> f64 {
+    1.0
+}
+
+/// `[[constraint]]`: `expression = 0` enforced through the multiplier inputs.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ConstraintTable {
+    expression: String,
+    multiplier: Vec<String>,
+    tolerance: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -116,6 +152,42 @@ pub struct Connection {
     pub label: String,
 }
 
+/// A resolved delay coupling.
+#[derive(Clone, Debug)]
+pub struct Delay {
+    /// Source output, and its rate (derivative output) when the FMU has one.
+    pub from: (usize, u32),
+    pub from_rate: Option<u32>,
+    pub to: (usize, u32),
+    pub kind: DelayKind,
+    pub gain: f64,
+    pub offset: f64,
+    pub label: String,
+}
+
+#[derive(Clone, Debug)]
+pub enum DelayKind {
+    Time(f64),
+    Angle {
+        var: (usize, u32),
+        rate: Option<u32>,
+        delta: f64,
+        reach: f64,
+    },
+}
+
+/// A resolved linear constraint Σ c·y + constant = 0.
+#[derive(Clone, Debug)]
+pub struct Constraint {
+    /// (coefficient, unit, value reference, rate value reference).
+    pub terms: Vec<(f64, usize, u32, Option<u32>)>,
+    pub constant: f64,
+    /// Multiplier inputs: (gain, unit, value reference); each receives gain · λ.
+    pub multipliers: Vec<(f64, usize, u32)>,
+    pub tolerance: f64,
+    pub label: String,
+}
+
 /// A recorded variable.
 #[derive(Clone, Debug)]
 pub struct Recorded {
@@ -130,6 +202,8 @@ pub struct Plan {
     pub sim: Simulation,
     pub instances: Vec<Instance>,
     pub connections: Vec<Connection>,
+    pub delays: Vec<Delay>,
+    pub constraints: Vec<Constraint>,
     /// Gauss–Seidel order of the instances (indices).
     pub order: Vec<usize>,
     pub recorded: Vec<Recorded>,
@@ -292,6 +366,137 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         });
     }
 
+    let mut driven: Vec<((usize, u32), String)> = connections
+        .iter()
+        .map(|c| (c.to, c.label.clone()))
+        .collect();
+    let mut drive = |key: (usize, u32), label: &str, near: &str| -> Result<(), String> {
+        if let Some((_, other)) = driven.iter().find(|(k, _)| *k == key) {
+            return Err(ctx.err(
+                near,
+                format!("{label}: the input is already driven by {other}"),
+            ));
+        }
+        driven.push((key, label.to_string()));
+        Ok(())
+    };
+
+    let mut delays = Vec::new();
+    for d in &file.delays {
+        let label = format!("delay {} -> {}", d.from, d.to);
+        let (fi, fv) = resolve(&ctx, &instances, &d.from, &d.from)?;
+        let (ti, tv) = resolve(&ctx, &instances, &d.to, &d.to)?;
+        let fvar = variable(&instances, fi, fv);
+        let tvar = variable(&instances, ti, tv);
+        if fvar.ty() != Type::Real || !matches!(fvar.causality.as_str(), "output" | "local") {
+            return Err(ctx.err(
+                &d.from,
+                format!("{label}: {} must be a Real output", d.from),
+            ));
+        }
+        if tvar.ty() != Type::Real || tvar.causality != "input" {
+            return Err(ctx.err(&d.to, format!("{label}: {} must be a Real input", d.to)));
+        }
+        let kind = match (d.time, &d.angle, d.delta) {
+            (Some(tau), None, None) if tau.is_finite() && tau > 0.0 => DelayKind::Time(tau),
+            (None, Some(a), Some(delta)) if delta.is_finite() && delta > 0.0 => {
+                let (ai, av) = resolve(&ctx, &instances, a, a)?;
+                let avar = variable(&instances, ai, av);
+                if avar.ty() != Type::Real {
+                    return Err(ctx.err(a, format!("{label}: angle {a} must be a Real")));
+                }
+                let reach = d.reach.unwrap_or(delta);
+                if !(reach.is_finite() && reach >= 0.0) {
+                    return Err(ctx.err(&d.to, format!("{label}: reach = {reach} must be ≥ 0")));
+                }
+                DelayKind::Angle { var: (ai, avar.value_reference), rate: rate_of(&instances, ai, av), delta, reach }
+            }
+            _ => {
+                return Err(ctx.err(
+                    &d.to,
+                    format!("{label}: give either time = τ > 0 (fixed delay) or angle = \"instance.variable\" with delta > 0"),
+                ))
+            }
+        };
+        drive((ti, tvar.value_reference), &label, &d.to)?;
+        delays.push(Delay {
+            from: (fi, fvar.value_reference),
+            from_rate: rate_of(&instances, fi, fv),
+            to: (ti, tvar.value_reference),
+            kind,
+            gain: d.gain,
+            offset: d.offset,
+            label,
+        });
+    }
+
+    let mut constraints = Vec::new();
+    let lines = file
+        .constraints
+        .iter()
+        .map(|l| parse_constraint_line(l).map_err(|e| ctx.err(l, e)));
+    let tables = file
+        .constraint_tables
+        .iter()
+        .map(|t| Ok((t.expression.clone(), t.multiplier.clone(), t.tolerance)));
+    for spec in lines.collect::<Vec<_>>().into_iter().chain(tables) {
+        let (expr, mults, tol) = spec?;
+        let label = format!("constraint {expr} = 0");
+        let (terms, constant) =
+            crate::constraint::parse_linear(&expr).map_err(|e| ctx.err(&expr, e))?;
+        let mut resolved = Vec::new();
+        for (c, name) in terms {
+            let (i, v) = resolve(&ctx, &instances, &name, &expr)?;
+            let var = variable(&instances, i, v);
+            if var.ty() != Type::Real || !matches!(var.causality.as_str(), "output" | "local") {
+                return Err(ctx.err(&expr, format!("{label}: {name} must be a Real output")));
+            }
+            resolved.push((c, i, var.value_reference, rate_of(&instances, i, v)));
+        }
+        let mut multipliers = Vec::new();
+        for m in &mults {
+            let (gain, name) = match crate::constraint::parse_linear(m) {
+                Ok((t, c)) if t.len() == 1 && c == 0.0 => t[0].clone(),
+                _ => {
+                    return Err(ctx.err(
+                        m,
+                        format!("{label}: multiplier {m:?} must be [±][gain *] instance.input"),
+                    ))
+                }
+            };
+            let (i, v) = resolve(&ctx, &instances, &name, m)?;
+            let var = variable(&instances, i, v);
+            if var.ty() != Type::Real || var.causality != "input" {
+                return Err(ctx.err(
+                    m,
+                    format!("{label}: multiplier {name} must be a Real input"),
+                ));
+            }
+            drive((i, var.value_reference), &label, m)?;
+            multipliers.push((gain, i, var.value_reference));
+        }
+        if multipliers.is_empty() {
+            return Err(ctx.err(&expr, format!("{label}: no multiplier input")));
+        }
+        let tolerance = tol.unwrap_or(1e-10);
+        if !(tolerance.is_finite() && tolerance > 0.0) {
+            return Err(ctx.err(&expr, format!("{label}: tolerance must be > 0")));
+        }
+        constraints.push(Constraint {
+            terms: resolved,
+            constant,
+            multipliers,
+            tolerance,
+            label,
+        });
+    }
+    if !constraints.is_empty() && file.simulation.iterations > 1 {
+        return Err(ctx.err(
+            "iterations",
+            "constraints are solved per step already: combine them with iterations = 1",
+        ));
+    }
+
     let recorded = match &file.output.variables {
         Some(list) => list
             .iter()
@@ -336,11 +541,48 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         sim: file.simulation,
         instances,
         connections,
+        delays,
+        constraints,
         order,
         recorded,
         output_file,
         every: file.output.every,
     })
+}
+
+fn variable(instances: &[Instance], i: usize, v: usize) -> &ScalarVariable {
+    &instances[i].fmu.md().model_variables.variables[v]
+}
+
+/// The value reference of the derivative of variable `v` (the variable whose `derivative`
+/// attribute points at it), if the FMU declares one.
+fn rate_of(instances: &[Instance], i: usize, v: usize) -> Option<u32> {
+    let vars = &instances[i].fmu.md().model_variables.variables;
+    let index = v as u32 + 1;
+    vars.iter()
+        .find(|w| w.real.as_ref().and_then(|r| r.derivative) == Some(index))
+        .map(|w| w.value_reference)
+}
+
+/// `"expression = 0 by m1, -m2"` → (expression, multipliers, no tolerance).
+fn parse_constraint_line(line: &str) -> Result<(String, Vec<String>, Option<f64>), String> {
+    let (expr, rest) = line.split_once('=').ok_or_else(|| {
+        format!("constraint {line:?} must read \"<linear expression> = 0 by instance.input\"")
+    })?;
+    let rest = rest.trim();
+    let mults = rest
+        .strip_prefix('0')
+        .map(str::trim_start)
+        .and_then(|r| r.strip_prefix("by "))
+        .ok_or_else(|| {
+            format!("constraint {line:?} must read \"<linear expression> = 0 by instance.input\"")
+        })?;
+    let list: Vec<String> = mults
+        .split(',')
+        .map(|m| m.trim().to_string())
+        .filter(|m| !m.is_empty())
+        .collect();
+    Ok((expr.trim().to_string(), list, None))
 }
 
 fn recorded(instance: &str, i: usize, v: &ScalarVariable) -> Recorded {

@@ -8,10 +8,13 @@ use std::path::Path;
 use std::sync::Mutex;
 
 macro_rules! api {
-    ($( $field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)? ;)*) => {
-        /// The FMI 2.0 functions of one loaded library (kept alive with it).
+    (required { $( $field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)? ;)* }
+     optional { $( $ofield:ident : $osym:literal => fn($($oarg:ty),*) $(-> $oret:ty)? ;)* }) => {
+        /// The FMI 2.0 functions of one loaded library (kept alive with it). The Model Exchange
+        /// functions are optional: a Co-Simulation-only FMU need not export them.
         pub struct Api {
             $( pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?, )*
+            $( pub $ofield: Option<unsafe extern "C" fn($($oarg),*) $(-> $oret)?>, )*
             _lib: libloading::Library,
         }
 
@@ -27,6 +30,7 @@ macro_rules! api {
                     $( $field: *lib.get(concat!($sym, "\0").as_bytes()).map_err(|e| {
                         format!("{}: missing FMI function {}: {e}", path.display(), $sym)
                     })?, )*
+                    $( $ofield: lib.get(concat!($osym, "\0").as_bytes()).ok().map(|f| *f), )*
                     _lib: lib,
                 })
             }
@@ -35,6 +39,7 @@ macro_rules! api {
 }
 
 api! {
+    required {
     get_version: "fmi2GetVersion" => fn() -> *const c_char;
     set_debug_logging: "fmi2SetDebugLogging" => fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status;
     instantiate: "fmi2Instantiate" => fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component;
@@ -57,6 +62,10 @@ api! {
     serialize_fmu_state: "fmi2SerializeFMUstate" => fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status;
     deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status;
     get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(fmi2Component, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> fmi2Status;
+    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fn(fmi2Component, *const u32, usize, *const i32, *const f64) -> fmi2Status;
+    do_step: "fmi2DoStep" => fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status;
+    }
+    optional {
     enter_event_mode: "fmi2EnterEventMode" => fn(fmi2Component) -> fmi2Status;
     new_discrete_states: "fmi2NewDiscreteStates" => fn(fmi2Component, *mut fmi2EventInfo) -> fmi2Status;
     enter_continuous_time_mode: "fmi2EnterContinuousTimeMode" => fn(fmi2Component) -> fmi2Status;
@@ -65,8 +74,7 @@ api! {
     set_continuous_states: "fmi2SetContinuousStates" => fn(fmi2Component, *const f64, usize) -> fmi2Status;
     get_derivatives: "fmi2GetDerivatives" => fn(fmi2Component, *mut f64, usize) -> fmi2Status;
     get_continuous_states: "fmi2GetContinuousStates" => fn(fmi2Component, *mut f64, usize) -> fmi2Status;
-    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fn(fmi2Component, *const u32, usize, *const i32, *const f64) -> fmi2Status;
-    do_step: "fmi2DoStep" => fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status;
+    }
 }
 
 /// One message an FMU sent to the logger.

@@ -63,7 +63,7 @@ fn illegal_call_sequences_are_refused() {
             let x = [0.0];
             refused(
                 &i,
-                (f.api.set_continuous_states)(i.c, x.as_ptr(), 1),
+                (f.api.set_continuous_states.expect("ME function"))(i.c, x.as_ptr(), 1),
                 "fmi2SetContinuousStates",
             );
         }
@@ -106,19 +106,28 @@ fn model_exchange_calls_are_checked_too() {
             if n > 0 {
                 refused(
                     &i,
-                    (f.api.set_continuous_states)(i.c, x.as_ptr(), n),
+                    (f.api.set_continuous_states.expect("ME function"))(i.c, x.as_ptr(), n),
                     "fmi2SetContinuousStates",
                 );
             }
             let mut info = fmi2EventInfo::default();
-            assert_eq!((f.api.new_discrete_states)(i.c, &mut info), FMI2_OK);
-            assert_eq!((f.api.enter_continuous_time_mode)(i.c), FMI2_OK);
             assert_eq!(
-                (f.api.get_continuous_states)(i.c, x.as_mut_ptr(), n),
+                (f.api.new_discrete_states.expect("ME function"))(i.c, &mut info),
+                FMI2_OK
+            );
+            assert_eq!(
+                (f.api.enter_continuous_time_mode.expect("ME function"))(i.c),
+                FMI2_OK
+            );
+            assert_eq!(
+                (f.api.get_continuous_states.expect("ME function"))(i.c, x.as_mut_ptr(), n),
                 FMI2_OK
             );
             let mut dx = vec![f64::NAN; n];
-            assert_eq!((f.api.get_derivatives)(i.c, dx.as_mut_ptr(), n), FMI2_OK);
+            assert_eq!(
+                (f.api.get_derivatives.expect("ME function"))(i.c, dx.as_mut_ptr(), n),
+                FMI2_OK
+            );
             assert!(
                 dx.iter().all(|d| d.is_finite()),
                 "{}: derivatives {dx:?}",
@@ -128,22 +137,25 @@ fn model_exchange_calls_are_checked_too() {
             let mut big = vec![0.0; n + 3];
             refused(
                 &i,
-                (f.api.get_derivatives)(i.c, big.as_mut_ptr(), n + 3),
+                (f.api.get_derivatives.expect("ME function"))(i.c, big.as_mut_ptr(), n + 3),
                 "states",
             );
-            assert_eq!((f.api.set_time)(i.c, 1e-3), FMI2_OK);
+            assert_eq!((f.api.set_time.expect("ME function"))(i.c, 1e-3), FMI2_OK);
             let bad = vec![f64::NAN; n];
             if n > 0 {
                 refused(
                     &i,
-                    (f.api.set_continuous_states)(i.c, bad.as_ptr(), n),
+                    (f.api.set_continuous_states.expect("ME function"))(i.c, bad.as_ptr(), n),
                     "not finite",
                 );
             }
-            assert_eq!((f.api.set_continuous_states)(i.c, x.as_ptr(), n), FMI2_OK);
+            assert_eq!(
+                (f.api.set_continuous_states.expect("ME function"))(i.c, x.as_ptr(), n),
+                FMI2_OK
+            );
             let (mut ev, mut term) = (1, 1);
             assert_eq!(
-                (f.api.completed_integrator_step)(i.c, 1, &mut ev, &mut term),
+                (f.api.completed_integrator_step.expect("ME function"))(i.c, 1, &mut ev, &mut term),
                 FMI2_OK
             );
             assert_eq!((ev, term), (0, 0));
