@@ -441,15 +441,13 @@ fn step<U: Unit>(
     Ok(())
 }
 
-/// Runs the initial propagation (units in initialisation mode), then `exit_init` initialises
-/// them; then steps from `sim.start` to `sim.stop`, recording every `every` steps.
-#[allow(clippy::too_many_arguments)]
+/// Runs the initial propagation (units in initialisation mode), ends their initialisation,
+/// then steps from `sim.start` to `sim.stop`, recording every `every` steps.
 pub fn run<U: Unit>(
     units: &mut [U],
     c: &Coupling,
     sim: &Simulation,
     every: usize,
-    exit_init: &mut dyn FnMut(&mut [U]) -> Result<(), String>,
     obs: &mut dyn Observer,
     progress: &mut dyn FnMut(usize),
     names: &Namer,
@@ -485,7 +483,9 @@ pub fn run<U: Unit>(
             units[i].set(&c.inputs[i], &u).map_err(during_init)?;
         }
     }
-    exit_init(units).map_err(during_init)?;
+    for u in units.iter_mut() {
+        u.exit_initialization().map_err(during_init)?;
+    }
     for i in 0..n {
         read(units, c, &mut s, i, sim.start, names)?;
     }

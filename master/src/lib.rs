@@ -58,9 +58,8 @@ pub fn run(
             var.map(|v| v.name.as_str()).unwrap_or("?")
         )
     };
-    let mut exit = |units: &mut [Slave]| units.iter_mut().try_for_each(|u| u.exit_initialization());
     let result = algorithm::run(
-        &mut units, &coupling, &plan.sim, plan.every, &mut exit, &mut csv, progress, &names,
+        &mut units, &coupling, &plan.sim, plan.every, &mut csv, progress, &names,
     );
     // Keep what was written, whatever happened.
     let flushed = csv.finish();

@@ -13,6 +13,8 @@ use std::sync::Arc;
 /// algorithms are written against this, not against FMI.
 pub trait Unit {
     fn name(&self) -> &str;
+    /// Ends initialisation (after the master's initial propagation of inputs).
+    fn exit_initialization(&mut self) -> Result<(), String>;
     fn get(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String>;
     fn set(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String>;
     /// Slopes of real inputs over the coming step; ignored by units that cannot interpolate.
@@ -149,11 +151,6 @@ impl Slave {
         self.check("fmi2EnterInitializationMode", s)
     }
 
-    pub fn exit_initialization(&mut self) -> Result<(), String> {
-        let s = unsafe { (self.api.exit_initialization_mode)(self.c) };
-        self.check("fmi2ExitInitializationMode", s)
-    }
-
     /// Sets a start value of any type by its variable.
     pub fn set_start(&mut self, v: &ScalarVariable, x: f64) -> Result<(), String> {
         let vr = [v.value_reference];
@@ -186,6 +183,11 @@ impl Slave {
 impl Unit for Slave {
     fn name(&self) -> &str {
         &self.name
+    }
+
+    fn exit_initialization(&mut self) -> Result<(), String> {
+        let s = unsafe { (self.api.exit_initialization_mode)(self.c) };
+        self.check("fmi2ExitInitializationMode", s)
     }
 
     fn get(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {

@@ -9,6 +9,9 @@ use drillcosim::scenario::{
 };
 use drillcosim::slave::Unit;
 
+/// A saved (state, inputs, input slopes, time).
+type Saved = (Vec<f64>, Vec<f64>, Vec<f64>, f64);
+
 /// A unit with a polynomial state update that is exact for inputs linear over the step.
 /// Variables by value reference: the closure `outputs` maps (state, inputs) to reads.
 #[derive(Clone)]
@@ -18,17 +21,20 @@ struct Exact {
     x: Vec<f64>,
     u: Vec<f64>,
     du: Vec<f64>,
-    update: fn(&mut Vec<f64>, &[f64], &[f64], f64, f64),
+    update: fn(&mut [f64], &[f64], &[f64], f64, f64),
     output: fn(&[f64], &[f64], f64, u32) -> f64,
     /// Value reference of input j is `inputs_from + j`.
     inputs_from: u32,
     t: f64,
-    saved: Option<(Vec<f64>, Vec<f64>, Vec<f64>, f64)>,
+    saved: Option<Saved>,
 }
 
 impl Unit for Exact {
     fn name(&self) -> &str {
         self.name
+    }
+    fn exit_initialization(&mut self) -> Result<(), String> {
+        Ok(())
     }
     fn get(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
         for (o, &vr) in out.iter_mut().zip(vrs) {
@@ -96,16 +102,9 @@ fn sim(stop: f64, step: f64, extrapolation: Extrapolation) -> Simulation {
 fn go(units: &mut [Exact], e: &Elements, s: &Simulation) -> Vec<(f64, Vec<f64>)> {
     let c = Coupling::new(units.len(), e);
     let mut rows = Rows(Vec::new());
-    run(
-        units,
-        &c,
-        s,
-        1,
-        &mut |_| Ok(()),
-        &mut rows,
-        &mut |_| {},
-        &|i, vr| format!("{i}.{vr}"),
-    )
+    run(units, &c, s, 1, &mut rows, &mut |_| {}, &|i, vr| {
+        format!("{i}.{vr}")
+    })
     .unwrap();
     rows.0
 }
@@ -306,7 +305,7 @@ fn state_dependent_delay_matches_a_fine_monolithic_solution() {
 
 /// m ẍ = F + λ, exact for F and λ linear over the step: vr 0 = x, 1 = v, inputs 2 = F, 3 = λ.
 fn mass(m: f64) -> Exact {
-    fn update(x: &mut Vec<f64>, u: &[f64], du: &[f64], _t: f64, h: f64) {
+    fn update(x: &mut [f64], u: &[f64], du: &[f64], _t: f64, h: f64) {
         let m = x[2];
         let (a, j) = ((u[0] + u[1]) / m, (du[0] + du[1]) / m);
         x[0] += x[1] * h + a * h * h / 2.0 + j * h * h * h / 6.0;
