@@ -193,6 +193,8 @@ struct State {
     delayed: Vec<f64>,
     solver: Option<Solver>,
     buf: Vec<f64>,
+    scratch: Vec<f64>,
+    slopes: Vec<f64>,
 }
 
 /// Names a unit's read for messages.
@@ -221,20 +223,24 @@ fn value(s: &State, slot: Slot) -> f64 {
     s.out[slot.0][slot.1]
 }
 
-/// Input values of unit `i` from the current outputs and delayed values.
+/// Input values of unit `i` from the current outputs and delayed values, into `into`.
+fn input_values_into(c: &Coupling, s: &State, i: usize, into: &mut Vec<f64>) {
+    into.clear();
+    into.extend(c.sources[i].iter().map(|src| match *src {
+        Src::Output {
+            unit,
+            k,
+            gain,
+            offset,
+        } => gain * s.out[unit][k] + offset,
+        Src::Delay { d, gain, offset } => gain * s.delayed[d] + offset,
+    }));
+}
+
 fn input_values(c: &Coupling, s: &State, i: usize) -> Vec<f64> {
-    c.sources[i]
-        .iter()
-        .map(|src| match *src {
-            Src::Output {
-                unit,
-                k,
-                gain,
-                offset,
-            } => gain * s.out[unit][k] + offset,
-            Src::Delay { d, gain, offset } => gain * s.delayed[d] + offset,
-        })
-        .collect()
+    let mut v = Vec::with_capacity(c.sources[i].len());
+    input_values_into(c, s, i, &mut v);
+    v
 }
 
 /// Sets unit `i`'s inputs; with first-order hold also their slopes since the last set.
@@ -249,20 +255,21 @@ fn set_inputs<U: Unit>(
     if c.inputs[i].is_empty() {
         return Ok(());
     }
-    let u = input_values(c, s, i);
+    // The step loop's hot path: reuse the buffers, allocate nothing.
+    let mut u = std::mem::take(&mut s.scratch);
+    input_values_into(c, s, i, &mut u);
     units[i].set(&c.inputs[i], &u)?;
     if foh {
-        let slopes: Vec<f64> = if s.have_last {
-            u.iter()
-                .zip(&s.last_in[i])
-                .map(|(a, b)| (a - b) / h)
-                .collect()
+        s.slopes.clear();
+        if s.have_last {
+            s.slopes
+                .extend(u.iter().zip(&s.last_in[i]).map(|(a, b)| (a - b) / h));
         } else {
-            vec![0.0; u.len()]
-        };
-        units[i].set_slopes(&c.inputs[i], &slopes)?;
+            s.slopes.resize(u.len(), 0.0);
+        }
+        units[i].set_slopes(&c.inputs[i], &s.slopes)?;
     }
-    s.last_in[i] = u;
+    s.scratch = std::mem::replace(&mut s.last_in[i], u);
     Ok(())
 }
 
@@ -463,6 +470,8 @@ pub fn run<U: Unit>(
         delayed: vec![0.0; c.delays.len()],
         solver: None,
         buf: Vec::new(),
+        scratch: Vec::new(),
+        slopes: Vec::new(),
     };
     // Initial propagation in Gauss–Seidel order, inside initialisation mode. A delayed input
     // starts from its source's present value (the history before the start is that value).

@@ -14,7 +14,7 @@ pub mod slave;
 
 use recorder::{CsvRecorder, Observer};
 use scenario::Plan;
-use slave::Slave;
+use slave::{Slave, Timed};
 use std::path::Path;
 
 /// Runs a resolved plan, streaming results to `out`. `progress(k)` after each step k.
@@ -23,6 +23,32 @@ pub fn run(
     out: &Path,
     progress: &mut dyn FnMut(usize),
 ) -> Result<algorithm::Stats, String> {
+    let mut units = instantiate(plan)?;
+    let stats = run_units(plan, &mut units, out, progress)?;
+    for u in &mut units {
+        u.terminate()?;
+    }
+    Ok(stats)
+}
+
+/// As [`run`], also measuring the time spent inside FMU calls (the rest is the master's own
+/// overhead): for benchmarks.
+pub fn run_profiled(
+    plan: &Plan,
+    out: &Path,
+    progress: &mut dyn FnMut(usize),
+) -> Result<(algorithm::Stats, std::time::Duration), String> {
+    let mut units: Vec<Timed<Slave>> = instantiate(plan)?.into_iter().map(Timed::new).collect();
+    let stats = run_units(plan, &mut units, out, progress)?;
+    let busy = units.iter().map(|u| u.busy).sum();
+    for u in &mut units {
+        u.inner.terminate()?;
+    }
+    Ok((stats, busy))
+}
+
+/// Instantiates every FMU of the plan, sets its start values and enters initialisation.
+fn instantiate(plan: &Plan) -> Result<Vec<Slave>, String> {
     let mut units = Vec::with_capacity(plan.instances.len());
     for inst in &plan.instances {
         let mut s = Slave::instantiate(&inst.fmu, &inst.name)?;
@@ -33,40 +59,25 @@ pub fn run(
         s.enter_initialization()?;
         units.push(s);
     }
+    Ok(units)
+}
+
+fn run_units<U: slave::Unit>(
+    plan: &Plan,
+    units: &mut [U],
+    out: &Path,
+    progress: &mut dyn FnMut(usize),
+) -> Result<algorithm::Stats, String> {
     let headers: Vec<String> = plan.recorded.iter().map(|r| r.header.clone()).collect();
     let mut csv = CsvRecorder::create(out, &headers)?;
-    let elements = algorithm::Elements {
-        connections: &plan.connections,
-        delays: &plan.delays,
-        constraints: &plan.constraints,
-        recorded: &plan.recorded,
-        order: &plan.order,
-    };
-    let coupling = algorithm::Coupling::new(units.len(), &elements);
-    let names = |i: usize, vr: u32| {
-        let inst = &plan.instances[i];
-        let var = inst
-            .fmu
-            .md()
-            .model_variables
-            .variables
-            .iter()
-            .find(|v| v.value_reference == vr && v.ty() == model_description::Type::Real);
-        format!(
-            "{}.{}",
-            inst.name,
-            var.map(|v| v.name.as_str()).unwrap_or("?")
-        )
-    };
+    let coupling = algorithm::Coupling::new(units.len(), &plan.elements());
+    let names = |i: usize, vr: u32| plan.variable_name(i, vr);
     let result = algorithm::run(
-        &mut units, &coupling, &plan.sim, plan.every, &mut csv, progress, &names,
+        units, &coupling, &plan.sim, plan.every, &mut csv, progress, &names,
     );
     // Keep what was written, whatever happened.
     let flushed = csv.finish();
     let stats = result.map_err(|e| format!("{e} (results so far kept in {})", out.display()))?;
     flushed?;
-    for u in &mut units {
-        u.terminate()?;
-    }
     Ok(stats)
 }

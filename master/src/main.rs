@@ -32,6 +32,10 @@ enum Command {
         /// No progress bar.
         #[arg(long, short)]
         quiet: bool,
+        /// Measure the time inside FMU calls and the master's own overhead per step, and print
+        /// them as one JSON line on stdout (for benchmarks).
+        #[arg(long)]
+        profile: bool,
     },
     /// Check a scenario against its FMUs without running it.
     Validate { scenario: PathBuf },
@@ -64,6 +68,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             scenario,
             out,
             quiet,
+            profile,
         } => {
             let plan = scenario::load(&scenario).map_err(Failure::Input)?;
             let out = out.unwrap_or_else(|| plan.output_file.clone());
@@ -82,21 +87,52 @@ fn run(cli: Cli) -> Result<(), Failure> {
             };
             let every = (steps / 200).max(1);
             let start = std::time::Instant::now();
-            let stats = drillcosim::run(&plan, &out, &mut |k| {
+            let mut tick = |k: usize| {
                 if k % every == 0 {
                     bar.set_position(k as u64)
                 }
-            })
-            .map_err(Failure::Run)?;
+            };
+            let (stats, busy) = if profile {
+                let (s, b) =
+                    drillcosim::run_profiled(&plan, &out, &mut tick).map_err(Failure::Run)?;
+                (s, Some(b))
+            } else {
+                (
+                    drillcosim::run(&plan, &out, &mut tick).map_err(Failure::Run)?,
+                    None,
+                )
+            };
+            let total = start.elapsed().as_secs_f64();
             bar.finish_and_clear();
+            if let Some(busy) = busy {
+                let busy = busy.as_secs_f64();
+                println!(
+                    "{{\"steps\": {}, \"total_s\": {total:.6}, \"fmu_s\": {busy:.6}, \"overhead_s\": {:.6}, \"overhead_per_step_us\": {:.4}}}",
+                    stats.steps,
+                    total - busy,
+                    (total - busy) / stats.steps.max(1) as f64 * 1e6
+                );
+            }
             eprintln!(
                 "{}: {} steps, {} rows written to {} in {:.2} s",
                 scenario.display(),
                 stats.steps,
                 stats.rows + 1,
                 out.display(),
-                start.elapsed().as_secs_f64()
+                total
             );
+            if stats.constraint_unconverged > 0 {
+                eprintln!(
+                    "warning: the constraint solver ended {} of {} steps above its tolerance",
+                    stats.constraint_unconverged, stats.steps
+                );
+            }
+            if stats.delay_truncated > 0 {
+                eprintln!(
+                    "warning: {} delay buffer(s) hit their memory cap and dropped history a lookup may have needed",
+                    stats.delay_truncated
+                );
+            }
             if stats.unconverged > 0 {
                 eprintln!(
                     "warning: the iterative coupling hit its cap of {} sweeps without converging in {} of {} steps",
@@ -127,6 +163,21 @@ fn run(cli: Cli) -> Result<(), Failure> {
             );
             for c in &plan.connections {
                 println!("  {}", c.label);
+            }
+            for d in &plan.delays {
+                let how = match &d.kind {
+                    scenario::DelayKind::Time(tau) => format!("fixed delay {tau} s"),
+                    scenario::DelayKind::Angle { var, delta, .. } => {
+                        format!(
+                            "latest time {} was {delta} rad behind",
+                            plan.variable_name(var.0, var.1)
+                        )
+                    }
+                };
+                println!("  {} ({how})", d.label);
+            }
+            for c in &plan.constraints {
+                println!("  {} (tolerance {})", c.label, c.tolerance);
             }
             println!(
                 "  {} variables recorded to {}",

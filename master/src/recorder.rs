@@ -2,7 +2,7 @@
 //! memory stays constant however long the run and a failed run keeps what it produced.
 
 use std::fs::File;
-use std::io::BufWriter;
+use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 /// Receives the recorded values at each recorded communication point.
@@ -16,26 +16,29 @@ pub trait Observer {
 
 pub struct CsvRecorder {
     path: PathBuf,
-    out: csv::Writer<BufWriter<File>>,
-    row: Vec<String>,
+    out: BufWriter<File>,
+    number: ryu::Buffer,
     pub rows: usize,
 }
 
 impl CsvRecorder {
     pub fn create(path: &Path, headers: &[String]) -> Result<Self, String> {
+        let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
         }
-        let file = File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let mut out = csv::Writer::from_writer(BufWriter::new(file));
-        let mut head = vec!["time [s]".to_string()];
-        head.extend(headers.iter().cloned());
-        out.write_record(&head)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        let file = File::create(path).map_err(|e| err(&e))?;
+        let mut out = BufWriter::with_capacity(1 << 16, file);
+        // The header through the csv crate (names may need quoting); rows are plain numbers.
+        let mut head = csv::Writer::from_writer(Vec::new());
+        head.write_field("time [s]").map_err(|e| err(&e))?;
+        head.write_record(headers).map_err(|e| err(&e))?;
+        let bytes = head.into_inner().map_err(|e| err(&e.to_string()))?;
+        out.write_all(&bytes).map_err(|e| err(&e))?;
         Ok(CsvRecorder {
             path: path.to_path_buf(),
             out,
-            row: Vec::new(),
+            number: ryu::Buffer::new(),
             rows: 0,
         })
     }
@@ -43,12 +46,25 @@ impl CsvRecorder {
 
 impl Observer for CsvRecorder {
     fn record(&mut self, t: f64, values: &[f64]) -> Result<(), String> {
-        self.row.clear();
-        // `{:?}` is the shortest text that reads back as the same f64.
-        self.row.push(format!("{t:?}"));
-        self.row.extend(values.iter().map(|x| format!("{x:?}")));
-        self.out
-            .write_record(&self.row)
+        let mut w = |bytes: &[u8]| self.out.write_all(bytes);
+        // Ryū: the shortest text that reads back as the same f64, without allocating.
+        let mut result = Ok(());
+        for (i, &x) in std::iter::once(&t).chain(values).enumerate() {
+            let text = if x.is_finite() {
+                self.number.format_finite(x)
+            } else if x.is_nan() {
+                "NaN"
+            } else if x > 0.0 {
+                "inf"
+            } else {
+                "-inf"
+            };
+            result = result
+                .and(if i > 0 { w(b",") } else { Ok(()) })
+                .and(w(text.as_bytes()));
+        }
+        result
+            .and(w(b"\n"))
             .map_err(|e| format!("{}: {e}", self.path.display()))?;
         self.rows += 1;
         Ok(())

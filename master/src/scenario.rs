@@ -212,9 +212,53 @@ pub struct Plan {
 }
 
 impl Plan {
+    /// The coupling elements, for the algorithms.
+    pub fn elements(&self) -> crate::algorithm::Elements<'_> {
+        crate::algorithm::Elements {
+            connections: &self.connections,
+            delays: &self.delays,
+            constraints: &self.constraints,
+            recorded: &self.recorded,
+            order: &self.order,
+        }
+    }
+
+    /// `instance.variable` of a Real value reference, for messages.
+    pub fn variable_name(&self, i: usize, vr: u32) -> String {
+        let inst = &self.instances[i];
+        let var = inst
+            .fmu
+            .md()
+            .model_variables
+            .variables
+            .iter()
+            .find(|v| v.value_reference == vr && v.ty() == Type::Real);
+        format!("{}.{}", inst.name, var.map_or("?", |v| v.name.as_str()))
+    }
+
     pub fn steps(&self) -> usize {
         ((self.sim.stop - self.sim.start) / self.sim.step).round() as usize
     }
+}
+
+/// `a/b/../c` → `a/c`: paths relative to the scenario read as a user would write them.
+fn clean(p: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in p.components() {
+        match c {
+            std::path::Component::CurDir => {}
+            std::path::Component::ParentDir
+                if matches!(
+                    out.components().next_back(),
+                    Some(std::path::Component::Normal(_))
+                ) =>
+            {
+                out.pop();
+            }
+            other => out.push(other),
+        }
+    }
+    out
 }
 
 /// Line (1-based) of the first occurrence of `needle` in `text`, for error messages.
@@ -256,7 +300,7 @@ pub fn load(path: &Path) -> Result<Plan, String> {
             .clone()
             .try_into()
             .map_err(|e| ctx.err(&format!("[fmus.{name}"), format!("[fmus.{name}]: {e}")))?;
-        let fmu_path = base.join(&entry.path);
+        let fmu_path = clean(&base.join(&entry.path));
         let fmu = Fmu::open(&fmu_path).map_err(|e| {
             ctx.err(
                 &entry.path.display().to_string(),
@@ -531,7 +575,7 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or("run".into());
     let output_file = match &file.output.file {
-        Some(f) => base.join(f),
+        Some(f) => clean(&base.join(f)),
         None => PathBuf::from("results").join(format!("{stem}.csv")),
     };
     let order = gauss_seidel_order(instances.len(), &connections);

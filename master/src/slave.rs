@@ -253,3 +253,55 @@ impl Drop for Slave {
         }
     }
 }
+
+/// A unit whose calls are timed: `busy` is the time spent inside them.
+pub struct Timed<U> {
+    pub inner: U,
+    pub busy: std::time::Duration,
+}
+
+impl<U> Timed<U> {
+    pub fn new(inner: U) -> Self {
+        Timed {
+            inner,
+            busy: std::time::Duration::ZERO,
+        }
+    }
+
+    fn time<T>(&mut self, f: impl FnOnce(&mut U) -> T) -> T {
+        let start = std::time::Instant::now();
+        let r = f(&mut self.inner);
+        self.busy += start.elapsed();
+        r
+    }
+}
+
+impl<U: Unit> Unit for Timed<U> {
+    fn name(&self) -> &str {
+        self.inner.name()
+    }
+    fn exit_initialization(&mut self) -> Result<(), String> {
+        self.time(|u| u.exit_initialization())
+    }
+    fn get(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        self.time(|u| u.get(vrs, out))
+    }
+    fn set(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
+        self.time(|u| u.set(vrs, values))
+    }
+    fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String> {
+        self.time(|u| u.set_slopes(vrs, slopes))
+    }
+    fn can_interpolate(&self) -> bool {
+        self.inner.can_interpolate()
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        self.time(|u| u.do_step(t, h))
+    }
+    fn save(&mut self) -> Result<(), String> {
+        self.time(|u| u.save())
+    }
+    fn restore(&mut self) -> Result<(), String> {
+        self.time(|u| u.restore())
+    }
+}

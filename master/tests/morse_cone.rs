@@ -2,7 +2,7 @@
 //! against the FMU's own internal constraint, and the master's rollback: a step rejected and
 //! redone leaves exactly the result of one never rejected. Needs dist/fmi2.
 
-use drillcosim::algorithm::{run, Coupling, Elements};
+use drillcosim::algorithm::{run, Coupling};
 use drillcosim::recorder::Observer;
 use drillcosim::scenario;
 use drillcosim::slave::{Slave, Unit};
@@ -64,14 +64,7 @@ fn run_plan<U: Unit>(plan: &scenario::Plan, wrap: impl Fn(Slave) -> U) -> Vec<Ve
             wrap(s)
         })
         .collect();
-    let e = Elements {
-        connections: &plan.connections,
-        delays: &plan.delays,
-        constraints: &plan.constraints,
-        recorded: &plan.recorded,
-        order: &plan.order,
-    };
-    let c = Coupling::new(units.len(), &e);
+    let c = Coupling::new(units.len(), &plan.elements());
     let mut rows = Rows(Vec::new());
     run(
         &mut units,
