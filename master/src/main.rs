@@ -88,7 +88,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let every = (steps / 200).max(1);
             let start = std::time::Instant::now();
             let mut tick = |k: usize| {
-                if k % every == 0 {
+                if k.is_multiple_of(every) {
                     bar.set_position(k as u64)
                 }
             };
