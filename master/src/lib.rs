@@ -31,20 +31,30 @@ pub fn run(
     Ok(stats)
 }
 
+/// What [`run_profiled`] measured.
+#[derive(Clone, Copy, Debug)]
+pub struct Profile {
+    /// Time inside FMU calls.
+    pub busy: std::time::Duration,
+    /// FMU calls timed (each cost one clock pair: [`slave::clock_pair_cost`]).
+    pub calls: u64,
+}
+
 /// As [`run`], also measuring the time spent inside FMU calls (the rest is the master's own
 /// overhead): for benchmarks.
 pub fn run_profiled(
     plan: &Plan,
     out: &Path,
     progress: &mut dyn FnMut(usize),
-) -> Result<(algorithm::Stats, std::time::Duration), String> {
+) -> Result<(algorithm::Stats, Profile), String> {
     let mut units: Vec<Timed<Slave>> = instantiate(plan)?.into_iter().map(Timed::new).collect();
     let stats = run_units(plan, &mut units, out, progress)?;
     let busy = units.iter().map(|u| u.busy).sum();
+    let calls = units.iter().map(|u| u.calls).sum();
     for u in &mut units {
         u.inner.terminate()?;
     }
-    Ok((stats, busy))
+    Ok((stats, Profile { busy, calls }))
 }
 
 /// Instantiates every FMU of the plan, sets its start values and enters initialisation.

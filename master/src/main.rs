@@ -86,6 +86,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 b
             };
             let every = (steps / 200).max(1);
+            // Calibrated before the clock starts, so it does not count in the run's time.
+            let pair = if profile {
+                drillcosim::slave::clock_pair_cost()
+            } else {
+                Default::default()
+            };
             let start = std::time::Instant::now();
             let mut tick = |k: usize| {
                 if k.is_multiple_of(every) {
@@ -104,13 +110,17 @@ fn run(cli: Cli) -> Result<(), Failure> {
             };
             let total = start.elapsed().as_secs_f64();
             bar.finish_and_clear();
-            if let Some(busy) = busy {
-                let busy = busy.as_secs_f64();
+            if let Some(p) = busy {
+                let busy = p.busy.as_secs_f64();
+                let timers = pair.as_secs_f64() * p.calls as f64;
+                let over = total - busy;
+                let n = stats.steps.max(1) as f64;
                 println!(
-                    "{{\"steps\": {}, \"total_s\": {total:.6}, \"fmu_s\": {busy:.6}, \"overhead_s\": {:.6}, \"overhead_per_step_us\": {:.4}}}",
+                    "{{\"steps\": {}, \"total_s\": {total:.6}, \"fmu_s\": {busy:.6}, \"overhead_s\": {over:.6}, \"overhead_per_step_us\": {:.4}, \"fmu_calls\": {}, \"timer_cost_s\": {timers:.6}, \"overhead_without_timers_per_step_us\": {:.4}}}",
                     stats.steps,
-                    total - busy,
-                    (total - busy) / stats.steps.max(1) as f64 * 1e6
+                    over / n * 1e6,
+                    p.calls,
+                    (over - timers).max(0.0) / n * 1e6
                 );
             }
             eprintln!(

@@ -258,6 +258,8 @@ impl Drop for Slave {
 pub struct Timed<U> {
     pub inner: U,
     pub busy: std::time::Duration,
+    /// Calls timed (each costs one clock pair, see [`clock_pair_cost`]).
+    pub calls: u64,
 }
 
 impl<U> Timed<U> {
@@ -265,6 +267,7 @@ impl<U> Timed<U> {
         Timed {
             inner,
             busy: std::time::Duration::ZERO,
+            calls: 0,
         }
     }
 
@@ -272,8 +275,21 @@ impl<U> Timed<U> {
         let start = std::time::Instant::now();
         let r = f(&mut self.inner);
         self.busy += start.elapsed();
+        self.calls += 1;
         r
     }
+}
+
+/// Measured cost of one `Instant::now()` + `elapsed()` pair, the price of timing a call.
+pub fn clock_pair_cost() -> std::time::Duration {
+    const N: u32 = 200_000;
+    let start = std::time::Instant::now();
+    let mut sink = std::time::Duration::ZERO;
+    for _ in 0..N {
+        sink += std::time::Instant::now().elapsed();
+    }
+    std::hint::black_box(sink);
+    start.elapsed() / N
 }
 
 impl<U: Unit> Unit for Timed<U> {
