@@ -1,0 +1,1 @@
+//! Chaos identification (seed 002): to be written.

@@ -1,0 +1,1 @@
+//! Spectra, spectrograms, Poincaré sections, bifurcation diagrams: to be written.
