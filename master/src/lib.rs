@@ -11,6 +11,7 @@ pub mod model_description;
 pub mod recorder;
 pub mod scenario;
 pub mod slave;
+pub mod sweep;
 
 use recorder::{CsvRecorder, Observer};
 use scenario::Plan;
@@ -23,7 +24,17 @@ pub fn run(
     out: &Path,
     progress: &mut dyn FnMut(usize),
 ) -> Result<algorithm::Stats, String> {
-    let mut units = instantiate(plan)?;
+    run_with(plan, &[], out, progress)
+}
+
+/// As [`run`], with start values overriding the scenario's (a sweep's parameter point).
+pub fn run_with(
+    plan: &Plan,
+    overrides: &[scenario::Override],
+    out: &Path,
+    progress: &mut dyn FnMut(usize),
+) -> Result<algorithm::Stats, String> {
+    let mut units = instantiate(plan, overrides)?;
     let stats = run_units(plan, &mut units, out, progress)?;
     for u in &mut units {
         u.terminate()?;
@@ -47,7 +58,10 @@ pub fn run_profiled(
     out: &Path,
     progress: &mut dyn FnMut(usize),
 ) -> Result<(algorithm::Stats, Profile), String> {
-    let mut units: Vec<Timed<Slave>> = instantiate(plan)?.into_iter().map(Timed::new).collect();
+    let mut units: Vec<Timed<Slave>> = instantiate(plan, &[])?
+        .into_iter()
+        .map(Timed::new)
+        .collect();
     let stats = run_units(plan, &mut units, out, progress)?;
     let busy = units.iter().map(|u| u.busy).sum();
     let calls = units.iter().map(|u| u.calls).sum();
@@ -58,13 +72,16 @@ pub fn run_profiled(
 }
 
 /// Instantiates every FMU of the plan, sets its start values and enters initialisation.
-fn instantiate(plan: &Plan) -> Result<Vec<Slave>, String> {
+fn instantiate(plan: &Plan, overrides: &[scenario::Override]) -> Result<Vec<Slave>, String> {
     let mut units = Vec::with_capacity(plan.instances.len());
-    for inst in &plan.instances {
+    for (i, inst) in plan.instances.iter().enumerate() {
         let mut s = Slave::instantiate(&inst.fmu, &inst.name)?;
         s.setup(plan.sim.start)?;
         for (v, x) in &inst.starts {
             s.set_start(v, *x)?;
+        }
+        for o in overrides.iter().filter(|o| o.instance == i) {
+            s.set_start(&o.variable, o.value)?;
         }
         s.enter_initialization()?;
         units.push(s);

@@ -37,6 +37,27 @@ enum Command {
         #[arg(long)]
         profile: bool,
     },
+    /// Run a scenario once per value of one start value, in parallel; one CSV per point plus
+    /// index.csv in the output folder.
+    Sweep {
+        scenario: PathBuf,
+        /// The start value to vary, "instance.variable" (a parameter, input or initial state).
+        #[arg(long)]
+        parameter: String,
+        #[arg(long, allow_negative_numbers = true)]
+        from: f64,
+        #[arg(long, allow_negative_numbers = true)]
+        to: f64,
+        /// Number of points, from and to included.
+        #[arg(long, default_value_t = 11)]
+        count: usize,
+        /// Output folder (default: results/<scenario>_sweep).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Parallel runs (default: all cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+    },
     /// Check a scenario against its FMUs without running it.
     Validate { scenario: PathBuf },
     /// Show an FMU's variables, units and capabilities.
@@ -150,6 +171,68 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 );
             }
             Ok(())
+        }
+        Command::Sweep {
+            scenario,
+            parameter,
+            from,
+            to,
+            count,
+            out,
+            jobs,
+        } => {
+            let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            let stem = scenario
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            let dir = out.unwrap_or_else(|| PathBuf::from("results").join(format!("{stem}_sweep")));
+            let values = drillcosim::sweep::linspace(from, to, count);
+            let bar = indicatif::ProgressBar::new(values.len() as u64);
+            bar.set_style(
+                indicatif::ProgressStyle::with_template(
+                    "{bar:40} {pos}/{len} runs, {elapsed} (eta {eta})",
+                )
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            );
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(jobs.unwrap_or(0))
+                .build()
+                .map_err(|e| Failure::Input(format!("--jobs: {e}")))?;
+            let start = std::time::Instant::now();
+            let results = pool
+                .install(|| {
+                    drillcosim::sweep::run(&plan, &parameter, &values, &dir, &|k| {
+                        bar.set_position(k as u64)
+                    })
+                })
+                .map_err(Failure::Input)?;
+            bar.finish_and_clear();
+            let failed: Vec<_> = results.iter().filter(|r| r.error.is_some()).collect();
+            eprintln!(
+                "{}: {} runs of {parameter} in [{from}, {to}] in {:.1} s → {}/index.csv",
+                scenario.display(),
+                results.len(),
+                start.elapsed().as_secs_f64(),
+                dir.display()
+            );
+            for r in &failed {
+                eprintln!(
+                    "  point {} ({parameter} = {}): {}",
+                    r.index,
+                    r.value,
+                    r.error.as_deref().unwrap_or("")
+                );
+            }
+            if failed.is_empty() {
+                Ok(())
+            } else {
+                Err(Failure::Run(format!(
+                    "{} of {} runs failed (listed above)",
+                    failed.len(),
+                    results.len()
+                )))
+            }
         }
         Command::Validate { scenario } => {
             let plan = scenario::load(&scenario).map_err(Failure::Input)?;

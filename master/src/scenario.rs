@@ -188,6 +188,14 @@ pub struct Constraint {
     pub label: String,
 }
 
+/// A start value set on top of the scenario's (a sweep's parameter point).
+#[derive(Clone, Debug)]
+pub struct Override {
+    pub instance: usize,
+    pub variable: ScalarVariable,
+    pub value: f64,
+}
+
 /// A recorded variable.
 #[derive(Clone, Debug)]
 pub struct Recorded {
@@ -221,6 +229,45 @@ impl Plan {
             recorded: &self.recorded,
             order: &self.order,
         }
+    }
+
+    /// Resolves `instance.variable = value` as a start-value override, checked like the
+    /// scenario's own `[fmus.<name>.start]` entries.
+    pub fn override_start(&self, name: &str, value: f64) -> Result<Override, String> {
+        let (inst, var) = name
+            .split_once('.')
+            .ok_or_else(|| format!("{name:?} must be \"instance.variable\""))?;
+        let instance = self
+            .instances
+            .iter()
+            .position(|x| x.name == inst)
+            .ok_or_else(|| format!("{name}: no instance named {inst:?}"))?;
+        let md = self.instances[instance].fmu.md();
+        let v = md
+            .variable(var)
+            .ok_or_else(|| format!("{name}: {:?} has no variable {var:?}", md.model_name))?;
+        if !matches!(v.causality.as_str(), "parameter" | "input")
+            && !matches!(v.initial.as_deref(), Some("exact") | Some("approx"))
+        {
+            return Err(format!(
+                "{name} ({}) has no settable start value",
+                v.causality
+            ));
+        }
+        if v.ty() != Type::Real && value.fract() != 0.0 {
+            return Err(format!(
+                "{name} is a {:?}: {value} is not an integer",
+                v.ty()
+            ));
+        }
+        if !value.is_finite() {
+            return Err(format!("{name} = {value} is not finite"));
+        }
+        Ok(Override {
+            instance,
+            variable: v.clone(),
+            value,
+        })
     }
 
     /// `instance.variable` of a Real value reference, for messages.
