@@ -1,0 +1,100 @@
+//! The co-simulation of both seed-000 scenarios converges to the monolithic reference as the
+//! communication step shrinks, at the measured order (asserted loosely).
+
+use seed000_reference::{convergence, solve, Options, Point, Setup};
+use std::path::{Path, PathBuf};
+
+const STOP: f64 = 0.5;
+const DT_OUT: f64 = 8e-4;
+const STEPS: [f64; 4] = [4e-4, 2e-4, 1e-4, 5e-5];
+
+fn scenario(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios")
+        .join(name)
+}
+
+fn out_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("seed000_reference_{tag}_{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn print(tag: &str, points: &[Point]) {
+    println!("{tag}: h, error (max |y - y_ref| / range, y = x1, v1, phi1, w1), order");
+    for p in points {
+        println!("  {:.1e}  {:.4e}  {:?}", p.step, p.error, p.order);
+    }
+}
+
+/// Measured at STOP = 0.5 s, h = 4e-4, 2e-4, 1e-4, 5e-5 (errors 1.99e-1, 9.66e-2, 4.08e-2,
+/// 1.72e-2 internal; 1.81e-1, 5.00e-2, 2.85e-2, 1.71e-2 external): pairwise orders 1.04, 1.24,
+/// 1.24 internal and 1.85, 0.81, 0.74 external; overall (4e-4 to 5e-5) 1.18 and 1.13.
+/// Asserted loosely: the error falls at every halving, each pairwise order is at least 0.7 of
+/// the smallest measured one (`pair`), the overall order at least 0.7 of the measured one
+/// (`overall`), and the finest error is below 3 % of the signal ranges.
+fn check(tag: &str, points: &[Point], pair: f64, overall: f64) {
+    print(tag, points);
+    for w in points.windows(2) {
+        assert!(w[1].error < w[0].error, "{tag}: error grew {w:?}");
+        let o = w[1].order.unwrap();
+        assert!(o >= 0.7 * pair, "{tag}: order {o} < 0.7 * {pair}");
+    }
+    let (first, last) = (points[0], points[points.len() - 1]);
+    let o = (first.error / last.error).ln() / (first.step / last.step).ln();
+    println!("  {tag}: overall order {o:.3}");
+    assert!(
+        o >= 0.7 * overall,
+        "{tag}: overall order {o} < 0.7 * {overall}"
+    );
+    assert!(last.error < 0.03, "{tag}: finest error {}", last.error);
+}
+
+#[test]
+fn cosimulation_converges_to_the_monolithic_reference() {
+    let mut internal = drillcosim::scenario::load(&scenario("seed000_internal.toml")).unwrap();
+    let mut external = drillcosim::scenario::load(&scenario("seed000_external.toml")).unwrap();
+    let setup = Setup::from_plan(&internal).unwrap();
+    let other = Setup::from_plan(&external).unwrap();
+    // Both scenarios are the same continuous problem.
+    assert_eq!(setup.tool, other.tool);
+    assert_eq!(setup.bit, other.bit);
+    assert_eq!(setup.initial, other.initial);
+    let opts = Options {
+        dt_out: DT_OUT,
+        ..Options::default()
+    };
+    let reference = solve(&setup, &opts, STOP).unwrap();
+    // The seed's phenomenon: the bit speed swings from below 1/3 to twice the spindle speed
+    // (2 pi rad/s) within 0.5 s (it sticks, w1 < 0.1 rad/s, in longer runs).
+    let w1 = reference.column("tool.w1 [rad/s]").unwrap();
+    let (lo, hi) = w1[w1.len() / 4..]
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(l, h), x| (l.min(*x), h.max(*x)));
+    assert!(lo < 2.0 && hi > 12.0, "no stick-slip: w1 in [{lo}, {hi}]");
+
+    let dir = out_dir("internal");
+    let pi = convergence(
+        &mut internal,
+        &reference,
+        &STEPS,
+        STOP,
+        DT_OUT,
+        &dir,
+        "internal",
+    )
+    .unwrap();
+    let dir = out_dir("external");
+    let pe = convergence(
+        &mut external,
+        &reference,
+        &STEPS,
+        STOP,
+        DT_OUT,
+        &dir,
+        "external",
+    )
+    .unwrap();
+    check("internal", &pi, 1.04, 1.18);
+    check("external", &pe, 0.74, 1.13);
+}
