@@ -7,7 +7,8 @@ use crate::constraint::Solver;
 use crate::delay::{self, DelayBuffer, Sample};
 use crate::recorder::Observer;
 use crate::scenario::{
-    Algorithm, Connection, Constraint, Delay, DelayKind, Extrapolation, Recorded, Simulation,
+    Algorithm, Connection, Constraint, Delay, DelayKind, Extrapolation, Iteration, Recorded,
+    Simulation,
 };
 use crate::slave::Unit;
 
@@ -192,6 +193,8 @@ struct State {
     now: Vec<Sample>,
     delayed: Vec<f64>,
     solver: Option<Solver>,
+    /// The Newton coupling's solver (its Jacobian carries over steps).
+    coupling_solver: Option<Solver>,
     buf: Vec<f64>,
     scratch: Vec<f64>,
     slopes: Vec<f64>,
@@ -469,6 +472,7 @@ pub fn run<U: Unit>(
         now: Vec::new(),
         delayed: vec![0.0; c.delays.len()],
         solver: None,
+        coupling_solver: None,
         buf: Vec::new(),
         scratch: Vec::new(),
         slopes: Vec::new(),
@@ -509,7 +513,9 @@ pub fn run<U: Unit>(
     let steps = ((sim.stop - sim.start) / h).round() as usize;
     for k in 0..steps {
         let t = sim.start + k as f64 * h;
-        let result = if sim.iterations > 1 {
+        let result = if sim.iterations > 1 && sim.iteration == Iteration::Newton {
+            newton(units, c, &mut s, t, h, sim, names)
+        } else if sim.iterations > 1 {
             iterate(units, c, &mut s, t, h, sim, &mut stats, names)
         } else {
             step(units, c, &mut s, t, h, sim, names)
@@ -534,6 +540,10 @@ pub fn run<U: Unit>(
     if let Some(solver) = &s.solver {
         stats.constraint_unconverged = solver.unconverged;
         stats.constraint_evaluations = solver.evaluations;
+    }
+    if let Some(solver) = &s.coupling_solver {
+        stats.unconverged = solver.unconverged;
+        stats.sweeps = solver.evaluations;
     }
     stats.delay_truncated = s.buffers.iter().filter(|b| b.truncated).count();
     Ok(stats)
@@ -606,4 +616,110 @@ fn iterate<U: Unit>(
     }
     stats.unconverged += 1;
     Ok(())
+}
+
+/// One step with Newton coupling: the unknowns are the end-of-step values of every input driven
+/// by a connection; each input runs linearly from its t_k value to its unknown over the step
+/// (held at the unknown where the unit cannot interpolate); the residual is unknown minus what
+/// the outputs at t_{k+1} give. Delayed inputs are set as in an ordinary step.
+fn newton<U: Unit>(
+    units: &mut [U],
+    c: &Coupling,
+    s: &mut State,
+    t: f64,
+    h: f64,
+    sim: &Simulation,
+    names: &Namer,
+) -> Result<(), String> {
+    let n = units.len();
+    let foh = sim.extrapolation == Extrapolation::Foh;
+    // Ordinary inputs first (values at t_k, foh slopes): the delayed ones keep these.
+    for i in 0..n {
+        set_inputs(units, c, s, i, h, foh)?;
+    }
+    let start: Vec<Vec<f64>> = (0..n).map(|i| s.last_in[i].clone()).collect();
+    // The unknowns: (unit, input index) of connection-driven inputs.
+    let slots: Vec<(usize, usize)> = (0..n)
+        .flat_map(|i| {
+            c.sources[i]
+                .iter()
+                .enumerate()
+                .filter(|(_, src)| matches!(src, Src::Output { .. }))
+                .map(move |(j, _)| (i, j))
+        })
+        .collect();
+    if slots.is_empty() {
+        for u in units.iter_mut() {
+            u.do_step(t, h)?;
+        }
+        return (0..n).try_for_each(|i| read(units, c, s, i, t + h, names));
+    }
+    for u in units.iter_mut() {
+        u.save()?;
+    }
+    let mut solver = s
+        .coupling_solver
+        .take()
+        .unwrap_or_else(|| Solver::new(slots.len()));
+    // Guess: the inputs held at their t_k values.
+    let guess: Vec<f64> = slots.iter().map(|&(i, j)| start[i][j]).collect();
+    solver.set_unknowns(&guess);
+    let tol: Vec<f64> = guess
+        .iter()
+        .map(|g| sim.tolerance * (1.0 + g.abs()))
+        .collect();
+    let mut fresh = true;
+    let result = {
+        let mut eval = |p: &[f64]| -> Result<Vec<f64>, String> {
+            if !fresh {
+                for u in units.iter_mut() {
+                    u.restore()?;
+                }
+            }
+            fresh = false;
+            for i in 0..n {
+                let ks: Vec<(usize, f64)> = slots
+                    .iter()
+                    .zip(p)
+                    .filter(|((ui, _), _)| *ui == i)
+                    .map(|((_, j), &v)| (*j, v))
+                    .collect();
+                if ks.is_empty() {
+                    continue;
+                }
+                let vrs: Vec<u32> = ks.iter().map(|&(j, _)| c.inputs[i][j]).collect();
+                if units[i].can_interpolate() {
+                    let u0: Vec<f64> = ks.iter().map(|&(j, _)| start[i][j]).collect();
+                    let slopes: Vec<f64> = ks.iter().map(|&(j, v)| (v - start[i][j]) / h).collect();
+                    units[i].set(&vrs, &u0)?;
+                    units[i].set_slopes(&vrs, &slopes)?;
+                } else {
+                    let vals: Vec<f64> = ks.iter().map(|&(_, v)| v).collect();
+                    units[i].set(&vrs, &vals)?;
+                }
+            }
+            for u in units.iter_mut() {
+                u.do_step(t, h)?;
+            }
+            for i in 0..n {
+                read(units, c, s, i, t + h, names)?;
+            }
+            Ok(slots
+                .iter()
+                .zip(p)
+                .map(|(&(i, j), &v)| match c.sources[i][j] {
+                    Src::Output {
+                        unit,
+                        k,
+                        gain,
+                        offset,
+                    } => v - (gain * s.out[unit][k] + offset),
+                    Src::Delay { .. } => 0.0,
+                })
+                .collect())
+        };
+        solver.solve(h, false, &tol, &mut eval)
+    };
+    s.coupling_solver = Some(solver);
+    result
 }

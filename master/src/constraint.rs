@@ -43,6 +43,11 @@ impl Solver {
         &self.p
     }
 
+    /// Sets the starting guess of the next solve (without the rate-mode continuation).
+    pub fn set_unknowns(&mut self, p: &[f64]) {
+        self.p.copy_from_slice(p);
+    }
+
     /// Solves r(p) = 0 to |rᵢ| ≤ tolᵢ. `rate_mode`: unknowns come in (λ₀, λ̇) pairs and the
     /// guess continues the last step's line to its end. `eval` redoes the step for p.
     pub fn solve(

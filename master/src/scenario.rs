@@ -107,6 +107,22 @@ pub struct Simulation {
     pub iterations: usize,
     #[serde(default = "tolerance")]
     pub tolerance: f64,
+    /// How iterations solve the coupling: fixed-point sweeps, or Newton on the coupled inputs.
+    #[serde(default)]
+    pub iteration: Iteration,
+}
+
+/// The iterative coupling's method (with `iterations` > 1).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Iteration {
+    /// Jacobi sweeps until the coupled outputs stop changing: contracts only when the loop gain
+    /// over a step is below 1 (not for stiff couplings).
+    #[default]
+    FixedPoint,
+    /// Newton–Broyden on the coupled inputs' end-of-step values (interface Jacobian by finite
+    /// differences with rollback, then rank-one updates): stable for stiff couplings.
+    Newton,
 }
 
 impl Default for Output {

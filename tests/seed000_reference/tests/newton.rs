@@ -1,0 +1,45 @@
+//! The paper's narrow friction bands (the bit's smooth signs over 1e-4 m/s and 0.1 rad/s act as
+//! dampers of ~4e7 N·s/m on a ~510 kg effective mass): explicit coupling is unstable above
+//! h ≈ 3e-5 s, Newton coupling of the bit loads resolves them at 1 ms.
+
+use drillcosim::scenario::{Algorithm, Iteration};
+use seed000_reference::{cosimulate, error, set_start, solve, Options, Setup, KINEMATICS};
+use std::path::Path;
+
+#[test]
+fn newton_coupling_resolves_the_narrow_friction_bands_that_explicit_coupling_cannot() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/seed000_internal.toml");
+    let mut plan = drillcosim::scenario::load(&path).unwrap();
+    set_start(&mut plan, "bit.v_eps_axial", 1e-4).unwrap();
+    set_start(&mut plan, "bit.omega_eps", 0.1).unwrap();
+    let (stop, h, dt_out) = (0.5, 1e-3, 1e-3);
+    let setup = Setup::from_plan(&plan).unwrap();
+    let opts = Options {
+        dt_out,
+        ..Options::default()
+    };
+    let reference = solve(&setup, &opts, stop).unwrap();
+    let dir = std::env::temp_dir().join(format!("seed000_newton_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+
+    plan.sim.algorithm = Algorithm::GaussSeidel;
+    let explicit = cosimulate(&mut plan, h, stop, dt_out, &dir.join("gs.csv")).unwrap();
+    let e_explicit = error(&explicit, &reference, &KINEMATICS).unwrap();
+
+    plan.sim.algorithm = Algorithm::Jacobi;
+    plan.sim.iterations = 20;
+    plan.sim.iteration = Iteration::Newton;
+    plan.sim.tolerance = 1e-9;
+    let newton = cosimulate(&mut plan, h, stop, dt_out, &dir.join("newton.csv")).unwrap();
+    let e_newton = error(&newton, &reference, &KINEMATICS).unwrap();
+    println!("narrow bands, h = 1 ms, 0.5 s: explicit Gauss-Seidel error {e_explicit:.3e}, Newton {e_newton:.3e} (of the signal ranges)");
+    // Measured: explicit ~2 (it is wrong by the whole range: the friction "damper" is integrated
+    // unstably), Newton ~4e-2 (1 s run; 2e-3 at 0.2 ms). Asserted: explicit beyond 50 % of the
+    // range, Newton within 10 %, i.e. at least 5× better.
+    assert!(
+        e_explicit > 0.5,
+        "explicit coupling unexpectedly accurate: {e_explicit}"
+    );
+    assert!(e_newton < 0.1, "Newton coupling error {e_newton}");
+    assert!(e_newton * 5.0 < e_explicit);
+}
