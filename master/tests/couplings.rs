@@ -5,7 +5,7 @@
 use drillcosim::algorithm::{run, Coupling, Elements};
 use drillcosim::recorder::Observer;
 use drillcosim::scenario::{
-    Algorithm, Constraint, Delay, DelayKind, Extrapolation, Recorded, Simulation,
+    Algorithm, Constraint, Delay, DelayKind, Extrapolation, Iteration, Recorded, Simulation,
 };
 use drillcosim::slave::Unit;
 
@@ -96,6 +96,7 @@ fn sim(stop: f64, step: f64, extrapolation: Extrapolation) -> Simulation {
         extrapolation,
         iterations: 1,
         tolerance: 1e-8,
+        iteration: Iteration::FixedPoint,
     }
 }
 

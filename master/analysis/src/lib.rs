@@ -3,4 +3,6 @@
 //! Plain Rust over `&[f64]` series: no FMI, no I/O besides the CSV reader and the plot writers.
 
 pub mod chaos;
+pub mod csv_series;
+pub mod plot;
 pub mod signal;
