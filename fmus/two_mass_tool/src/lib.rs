@@ -11,7 +11,9 @@ const MODES: &str = "Morse-cone constraint: 0 = internal (λ solved in the FMU, 
 Baumgarte drift control), 1 = external (λ is the input lambda_in; the master enforces g = 0)";
 const SPINDLE: &str =
     "Spindle motion: 0 = integrate the speed inputs v3, w3 (standalone, constant \
-speeds by default), 1 = take the positions from the inputs x3, phi3 (coupled to a drill string)";
+speeds by default), 1 = take the positions from the inputs x3, phi3 (coupled to a drill string), \
+2 = angle from the input phi3, axial position integrated from v3 (a drill string that drives \
+the rotation while the feed is a constant rate of penetration)";
 
 variables! {
     pub enum V {
@@ -27,13 +29,13 @@ variables! {
         d => Variable::parameter(1.0e-3, "m/rad", "Morse-cone parameter d: x2 - x1 = d (phi2 - phi1) (eq 5)").range(1e-8, 1.0),
         baumgarte => Variable::parameter(50.0, "rad/s", "Natural frequency of the critically damped Baumgarte drift control (internal constraint)").range(0.0, 1e5),
         constraint => Variable::integer(0, 0, 1, MODES),
-        spindle_mode => Variable::integer(0, 0, 1, SPINDLE),
+        spindle_mode => Variable::integer(0, 0, 2, SPINDLE),
         F_bit => Variable::input(0.0, "N", "Axial force on the bit along +x (= -P of eq 13: a resisting WOB is negative)"),
         T_bit => Variable::input(0.0, "N.m", "Torque on the bit along +phi (= -M of eq 13: a resisting torque is negative)"),
         v3 => Variable::input(10.0 / 3600.0, "m/s", "Spindle axial speed (default 10 m/h rate of penetration)"),
         w3 => Variable::input(std::f64::consts::TAU, "rad/s", "Spindle angular speed (default 60 rpm)"),
         x3 => Variable::input(0.0, "m", "Spindle axial position (used when spindle_mode = 1)"),
-        phi3 => Variable::input(0.0, "rad", "Spindle angle (used when spindle_mode = 1)"),
+        phi3 => Variable::input(0.0, "rad", "Spindle angle (used when spindle_mode = 1 or 2)"),
         lambda_in => Variable::input(0.0, "N", "Morse-cone multiplier lambda (used when constraint = 1)"),
         x1 => Variable::state(0.0, "m", "Bit axial position (positive down)"),
         v1 => Variable::state(0.0, "m/s", "Bit axial velocity"),
@@ -43,7 +45,7 @@ variables! {
         w1 => Variable::state(0.0, "rad/s", "Bit angular velocity"),
         phi2 => Variable::state(0.0, "rad", "Pipe angle"),
         w2 => Variable::state(0.0, "rad/s", "Pipe angular velocity"),
-        xs => Variable::state(0.0, "m", "Spindle axial position integrated from v3 (spindle_mode = 0)").hidden(),
+        xs => Variable::state(0.0, "m", "Spindle axial position integrated from v3 (spindle_mode = 0 or 2)").hidden(),
         phis => Variable::state(0.0, "rad", "Spindle angle integrated from w3 (spindle_mode = 0)").hidden(),
         der_x1 => Variable::derivative(V::x1 as usize, "m/s", "Derivative of x1"),
         der_v1 => Variable::derivative(V::v1 as usize, "m/s2", "Bit axial acceleration"),
@@ -72,7 +74,8 @@ variables! {
 pub struct TwoMassTool {
     p: Params,
     external: bool,
-    spindle_from_inputs: bool,
+    /// 0 integrate v3 and w3; 1 positions from inputs; 2 angle from input, feed from v3.
+    spindle_mode: i64,
 }
 
 impl TwoMassTool {
@@ -84,10 +87,10 @@ impl TwoMassTool {
     }
 
     fn spindle(&self, v: &Values) -> Spindle {
-        let (x3, phi3) = if self.spindle_from_inputs {
-            (v[V::x3], v[V::phi3])
-        } else {
-            (v[V::xs], v[V::phis])
+        let (x3, phi3) = match self.spindle_mode {
+            1 => (v[V::x3], v[V::phi3]),
+            2 => (v[V::xs], v[V::phi3]),
+            _ => (v[V::xs], v[V::phis]),
         };
         Spindle {
             x3,
@@ -133,7 +136,7 @@ impl Model for TwoMassTool {
         let m = TwoMassTool {
             p: params_from(v),
             external: v.int(V::constraint) == 1,
-            spindle_from_inputs: v.int(V::spindle_mode) == 1,
+            spindle_mode: v.int(V::spindle_mode),
         };
         if !m.external {
             // Start on the constraint manifold: project inconsistent initial states.
