@@ -96,6 +96,15 @@ impl Loaded {
             .collect()
     }
 
+    /// The default experiment's communication step (1 ms when it has none).
+    pub fn step_size(&self) -> f64 {
+        self.md()
+            .default_experiment
+            .as_ref()
+            .and_then(|e| e.step_size)
+            .unwrap_or(1e-3)
+    }
+
     pub fn outputs(&self) -> Vec<u32> {
         self.vrs("output", None, Type::Real)
     }

@@ -3,7 +3,7 @@
 //! FMU state round-trips exactly, instances are independent across threads, nothing leaks.
 
 use drillcosim::model_description::Type;
-use fmi_conformance::{all_fmus, Inst, Loaded};
+use fmi_conformance::{all_fmus, Inst};
 use fmu_runtime::abi::*;
 
 /// Asserts `status` is fmi2Error and that the FMU logged an error mentioning `needle`.
@@ -19,14 +19,6 @@ fn refused(inst: &Inst, status: fmi2Status, needle: &str) {
         "{}: logged {msg:?}, expected it to mention {needle:?}",
         inst.fmu.name
     );
-}
-
-fn step_size(f: &Loaded) -> f64 {
-    f.md()
-        .default_experiment
-        .as_ref()
-        .and_then(|e| e.step_size)
-        .unwrap_or(1e-3)
 }
 
 #[test]
@@ -77,7 +69,7 @@ fn illegal_call_sequences_are_refused() {
         refused(&i, i.set(&outs[..1], &[0.0]), "cannot be set");
         // Still usable after refused calls: a legal step works.
         assert_eq!(
-            i.step(0.0, step_size(&f)),
+            i.step(0.0, f.step_size()),
             FMI2_OK,
             "{}: {:?}",
             f.name,
@@ -85,11 +77,11 @@ fn illegal_call_sequences_are_refused() {
         );
         // The communication point must be the instance's time.
         refused(&i, i.step(5.0, 0.01), "currentCommunicationPoint");
-        refused(&i, i.step(step_size(&f), -1.0), "step size");
+        refused(&i, i.step(f.step_size(), -1.0), "step size");
         unsafe {
             assert_eq!((f.api.terminate)(i.c), FMI2_OK);
         }
-        refused(&i, i.step(step_size(&f), 0.01), "fmi2DoStep");
+        refused(&i, i.step(f.step_size(), 0.01), "fmi2DoStep");
     }
 }
 
@@ -238,7 +230,7 @@ fn bad_arguments_are_errors_not_crashes() {
 #[test]
 fn fmu_state_round_trips_exactly() {
     for f in all_fmus() {
-        let h = step_size(&f);
+        let h = f.step_size();
         let i = f.instance(FMI2_CO_SIMULATION);
         assert_eq!(i.init(), FMI2_OK);
         i.run(0.0, h, 50);
@@ -303,7 +295,7 @@ fn fmu_state_round_trips_exactly() {
 #[test]
 fn instances_in_two_threads_match_one_alone() {
     for f in all_fmus() {
-        let h = step_size(&f);
+        let h = f.step_size();
         let alone = {
             let i = f.instance(FMI2_CO_SIMULATION);
             assert_eq!(i.init(), FMI2_OK);

@@ -4,14 +4,6 @@
 use fmi_conformance::{all_fmus, Loaded};
 use fmu_runtime::abi::*;
 
-fn step_size(f: &Loaded) -> f64 {
-    f.md()
-        .default_experiment
-        .as_ref()
-        .and_then(|e| e.step_size)
-        .unwrap_or(1e-3)
-}
-
 fn rss_bytes() -> usize {
     let statm = std::fs::read_to_string("/proc/self/statm").unwrap();
     let pages: usize = statm.split_whitespace().nth(1).unwrap().parse().unwrap();
@@ -22,7 +14,7 @@ fn rss_bytes() -> usize {
 fn cycle(f: &Loaded, free: bool) {
     let i = f.instance(FMI2_CO_SIMULATION);
     assert_eq!(i.init(), FMI2_OK);
-    assert_eq!(i.step(0.0, step_size(f)), FMI2_OK);
+    assert_eq!(i.step(0.0, f.step_size()), FMI2_OK);
     let mut s: fmi2FMUstate = std::ptr::null_mut();
     unsafe {
         (f.api.get_fmu_state)(i.c, &mut s);
