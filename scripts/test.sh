@@ -4,6 +4,7 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 set -e
+scripts/install_system_deps.sh
 scripts/setup_venv.sh
 scripts/build_fmus.sh
 set +e

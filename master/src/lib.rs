@@ -3,6 +3,7 @@
 //! drilling.
 
 pub mod algorithm;
+pub mod analyze;
 pub mod constraint;
 pub mod delay;
 pub mod fmi2;

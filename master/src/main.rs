@@ -58,6 +58,12 @@ enum Command {
         #[arg(long)]
         jobs: Option<usize>,
     },
+    /// Analyse a results CSV or a sweep folder: spectra, spectrograms, bands, phase portraits,
+    /// Poincaré sections, bifurcation diagrams (PNG + SVG plots).
+    Analyze {
+        #[command(subcommand)]
+        what: drillcosim::analyze::Analysis,
+    },
     /// Check a scenario against its FMUs without running it.
     Validate { scenario: PathBuf },
     /// Show an FMU's variables, units and capabilities.
@@ -234,6 +240,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 )))
             }
         }
+        Command::Analyze { what } => drillcosim::analyze::run(what).map_err(Failure::Input),
         Command::Validate { scenario } => {
             let plan = scenario::load(&scenario).map_err(Failure::Input)?;
             println!("{}: valid", scenario.display());

@@ -16,6 +16,7 @@ use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::ViridisRGB;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters_backend::{BackendColor, BackendCoord, DrawingErrorKind};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -382,7 +383,7 @@ impl Figure {
         }
         let keep_x = |x: f64| x.is_finite() && (self.x.scale == Scale::Linear || x > 0.0);
         let keep_y = |y: f64| y.is_finite() && (self.y.scale == Scale::Linear || y > 0.0);
-        let mut legend = false;
+        let mut legend: Vec<(String, RGBAColor)> = Vec::new();
         for (i, trace) in self.traces.iter().enumerate() {
             let colour = if self.traces.len() == 1 && self.heat_map.is_none() {
                 BLUE.to_rgba()
@@ -395,7 +396,7 @@ impl Figure {
                 .copied()
                 .filter(|&(x, y)| keep_x(x) && keep_y(y))
                 .collect();
-            let drawn = match trace.mark {
+            match trace.mark {
                 Mark::Line => chart
                     .draw_series(LineSeries::new(data, colour.stroke_width(2)))
                     .map_err(draw_err)?,
@@ -407,23 +408,56 @@ impl Figure {
                     .map_err(draw_err)?,
             };
             if let Some(name) = &trace.name {
-                legend = true;
-                drawn.label(name.as_str()).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(3))
-                });
+                legend.push((name.clone(), colour));
             }
         }
-        if legend {
-            chart
-                .configure_series_labels()
-                .label_font(("sans-serif", 14))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()
-                .map_err(draw_err)?;
+        if !legend.is_empty() {
+            draw_legend(&chart.plotting_area().strip_coord_spec(), &legend)?;
         }
         Ok(())
     }
+}
+
+/// A legend in the upper right corner of `area` (drawn here rather than by plotters, whose
+/// legend measures text with the font itself, which SVG must do without).
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[(String, RGBAColor)],
+) -> Result<(), PlotError> {
+    let style = TextStyle::from(("sans-serif", 14).into_font());
+    let mut width = 0;
+    let mut line_h = 0;
+    for (name, _) in entries {
+        let (w, h) = area.estimate_text_size(name, &style).map_err(draw_err)?;
+        width = width.max(w as i32);
+        line_h = line_h.max(h as i32);
+    }
+    let line_h = line_h + 6;
+    let (area_w, _) = area.dim_in_pixel();
+    let (box_w, box_h) = (width + 44, line_h * entries.len() as i32 + 8);
+    let (x0, y0) = (area_w as i32 - box_w - 10, 10);
+    area.draw(&Rectangle::new(
+        [(x0, y0), (x0 + box_w, y0 + box_h)],
+        WHITE.mix(0.85).filled(),
+    ))
+    .map_err(draw_err)?;
+    area.draw(&Rectangle::new(
+        [(x0, y0), (x0 + box_w, y0 + box_h)],
+        BLACK.stroke_width(1),
+    ))
+    .map_err(draw_err)?;
+    for (k, (name, colour)) in entries.iter().enumerate() {
+        let y = y0 + 4 + k as i32 * line_h + line_h / 2;
+        area.draw(&PathElement::new(
+            vec![(x0 + 8, y), (x0 + 30, y)],
+            colour.stroke_width(3),
+        ))
+        .map_err(draw_err)?;
+        let anchored = style.pos(Pos::new(HPos::Left, VPos::Center));
+        area.draw(&Text::new(name.clone(), (x0 + 36, y), anchored))
+            .map_err(draw_err)?;
+    }
+    Ok(())
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -70,8 +70,7 @@ pub fn flat_slope_range(
     let mut best: Option<(usize, usize, f64)> = None;
     for lo in 0..n {
         let (mut s, mut smin, mut smax) = (0.0, f64::INFINITY, f64::NEG_INFINITY);
-        for hi in lo..n {
-            let v = slopes[hi];
+        for (hi, &v) in slopes.iter().enumerate().skip(lo) {
             if !v.is_finite() || !allowed(hi) {
                 break;
             }

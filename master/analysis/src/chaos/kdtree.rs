@@ -4,12 +4,13 @@
 //!
 //! Why a k-d tree although MODELS.md warns that m = 6 defeats it: the cost of a k-d tree query
 //! grows with the *intrinsic* dimension of the data, not with the embedding dimension. A
-//! low-dimensional attractor (D2 ≈ 1–3) embedded in m = 6–10 keeps queries near-logarithmic;
-//! measured on Lorenz, 100k points, m = 10: all nearest neighbours in well under a second on
-//! two cores (see `scripts/bench_chaos.py`). Only data that fill the embedding space (white
-//! noise at large m) make it degrade towards brute force — and there every neighbour search
-//! degrades (box-assisted grids too, since all of them prune on a low-dimensional projection
-//! or bound). Memory is O(n·dim): the tree keeps one reordered copy of the coordinates.
+//! low-dimensional attractor (D2 ≈ 1–3) embedded in m = 6–10 keeps queries near-logarithmic.
+//! Measured (2 cores, Rosenstein LLE = one nearest-neighbour query per point, 100k points):
+//! Lorenz x at m = 6: 0.16 s, time ∝ N^0.7–1.1 from 10k to 100k (`scripts/bench_chaos.py`);
+//! white noise, the worst case because it fills the embedding space: m = 3 0.08 s, m = 6
+//! 0.6 s, m = 10 15 s. So m = 6 does not defeat it on attractors or even on noise; only noise
+//! at m ≈ 10 drifts towards brute force — where box-assisted grids, which prune on a 2–3-D
+//! projection, degrade too. Memory is O(n·dim): one reordered copy of the coordinates.
 //!
 //! Distances are "reduced": squared for the Euclidean norm, plain for the maximum norm, so
 //! comparisons never need a square root.
@@ -105,7 +106,7 @@ pub struct KdTree {
 impl KdTree {
     /// Builds the tree over points `0..n` of the flat array `points` (`n × dim`).
     pub fn new(points: &[f64], dim: usize, norm: Norm) -> Self {
-        assert!(dim > 0 && points.len() % dim == 0);
+        assert!(dim > 0 && points.len().is_multiple_of(dim));
         let n = points.len() / dim;
         assert!(n < u32::MAX as usize);
         let mut ids: Vec<u32> = (0..n as u32).collect();

@@ -76,7 +76,7 @@ impl Spectrum {
     /// `A`), `A²` for the DC and Nyquist bins.
     pub fn power(&self) -> Vec<f64> {
         let last = self.amplitude.len() - 1;
-        let even = self.nfft % 2 == 0;
+        let even = self.nfft.is_multiple_of(2);
         self.amplitude
             .iter()
             .enumerate()
@@ -216,7 +216,7 @@ impl Engine {
         let last = self.output.len() - 1;
         out.clear();
         out.extend(self.output.iter().enumerate().map(|(k, c)| {
-            let one_sided = if k == 0 || (nfft % 2 == 0 && k == last) {
+            let one_sided = if k == 0 || (nfft.is_multiple_of(2) && k == last) {
                 1.0
             } else {
                 2.0

@@ -61,7 +61,7 @@ impl Window {
     }
 
     /// The amplitude response at `offset` bins from a tone, relative to the response at the tone
-    /// (1 at offset 0): |Σ w[n] e^{−2πi·offset·n/N}| / Σ w[n], computed from the samples.
+    /// (1 at offset 0): `|Σ w[n] e^{−2πi·offset·n/N}| / Σ w[n]`, computed from the samples.
     pub fn relative_response(self, len: usize, offset: f64) -> f64 {
         let w = self.samples(len);
         let sum: f64 = w.iter().sum();

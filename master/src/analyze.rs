@@ -1,0 +1,636 @@
+//! `drillcosim analyze …`: the analysis toolkit (`drillcosim_analysis`) on a results CSV (ours
+//! or another tool's) or a sweep folder, writing PNG + SVG plots and printing the numbers.
+
+use clap::{Args, Subcommand};
+use drillcosim_analysis::csv_series::Series;
+use drillcosim_analysis::plot::{self, Figure};
+use drillcosim_analysis::signal::{
+    self, Band, Direction, Motion, Sampling, SpectrumOptions, Tolerance, Window,
+};
+use std::path::{Path, PathBuf};
+
+#[derive(Args, Clone)]
+pub struct Input {
+    /// Results CSV (header `time [s]`, `name [unit]` …; any CSV with a time column).
+    pub csv: PathBuf,
+    /// Column to analyse (full header name, `instance.variable`, or a unique variable name).
+    #[arg(long, short)]
+    pub column: String,
+    /// Analyse from this time on (drop the transient), s.
+    #[arg(long, default_value_t = f64::NEG_INFINITY, allow_negative_numbers = true)]
+    pub from: f64,
+    /// Up to this time, s.
+    #[arg(long, default_value_t = f64::INFINITY)]
+    pub to: f64,
+    /// Folder for the plots (default: results/analysis).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Subcommand, Clone)]
+pub enum Analysis {
+    /// Time series plot of one or more columns (comma-separated in --column).
+    Plot(Input),
+    /// One-sided amplitude spectrum (windowed FFT) and its largest peaks.
+    Spectrum {
+        #[command(flatten)]
+        input: Input,
+        /// hann, hamming, blackman, flattop or rectangular.
+        #[arg(long, default_value = "hann")]
+        window: String,
+        /// Highest frequency shown, Hz.
+        #[arg(long)]
+        fmax: Option<f64>,
+    },
+    /// Short-time Fourier transform as a heat map.
+    Spectrogram {
+        #[command(flatten)]
+        input: Input,
+        /// Segment length, s.
+        #[arg(long, default_value_t = 4.0)]
+        segment: f64,
+        /// Overlap of consecutive segments, fraction.
+        #[arg(long, default_value_t = 0.5)]
+        overlap: f64,
+        #[arg(long)]
+        fmax: Option<f64>,
+    },
+    /// Fraction of spectral energy in frequency bands (default: seed 000's stick-slip < 1 Hz,
+    /// loading 1–5 Hz, axial 1–10 Hz).
+    Bands {
+        #[command(flatten)]
+        input: Input,
+        /// A band as name:low:high (Hz); repeat for several.
+        #[arg(long)]
+        band: Vec<String>,
+    },
+    /// Phase portrait x against its rate (a rate column, else central differences).
+    Phase {
+        #[command(flatten)]
+        input: Input,
+        #[arg(long)]
+        rate: Option<String>,
+    },
+    /// Poincaré section: stroboscopic at a period, or crossings of a plane; the motion's period.
+    Poincare {
+        #[command(flatten)]
+        input: Input,
+        #[arg(long)]
+        rate: Option<String>,
+        /// Forcing period, s (stroboscopic section).
+        #[arg(long)]
+        period: Option<f64>,
+        /// Plane crossing instead: "column=level".
+        #[arg(long)]
+        plane: Option<String>,
+        /// Direction of the plane crossings: rising, falling or both.
+        #[arg(long, default_value = "rising")]
+        direction: String,
+    },
+    /// Chaos identification as seed 002 does it: delay by mutual information, dimension by Cao,
+    /// Rosenstein's largest Lyapunov exponent, Grassberger–Procaccia D2, Kaplan–Glass
+    /// determinism, cross-prediction stationarity; plots of the divergence curve and C(r).
+    Chaos {
+        #[command(flatten)]
+        input: Input,
+        /// Delay τ in samples (default: first minimum of the mutual information).
+        #[arg(long)]
+        tau: Option<usize>,
+        /// Embedding dimension (default: Cao's method).
+        #[arg(long)]
+        m: Option<usize>,
+        /// Theiler window in samples (default: τ·m).
+        #[arg(long)]
+        theiler: Option<usize>,
+        /// Take every n-th sample first.
+        #[arg(long, default_value_t = 1)]
+        every: usize,
+    },
+    /// Vibration severity I_c = a_rms^1.5 t_d^0.5 (seed 002) of an acceleration column.
+    Severity(Input),
+    /// Bifurcation diagram from a `drillcosim sweep` folder.
+    Bifurcation {
+        /// The sweep's folder (with index.csv).
+        dir: PathBuf,
+        #[arg(long, short)]
+        column: String,
+        /// Forcing period, s (stroboscopic sampling); without it the local maxima are used.
+        #[arg(long)]
+        period: Option<f64>,
+        /// Transient discarded at the start of every run, s.
+        #[arg(long, default_value_t = 0.0)]
+        transient: f64,
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+}
+
+fn read(input: &Input) -> Result<Series, String> {
+    Series::read(&input.csv).map_err(|e| format!("{}: {e}", input.csv.display()))
+}
+
+/// Time and values of a column within [from, to].
+fn window(
+    series: &Series,
+    name: &str,
+    from: f64,
+    to: f64,
+) -> Result<(Vec<f64>, Vec<f64>, String), String> {
+    let col = series.column(name).map_err(|e| e.to_string())?;
+    let (t, x): (Vec<f64>, Vec<f64>) = series
+        .time
+        .iter()
+        .zip(&col.values)
+        .filter(|(t, _)| **t >= from && **t <= to)
+        .map(|(t, x)| (*t, *x))
+        .unzip();
+    if t.len() < 4 {
+        return Err(format!(
+            "{name}: only {} samples between t = {from} and {to}",
+            t.len()
+        ));
+    }
+    Ok((t, x, col.label()))
+}
+
+fn out_dir(out: &Option<PathBuf>) -> Result<PathBuf, String> {
+    let d = out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("results/analysis"));
+    std::fs::create_dir_all(&d).map_err(|e| format!("{}: {e}", d.display()))?;
+    Ok(d)
+}
+
+fn stem(p: &Path) -> String {
+    p.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}
+
+/// Writes `fig` as PNG and SVG and prints where.
+fn save(fig: &Figure, dir: &Path, name: &str) -> Result<(), String> {
+    let safe: String = name
+        .chars()
+        .map(|c| {
+            if c.is_alphanumeric() || c == '.' || c == '_' || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    for ext in ["png", "svg"] {
+        let p = dir.join(format!("{safe}.{ext}"));
+        fig.save(&p).map_err(|e| format!("{}: {e}", p.display()))?;
+        println!("wrote {}", p.display());
+    }
+    Ok(())
+}
+
+pub fn run(a: Analysis) -> Result<(), String> {
+    match a {
+        Analysis::Plot(input) => {
+            let s = read(&input)?;
+            let names: Vec<&str> = input.column.split(',').map(str::trim).collect();
+            let mut cols = Vec::new();
+            let mut t = Vec::new();
+            let mut label = String::new();
+            for n in &names {
+                let (tt, x, l) = window(&s, n, input.from, input.to)?;
+                t = tt;
+                label = l;
+                cols.push((n.to_string(), x));
+            }
+            let refs: Vec<(&str, &[f64])> = cols
+                .iter()
+                .map(|(n, x)| (n.as_str(), x.as_slice()))
+                .collect();
+            let y = if names.len() == 1 {
+                label
+            } else {
+                String::new()
+            };
+            let fig = plot::time_series_figure(&stem(&input.csv), &t, &s.time_label(), &refs, &y);
+            save(
+                &fig,
+                &out_dir(&input.out)?,
+                &format!("{}_{}", stem(&input.csv), input.column),
+            )
+        }
+        Analysis::Spectrum {
+            input,
+            window: w,
+            fmax,
+        } => {
+            let s = read(&input)?;
+            let (_, x, label) = window(&s, &input.column, input.from, input.to)?;
+            let win =
+                Window::from_name(&w).ok_or_else(|| format!("--window {w}: unknown window"))?;
+            let spec = signal::spectrum(
+                &x,
+                s.dt,
+                &SpectrumOptions {
+                    window: win,
+                    ..Default::default()
+                },
+            )
+            .map_err(|e| format!("{}: {e}", input.column))?;
+            println!(
+                "{}: {} samples at dt = {} s, resolution {:.4} Hz, {:?} window",
+                input.column,
+                spec.n_samples,
+                s.dt,
+                spec.resolution(),
+                win
+            );
+            println!("  {:>12} {:>14}", "f [Hz]", "amplitude");
+            for p in spec.peaks(0.05, 8) {
+                println!("  {:>12.4} {:>14.6e}", p.frequency, p.amplitude_corrected);
+            }
+            let fig = plot::spectrum_figure(
+                &format!("{} — spectrum", input.column),
+                &spec,
+                &label,
+                fmax,
+                false,
+            );
+            save(
+                &fig,
+                &out_dir(&input.out)?,
+                &format!("{}_{}_spectrum", stem(&input.csv), input.column),
+            )
+        }
+        Analysis::Spectrogram {
+            input,
+            segment,
+            overlap,
+            fmax,
+        } => {
+            let s = read(&input)?;
+            let (t, x, label) = window(&s, &input.column, input.from, input.to)?;
+            let opts = signal::SpectrogramOptions::seconds(segment, overlap, s.dt);
+            let sg = signal::spectrogram(&x, t[0], s.dt, &opts)
+                .map_err(|e| format!("{}: {e}", input.column))?;
+            println!(
+                "{}: {} segments of {segment} s",
+                input.column,
+                sg.time.len()
+            );
+            let fig = plot::spectrogram_figure(
+                &format!("{} — spectrogram", input.column),
+                &sg,
+                &label,
+                fmax,
+                Some(60.0),
+            );
+            save(
+                &fig,
+                &out_dir(&input.out)?,
+                &format!("{}_{}_spectrogram", stem(&input.csv), input.column),
+            )
+        }
+        Analysis::Bands { input, band } => {
+            let s = read(&input)?;
+            let (_, x, _) = window(&s, &input.column, input.from, input.to)?;
+            let bands = if band.is_empty() {
+                Band::seed000()
+            } else {
+                band.iter()
+                    .map(|b| {
+                        let p: Vec<&str> = b.split(':').collect();
+                        match p.as_slice() {
+                            [n, lo, hi] => Ok(Band::new(
+                                n,
+                                lo.parse().map_err(|_| format!("--band {b}"))?,
+                                hi.parse().map_err(|_| format!("--band {b}"))?,
+                            )),
+                            _ => Err(format!("--band {b}: expected name:low:high")),
+                        }
+                    })
+                    .collect::<Result<_, _>>()?
+            };
+            let spec = signal::spectrum(&x, s.dt, &SpectrumOptions::default())
+                .map_err(|e| e.to_string())?;
+            println!(
+                "{}: energy fractions (of the whole spectrum; bands may overlap)",
+                input.column
+            );
+            for e in signal::band_energy(&spec, &bands) {
+                println!(
+                    "  {:<24} {:>8.4} … {:<8.4} Hz  {:>7.2} %",
+                    e.band.name,
+                    e.band.low,
+                    e.band.high,
+                    100.0 * e.fraction
+                );
+            }
+            Ok(())
+        }
+        Analysis::Phase { input, rate } => {
+            let s = read(&input)?;
+            let (t, x, label) = window(&s, &input.column, input.from, input.to)?;
+            let v = match &rate {
+                Some(r) => Some(window(&s, r, input.from, input.to)?),
+                None => None,
+            };
+            let pp = signal::phase_portrait(&t, &x, v.as_ref().map(|v| v.1.as_slice()))
+                .map_err(|e| e.to_string())?;
+            let v_label = v.map(|v| v.2).unwrap_or_else(|| format!("d/dt {label}"));
+            let fig = plot::phase_portrait_figure(
+                &format!("{} — phase portrait", input.column),
+                &pp,
+                &label,
+                &v_label,
+            );
+            save(
+                &fig,
+                &out_dir(&input.out)?,
+                &format!("{}_{}_phase", stem(&input.csv), input.column),
+            )
+        }
+        Analysis::Poincare {
+            input,
+            rate,
+            period,
+            plane,
+            direction,
+        } => {
+            let s = read(&input)?;
+            let (t, x, label) = window(&s, &input.column, input.from, input.to)?;
+            let v = match &rate {
+                Some(r) => window(&s, r, input.from, input.to)?.1,
+                None => signal::derivative(&t, &x).map_err(|e| e.to_string())?,
+            };
+            let section = match (period, &plane) {
+                // From one period in: the first sample's rate is a one-sided difference.
+                (Some(p), None) => signal::stroboscopic_section(&t, &x, &v, t[0] + p, p)
+                    .map_err(|e| e.to_string())?,
+                (None, Some(pl)) => {
+                    let (col, level) = pl
+                        .split_once('=')
+                        .ok_or_else(|| format!("--plane {pl}: expected column=level"))?;
+                    let level: f64 = level
+                        .trim()
+                        .parse()
+                        .map_err(|_| format!("--plane {pl}: bad level"))?;
+                    let (_, sv, _) = window(&s, col.trim(), input.from, input.to)?;
+                    let dir = match direction.as_str() {
+                        "rising" => Direction::Rising,
+                        "falling" => Direction::Falling,
+                        "both" => Direction::Both,
+                        d => return Err(format!("--direction {d}: rising, falling or both")),
+                    };
+                    signal::crossing_section(&t, &x, &v, &sv, level, dir)
+                        .map_err(|e| e.to_string())?
+                }
+                _ => {
+                    return Err(
+                        "give either --period (stroboscopic) or --plane column=level".into(),
+                    )
+                }
+            };
+            let tol = Tolerance::relative(1e-3, &x, &v);
+            match signal::classify_motion(&section.points, tol, 64) {
+                Motion::Periodic(n) => println!(
+                    "{}: {} section points, period-{n} motion",
+                    input.column,
+                    section.points.len()
+                ),
+                m => println!(
+                    "{}: {} section points, {m:?}",
+                    input.column,
+                    section.points.len()
+                ),
+            }
+            let fig = plot::poincare_figure(
+                &format!("{} — Poincaré section", input.column),
+                &section,
+                &label,
+                &format!("d/dt {label}"),
+            );
+            save(
+                &fig,
+                &out_dir(&input.out)?,
+                &format!("{}_{}_poincare", stem(&input.csv), input.column),
+            )
+        }
+        Analysis::Bifurcation {
+            dir,
+            column,
+            period,
+            transient,
+            out,
+        } => bifurcation(&dir, &column, period, transient, &out),
+        Analysis::Chaos {
+            input,
+            tau,
+            m,
+            theiler,
+            every,
+        } => chaos(&input, tau, m, theiler, every),
+        Analysis::Severity(input) => {
+            let s = read(&input)?;
+            let (_, a, label) = window(&s, &input.column, input.from, input.to)?;
+            let sev = drillcosim_analysis::chaos::severity(&a, s.dt);
+            println!(
+                "{label}: a_rms = {:.6e}, t_d = {:.3} s, I_c = a_rms^1.5 t_d^0.5 = {:.6e}",
+                sev.a_rms, sev.t_d, sev.i_c
+            );
+            Ok(())
+        }
+    }
+}
+
+fn bifurcation(
+    dir: &Path,
+    column: &str,
+    period: Option<f64>,
+    transient: f64,
+    out: &Option<PathBuf>,
+) -> Result<(), String> {
+    let index = dir.join("index.csv");
+    let text = std::fs::read_to_string(&index)
+        .map_err(|e| format!("{}: {e} (a `drillcosim sweep` folder?)", index.display()))?;
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .ok_or_else(|| format!("{}: empty", index.display()))?;
+    let parameter = header.split(',').nth(1).unwrap_or("parameter").to_string();
+    let mut runs = Vec::new();
+    for (k, line) in lines.enumerate() {
+        let cells: Vec<&str> = line.splitn(4, ',').collect();
+        let (value, file) = match cells.as_slice() {
+            [_, v, f, err] if err.trim_matches('"').is_empty() => (
+                v.parse::<f64>()
+                    .map_err(|_| format!("{}:{}: bad value", index.display(), k + 2))?,
+                f.to_string(),
+            ),
+            [_, v, _, err] => {
+                eprintln!(
+                    "skipping {parameter} = {v}: the run failed ({})",
+                    err.trim_matches('"')
+                );
+                continue;
+            }
+            _ => return Err(format!("{}:{}: malformed line", index.display(), k + 2)),
+        };
+        let s = Series::read(dir.join(&file)).map_err(|e| format!("{file}: {e}"))?;
+        let x = s
+            .values(column)
+            .map_err(|e| format!("{file}: {e}"))?
+            .to_vec();
+        runs.push((value, s.time.clone(), x));
+    }
+    let sweep: Vec<signal::SweepRun> = runs
+        .iter()
+        .map(|(p, t, x)| signal::SweepRun {
+            parameter: *p,
+            t,
+            x,
+            period,
+            section: None,
+        })
+        .collect();
+    let sampling = if period.is_some() {
+        Sampling::Stroboscopic { phase: 0.0 }
+    } else {
+        Sampling::Maxima
+    };
+    let opts = signal::BifurcationOptions {
+        transient,
+        ..Default::default()
+    };
+    let diagram =
+        signal::bifurcation_diagram(&sweep, sampling, &opts).map_err(|e| e.to_string())?;
+    for b in &diagram.branches {
+        println!("  {parameter} = {:<12.6} {:?}", b.parameter, b.motion);
+    }
+    let fig = plot::bifurcation_figure(
+        &format!("bifurcation of {column}"),
+        &diagram,
+        &parameter,
+        column,
+    );
+    save(
+        &fig,
+        &out_dir(out)?,
+        &format!("{}_{column}_bifurcation", stem(dir)),
+    )
+}
+
+fn chaos(
+    input: &Input,
+    tau: Option<usize>,
+    m: Option<usize>,
+    theiler: Option<usize>,
+    every: usize,
+) -> Result<(), String> {
+    use drillcosim_analysis::chaos as c;
+    let s = read(input)?;
+    let (_, x, label) = window(&s, &input.column, input.from, input.to)?;
+    let x: Vec<f64> = x.into_iter().step_by(every.max(1)).collect();
+    let dt = s.dt * every.max(1) as f64;
+    let tau = match tau {
+        Some(t) => t,
+        None => c::delay_by_mutual_information(&x, 200.min(x.len() / 10).max(2), 64)
+            .ok_or("no first minimum of the mutual information within 200 lags: give --tau")?,
+    };
+    let m = match m {
+        Some(m) => m,
+        None => c::cao(&x, tau, 12, tau, 0.05)
+            .m
+            .ok_or("Cao's E1 does not settle up to m = 12: give --m")?,
+    };
+    let theiler = theiler.unwrap_or(tau * m);
+    let traj_len = 10 * tau.max(2);
+    // The estimators need enough embedded vectors beyond the Theiler window and the divergence
+    // horizon: refuse clearly rather than fail inside them.
+    let vectors = x.len().saturating_sub((m - 1) * tau);
+    let needed = 2 * theiler + traj_len + 2;
+    if m == 0 || vectors < needed.max(50) {
+        return Err(format!(
+            "{}: {} samples give {vectors} delay vectors (m = {m}, τ = {tau}); the estimators need at least {} (Theiler window {theiler}, divergence horizon {traj_len}): use a longer record, --every to thin a finely sampled one, or smaller --tau/--m/--theiler",
+            input.column,
+            x.len(),
+            needed.max(50)
+        ));
+    }
+    println!("{label}: {} samples at dt = {dt} s; delay τ = {tau} samples, embedding m = {m}, Theiler window {theiler}", x.len());
+    let lle = c::largest_lyapunov(
+        &x,
+        Some(dt),
+        &c::LyapParams {
+            m,
+            tau,
+            theiler,
+            traj_len,
+            ..Default::default()
+        },
+    );
+    println!(
+        "  largest Lyapunov exponent (Rosenstein): {:.6} per sample, {:.6} per s (fit over steps {}–{}, {} reference points)",
+        lle.per_sample,
+        lle.per_second.unwrap_or(f64::NAN),
+        lle.fit.lo,
+        lle.fit.hi,
+        lle.refs
+    );
+    let d2 = c::correlation_dimension(
+        &x,
+        &c::D2Params {
+            m,
+            tau,
+            theiler,
+            ..Default::default()
+        },
+    );
+    match &d2.scaling {
+        Some(f) => println!("  correlation dimension D2 = {:.4} (scaling region r = {:.4e} … {:.4e})", f.slope, d2.radii[f.lo], d2.radii[f.hi]),
+        None => println!("  correlation dimension: no scaling region (no finite D2 plateau: noise-like at this m)"),
+    }
+    let kg = c::kaplan_glass_test(&x, m.min(4), tau, 8, 1);
+    println!("  Kaplan–Glass determinism κ = {:.3} (shuffled surrogate {:.3}; excess {:.3}: ≈0 random, →1 deterministic)", kg.data.kappa, kg.surrogate.kappa, kg.excess);
+    let cp = c::cross_prediction(&x, m, tau, 5, 4, 1, theiler);
+    println!(
+        "  cross-prediction over 5 segments: mean δ {:.4}, max {:.4} → {}",
+        cp.mean,
+        cp.max,
+        if cp.stationary {
+            "stationary (max < 2 × mean)"
+        } else {
+            "not stationary"
+        }
+    );
+    let dir = out_dir(&input.out)?;
+    let name = format!("{}_{}", stem(&input.csv), input.column);
+    let curve: Vec<(f64, f64)> = lle
+        .curve
+        .iter()
+        .enumerate()
+        .map(|(k, y)| (k as f64 * dt, *y))
+        .collect();
+    save(
+        &plot::line_figure(
+            &format!("{label} — mean log divergence (Rosenstein)"),
+            "time [s]",
+            "<ln d(t)>",
+            &curve,
+        ),
+        &dir,
+        &format!("{name}_lle"),
+    )?;
+    let cr: Vec<(f64, f64)> = d2
+        .radii
+        .iter()
+        .zip(&d2.c)
+        .filter(|(_, c)| **c > 0.0)
+        .map(|(r, c)| (*r, *c))
+        .collect();
+    save(
+        &plot::scatter_figure(&format!("{label} — correlation sum"), "r", "C(r)", &cr)
+            .log_x()
+            .log_y(),
+        &dir,
+        &format!("{name}_d2"),
+    )
+}

@@ -1,0 +1,108 @@
+//! `drillcosim analyze` end to end on a CSV it did not write: the numbers it prints and the
+//! plots it writes.
+
+use std::process::Command;
+
+fn drillcosim(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_drillcosim"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn spectrum_bands_and_poincare_from_a_foreign_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("signal.csv");
+    // 0.5 Hz amplitude 2 (stick-slip band) and 3 Hz amplitude 0.5 (loading band), 100 Hz, 40 s.
+    let mut text = String::from("t,torque (N.m)\n");
+    for k in 0..4000 {
+        let t = k as f64 * 0.01;
+        let y = 2.0 * (std::f64::consts::TAU * 0.5 * t).sin()
+            + 0.5 * (std::f64::consts::TAU * 3.0 * t).sin();
+        text.push_str(&format!("{t},{y}\n"));
+    }
+    std::fs::write(&csv, text).unwrap();
+    let out = dir.path().join("plots");
+    let (ok, stdout, stderr) = drillcosim(&[
+        "analyze",
+        "spectrum",
+        csv.to_str().unwrap(),
+        "-c",
+        "torque",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    // The two largest peaks, frequency and amplitude, in that order (Hann, 0.025 Hz bins: the
+    // tones sit on bins, so the corrected amplitudes are within 1 %).
+    let peaks: Vec<(f64, f64)> = stdout
+        .lines()
+        .filter_map(|l| {
+            let v: Vec<f64> = l
+                .split_whitespace()
+                .filter_map(|w| w.parse().ok())
+                .collect();
+            (v.len() == 2).then(|| (v[0], v[1]))
+        })
+        .collect();
+    assert!(peaks.len() >= 2, "{stdout}");
+    assert!(
+        (peaks[0].0 - 0.5).abs() < 0.01 && (peaks[0].1 - 2.0).abs() < 0.02,
+        "{peaks:?}"
+    );
+    assert!(
+        (peaks[1].0 - 3.0).abs() < 0.01 && (peaks[1].1 - 0.5).abs() < 0.005,
+        "{peaks:?}"
+    );
+    for ext in ["png", "svg"] {
+        let p = out.join(format!("signal_torque_spectrum.{ext}"));
+        assert!(
+            std::fs::metadata(&p)
+                .map(|m| m.len() > 1000)
+                .unwrap_or(false),
+            "{} missing",
+            p.display()
+        );
+    }
+    let (ok, stdout, stderr) =
+        drillcosim(&["analyze", "bands", csv.to_str().unwrap(), "-c", "torque"]);
+    assert!(ok, "{stderr}");
+    // Power splits as amplitude²: 4 : 0.25 → 94.1 % below 1 Hz, 5.9 % in 1–5 Hz.
+    let frac = |band: &str| -> f64 {
+        let line = stdout.lines().find(|l| l.contains(band)).unwrap();
+        line.split_whitespace()
+            .rev()
+            .nth(1)
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    assert!((frac("stick-slip") - 94.12).abs() < 0.5, "{stdout}");
+    assert!((frac("loading") - 5.88).abs() < 0.5, "{stdout}");
+    // Stroboscopic at the 2 s period of the slow tone: the 3 Hz tone repeats too → period 1.
+    let (ok, stdout, stderr) = drillcosim(&[
+        "analyze",
+        "poincare",
+        csv.to_str().unwrap(),
+        "-c",
+        "torque",
+        "--period",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.contains("period-1"), "{stdout}");
+    // A column that is not there: a clear error listing what is, exit code 2.
+    let (ok, _, stderr) = drillcosim(&["analyze", "spectrum", csv.to_str().unwrap(), "-c", "rpm"]);
+    assert!(
+        !ok && stderr.contains("rpm") && stderr.contains("torque"),
+        "{stderr}"
+    );
+}
