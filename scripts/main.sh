@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The main job: builds the FMUs and the master, and runs the project's scenarios through the
-# drillcosim master (seed 002: torsional chain + RSS + Spanos bit; seed 000: tool + bit with the
-# Morse-cone constraint and the depth-of-cut delay buffer), writing results/<scenario>.csv and a
-# plot of each; plus every FMU's default experiment (fmpy).
+# drillcosim master (the full string first; seed 002: torsional chain + RSS + Spanos bit;
+# seed 000: tool + bit with the Morse-cone constraint and the depth-of-cut delay buffer, in both
+# coupling variants), writing results/<scenario>.csv, plots and a spectrum; plus every FMU's
+# default experiment (fmpy).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup_venv.sh
@@ -12,6 +13,14 @@ scenario=scenarios/seed002_rss_chain.toml
 .venv/bin/python scripts/plot_csv.py results/seed002_rss_chain.csv \
     --columns chain.Omega chain.omega chain.twist bit.T_bit rss.T_Y rss.N chain.P_in bit.delta_c \
     --title "Seed 002: torsional chain + RSS + Spanos bit (drillcosim master)"
+# The full string, the most complete scenario: TorsionChain + RssActuator + TwoMassTool +
+# BitRock, with the depth-of-cut delay buffer and the Morse-cone constraint in the master.
+./target/release/drillcosim run scenarios/full_string.toml --out results/full_string.csv
+.venv/bin/python scripts/plot_csv.py results/full_string.csv \
+    --columns chain.Omega chain.omega chain.twist tool.w1 tool.x1 tool.lambda bit.WOB bit.TOB rss.T_Y \
+    --title "Full string: chain + RSS + two-mass tool + bit (drillcosim master)"
+./target/release/drillcosim analyze spectrum results/full_string.csv -c tool.w1 --from 1 --fmax 20
+./target/release/drillcosim analyze bands results/full_string.csv -c tool.w1 --from 1
 # Seed 000, both coupling paths: the master's Morse-cone constraint and delay buffer, and the
 # same couplings inside the FMUs.
 for variant in external internal; do
