@@ -108,6 +108,22 @@ pub enum Analysis {
     },
     /// Vibration severity I_c = a_rms^1.5 t_d^0.5 (seed 002) of an acceleration column.
     Severity(Input),
+    /// Risk index F_r of seed 002 eq 27 over consecutive data sets of one record: the LLE of
+    /// --column and the severity of --accel (default: the time derivative of --column) per set.
+    Risk {
+        #[command(flatten)]
+        input: Input,
+        /// Acceleration column for the severity (default: d/dt of --column).
+        #[arg(long)]
+        accel: Option<String>,
+        /// Number of consecutive data sets.
+        #[arg(long, default_value_t = 4)]
+        sets: usize,
+        #[arg(long)]
+        tau: Option<usize>,
+        #[arg(long)]
+        m: Option<usize>,
+    },
     /// Bifurcation diagram from a `drillcosim sweep` folder.
     Bifurcation {
         /// The sweep's folder (with index.csv).
@@ -428,6 +444,13 @@ pub fn run(a: Analysis) -> Result<(), String> {
             theiler,
             every,
         } => chaos(&input, tau, m, theiler, every),
+        Analysis::Risk {
+            input,
+            accel,
+            sets,
+            tau,
+            m,
+        } => risk(&input, accel.as_deref(), sets, tau, m),
         Analysis::Severity(input) => {
             let s = read(&input)?;
             let (_, a, label) = window(&s, &input.column, input.from, input.to)?;
@@ -632,5 +655,91 @@ fn chaos(
             .log_y(),
         &dir,
         &format!("{name}_d2"),
+    )
+}
+
+fn risk(
+    input: &Input,
+    accel: Option<&str>,
+    sets: usize,
+    tau: Option<usize>,
+    m: Option<usize>,
+) -> Result<(), String> {
+    use drillcosim_analysis::chaos as c;
+    if sets < 2 {
+        return Err("--sets: the risk index compares consecutive data sets: at least 2".into());
+    }
+    let s = read(input)?;
+    let (t, x, label) = window(&s, &input.column, input.from, input.to)?;
+    let a = match accel {
+        Some(name) => window(&s, name, input.from, input.to)?.1,
+        None => signal::derivative(&t, &x).map_err(|e| e.to_string())?,
+    };
+    let tau = match tau {
+        Some(t) => t,
+        None => c::delay_by_mutual_information(&x, 200.min(x.len() / 10).max(2), 64)
+            .ok_or("no mutual-information minimum: give --tau")?,
+    };
+    let m = match m {
+        Some(m) => m,
+        None => c::cao(&x, tau, 12, tau, 0.05)
+            .m
+            .ok_or("Cao's E1 does not settle up to m = 12: give --m")?,
+    };
+    let len = x.len() / sets;
+    let theiler = tau * m;
+    let traj_len = 10 * tau.max(2);
+    if len.saturating_sub((m - 1) * tau) < 2 * theiler + traj_len + 50 {
+        return Err(format!("{}: {sets} data sets of {len} samples are too short for τ = {tau}, m = {m}: fewer --sets or a longer record", input.column));
+    }
+    let mut lles = Vec::new();
+    let mut sevs = Vec::new();
+    println!("{label}: {sets} data sets of {len} samples, τ = {tau}, m = {m}");
+    for k in 0..sets {
+        let seg = &x[k * len..(k + 1) * len];
+        let l = c::largest_lyapunov(
+            seg,
+            Some(s.dt),
+            &c::LyapParams {
+                m,
+                tau,
+                theiler,
+                traj_len,
+                ..Default::default()
+            },
+        );
+        let sev = c::severity(&a[k * len..(k + 1) * len], s.dt);
+        if l.per_second.unwrap_or(0.0) == 0.0 {
+            return Err(format!(
+                "data set {k}: its Lyapunov exponent is 0, eq 27 divides by it"
+            ));
+        }
+        println!(
+            "  set {k}: LLE {:.6} 1/s, a_rms {:.4e}, I_c {:.4e}",
+            l.per_second.unwrap_or(f64::NAN),
+            sev.a_rms,
+            sev.i_c
+        );
+        lles.push(l.per_second.unwrap_or(f64::NAN));
+        sevs.push(sev);
+    }
+    let r = c::risk_index(&lles, &sevs);
+    println!("  risk index F_r = {:.6e} (terms {:?})", r.total, r.terms);
+    let data: Vec<(f64, f64)> = r
+        .cumulative
+        .iter()
+        .enumerate()
+        .map(|(k, v)| ((k + 1) as f64, *v))
+        .collect();
+    let fig = plot::line_figure(
+        &format!("{label} — cumulative risk index (seed 002 eq 27)"),
+        "data set",
+        "F_r",
+        &data,
+    );
+    save(
+        &fig,
+        &out_dir(&input.out)?,
+        &format!("{}_{}_risk", stem(&input.csv), input.column),
     )
 }

@@ -106,3 +106,88 @@ fn spectrum_bands_and_poincare_from_a_foreign_csv() {
         "{stderr}"
     );
 }
+
+#[test]
+fn chaos_metrics_of_the_logistic_map_and_the_risk_index() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("logistic.csv");
+    // x_{n+1} = 4 x_n (1 − x_n): LLE = ln 2 per iteration; one iteration per "second".
+    let mut text = String::from("time [s],x [1]\n");
+    let mut x: f64 = 0.3141;
+    for n in 0..6000 {
+        text.push_str(&format!("{n},{x}\n"));
+        x = 4.0 * x * (1.0 - x);
+    }
+    std::fs::write(&csv, text).unwrap();
+    let out = dir.path().join("plots");
+    let (ok, stdout, stderr) = drillcosim(&[
+        "analyze",
+        "chaos",
+        csv.to_str().unwrap(),
+        "-c",
+        "x",
+        "--tau",
+        "1",
+        "--m",
+        "2",
+        "--theiler",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    let line = stdout
+        .lines()
+        .find(|l| l.contains("largest Lyapunov exponent"))
+        .unwrap();
+    let lle: f64 = line
+        .split(':')
+        .nth(1)
+        .unwrap()
+        .split_whitespace()
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    // The library's own validation holds Rosenstein to ±5 % of ln 2 on this map.
+    assert!(
+        (lle - std::f64::consts::LN_2).abs() < 0.05 * std::f64::consts::LN_2,
+        "{stdout}"
+    );
+    assert!(out.join("logistic_x_lle.png").is_file() && out.join("logistic_x_d2.svg").is_file());
+    // Too few samples for the requested embedding: a clear error, no panic.
+    let (ok, _, stderr) = drillcosim(&[
+        "analyze",
+        "chaos",
+        csv.to_str().unwrap(),
+        "-c",
+        "x",
+        "--tau",
+        "500",
+        "--m",
+        "10",
+        "--to",
+        "3000",
+    ]);
+    assert!(
+        !ok && stderr.contains("delay vectors") && !stderr.contains("panicked"),
+        "{stderr}"
+    );
+    let (ok, stdout, stderr) = drillcosim(&[
+        "analyze",
+        "risk",
+        csv.to_str().unwrap(),
+        "-c",
+        "x",
+        "--sets",
+        "3",
+        "--tau",
+        "1",
+        "--m",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.contains("risk index F_r ="), "{stdout}");
+}
