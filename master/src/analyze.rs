@@ -133,6 +133,10 @@ pub enum Analysis {
         /// Forcing period, s (stroboscopic sampling); without it the local maxima are used.
         #[arg(long)]
         period: Option<f64>,
+        /// The swept parameter is the forcing's angular frequency ω: sample each run
+        /// stroboscopically at its own period 2π/ω.
+        #[arg(long, conflicts_with = "period")]
+        angular_frequency: bool,
         /// Transient discarded at the start of every run, s.
         #[arg(long, default_value_t = 0.0)]
         transient: f64,
@@ -434,9 +438,10 @@ pub fn run(a: Analysis) -> Result<(), String> {
             dir,
             column,
             period,
+            angular_frequency,
             transient,
             out,
-        } => bifurcation(&dir, &column, period, transient, &out),
+        } => bifurcation(&dir, &column, period, angular_frequency, transient, &out),
         Analysis::Chaos {
             input,
             tau,
@@ -468,6 +473,7 @@ fn bifurcation(
     dir: &Path,
     column: &str,
     period: Option<f64>,
+    angular_frequency: bool,
     transient: f64,
     out: &Option<PathBuf>,
 ) -> Result<(), String> {
@@ -504,17 +510,25 @@ fn bifurcation(
             .to_vec();
         runs.push((value, s.time.clone(), x));
     }
+    if angular_frequency && runs.iter().any(|r| r.0 <= 0.0) {
+        return Err("--angular-frequency: every swept value must be > 0".into());
+    }
     let sweep: Vec<signal::SweepRun> = runs
         .iter()
         .map(|(p, t, x)| signal::SweepRun {
             parameter: *p,
             t,
             x,
-            period,
+            // Each run at its own forcing period 2π/ω, or the one given.
+            period: if angular_frequency {
+                Some(std::f64::consts::TAU / p)
+            } else {
+                period
+            },
             section: None,
         })
         .collect();
-    let sampling = if period.is_some() {
+    let sampling = if period.is_some() || angular_frequency {
         Sampling::Stroboscopic { phase: 0.0 }
     } else {
         Sampling::Maxima
