@@ -36,6 +36,9 @@ enum Command {
         /// them as one JSON line on stdout (for benchmarks).
         #[arg(long)]
         profile: bool,
+        /// Override a start value: instance.variable=value (repeatable).
+        #[arg(long = "set", value_name = "INSTANCE.VARIABLE=VALUE")]
+        set: Vec<String>,
     },
     /// Run a scenario once per value of one start value, in parallel; one CSV per point plus
     /// index.csv in the output folder.
@@ -96,8 +99,28 @@ fn run(cli: Cli) -> Result<(), Failure> {
             out,
             quiet,
             profile,
+            set,
         } => {
             let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            let overrides = set
+                .iter()
+                .map(|kv| {
+                    let (k, v) = kv
+                        .split_once('=')
+                        .ok_or_else(|| format!("--set {kv}: expected instance.variable=value"))?;
+                    let x: f64 = v
+                        .trim()
+                        .parse()
+                        .map_err(|_| format!("--set {kv}: {v:?} is not a number"))?;
+                    plan.override_start(k.trim(), x)
+                })
+                .collect::<Result<Vec<_>, String>>()
+                .map_err(Failure::Input)?;
+            if profile && !overrides.is_empty() {
+                return Err(Failure::Input(
+                    "--profile and --set cannot be combined".into(),
+                ));
+            }
             let out = out.unwrap_or_else(|| plan.output_file.clone());
             let steps = plan.steps();
             let bar = if quiet {
@@ -131,7 +154,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 (s, Some(b))
             } else {
                 (
-                    drillcosim::run(&plan, &out, &mut tick).map_err(Failure::Run)?,
+                    drillcosim::run_with(&plan, &overrides, &out, &mut tick)
+                        .map_err(Failure::Run)?,
                     None,
                 )
             };
