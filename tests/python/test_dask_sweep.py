@@ -1,0 +1,94 @@
+"""scripts/dask_sweep.py against `drillcosim sweep`: the same binary on the same scenario and
+points must give byte-identical folders (index.csv and every point_<k>.csv), because each Dask
+task runs the same `drillcosim run` with the same start-value override. Scenario: seed 000
+(tool + bit, Morse cone and delay buffer in the master), shortened to 0.4 s.
+"""
+from __future__ import annotations
+
+import math
+import pathlib
+import subprocess
+import sys
+import tomllib
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+DRILLCOSIM = ROOT / "target" / "release" / "drillcosim"
+sys.path.insert(0, str(ROOT / "scripts"))
+
+import dask_sweep  # noqa: E402
+
+
+@pytest.fixture
+def short_seed000(tmp_path):
+    doc, _ = dask_sweep.prepare(ROOT / "scenarios" / "seed000_external.toml", "bit.epsilon")
+    doc["simulation"]["stop"] = 0.4
+    path = tmp_path / "seed000_short.toml"
+    path.write_text(dask_sweep.to_toml(doc))
+    return path
+
+
+@pytest.mark.parametrize("override", ["auto", "toml"])
+def test_local_cluster_matches_drillcosim_sweep(tmp_path, short_seed000, override):
+    par, a, b, n = "bit.epsilon", 4e7, 6.5e7, 3
+    ref, dask = tmp_path / "ref", tmp_path / "dask"
+    subprocess.run([str(DRILLCOSIM), "sweep", str(short_seed000), "--parameter", par,
+                    "--from", str(a), "--to", str(b), "--count", str(n), "--jobs", "2",
+                    "--out", str(ref)], check=True, capture_output=True)
+    results = dask_sweep.sweep(short_seed000, par, a, b, n, dask, workers=2,
+                               log=lambda *x, **k: None, override=override)
+    assert [e for _, _, e in results] == [None] * n
+    names = sorted(p.name for p in ref.iterdir())
+    assert names == ["index.csv"] + [f"point_{k:04}.csv" for k in range(n)]
+    assert sorted(p.name for p in dask.iterdir()) == names
+    for name in names:
+        assert (dask / name).read_bytes() == (ref / name).read_bytes(), name
+    # The points differ from each other (the override took effect).
+    assert (ref / "point_0000.csv").read_bytes() != (ref / "point_0002.csv").read_bytes()
+
+
+def test_override_in_the_scenario_copy_gives_the_same_run(tmp_path, short_seed000):
+    """The fallback for a binary without `run --set`: the value written into
+    [fmus.<inst>.start] gives the same CSV as --set (or the sweep)."""
+    doc, ty = dask_sweep.prepare(short_seed000, "bit.l")
+    assert ty == "Real"
+    doc["fmus"]["bit"]["start"]["l"] = 2e-4
+    data, err = dask_sweep.run_point(str(DRILLCOSIM), dask_sweep.to_toml(doc), None)
+    assert err is None
+    out = tmp_path / "sw"
+    subprocess.run([str(DRILLCOSIM), "sweep", str(short_seed000), "--parameter", "bit.l",
+                    "--from", "2e-4", "--to", "2e-4", "--count", "1", "--out", str(out)],
+                   check=True, capture_output=True)
+    assert data == (out / "point_0000.csv").read_bytes()
+
+
+def test_points_and_index_format_are_the_masters():
+    assert dask_sweep.linspace(0.0, 1.0, 1) == [0.0]
+    v = dask_sweep.linspace(3500.0, 4500.0, 7)
+    assert v[0] == 3500.0 and v[-1] == 4500.0
+    for x, s in [(0.0, "0.0"), (3500.0, "3500.0"), (1e-5, "1e-5"), (1e-4, "0.0001"),
+                 (0.1 + 0.2, "0.30000000000000004"), (1e16, "1e16"), (1.5e16, "1.5e16"),
+                 (-2.5e-7, "-2.5e-7"), (1e15, "1000000000000000.0"),
+                 (3611.111111111111, "3611.111111111111")]:
+        assert dask_sweep.rust_debug_f64(x) == s
+
+
+def test_toml_copy_round_trips():
+    src = ROOT / "scenarios" / "seed000_external.toml"
+    doc, _ = dask_sweep.prepare(src, "tool.k1")
+    again = tomllib.loads(dask_sweep.to_toml(doc))
+    assert again == doc
+    assert all(pathlib.Path(e["path"]).is_absolute() for e in again["fmus"].values())
+    assert math.isclose(again["fmus"]["bit"]["start"]["l"], 1e-4)
+
+
+def test_bad_parameter_is_refused(short_seed000):
+    with pytest.raises(dask_sweep.BadInput):
+        dask_sweep.prepare(short_seed000, "bit.nonexistent")
+    with pytest.raises(dask_sweep.BadInput):
+        dask_sweep.prepare(short_seed000, "nobody.x")
+    doc, ty = dask_sweep.prepare(short_seed000, "bit.z")
+    assert ty == "Integer"
+    with pytest.raises(dask_sweep.BadInput):
+        dask_sweep.check_value("bit.z", ty, 3.5)
