@@ -38,6 +38,10 @@ pub enum Analysis {
         /// hann, hamming, blackman, flattop or rectangular.
         #[arg(long, default_value = "hann")]
         window: String,
+        /// Trend removed first: none, mean or linear (a drilling ramp reads as sub-Hz energy
+        /// unless removed).
+        #[arg(long, default_value = "mean")]
+        detrend: String,
         /// Highest frequency shown, Hz.
         #[arg(long)]
         fmax: Option<f64>,
@@ -63,6 +67,9 @@ pub enum Analysis {
         /// A band as name:low:high (Hz); repeat for several.
         #[arg(long)]
         band: Vec<String>,
+        /// Trend removed first: none, mean or linear.
+        #[arg(long, default_value = "mean")]
+        detrend: String,
     },
     /// Phase portrait x against its rate (a rate column, else central differences).
     Phase {
@@ -143,6 +150,34 @@ pub enum Analysis {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+}
+
+impl Input {
+    /// File-name stem of this analysis's plots: the CSV, the column, and the time window when
+    /// one is given (so two windows of one record do not overwrite each other).
+    fn tag(&self) -> String {
+        let mut t = format!("{}_{}", stem(&self.csv), self.column);
+        if self.from.is_finite() || self.to.is_finite() {
+            let f = |x: f64| {
+                if x.is_finite() {
+                    format!("{x}")
+                } else {
+                    String::new()
+                }
+            };
+            t.push_str(&format!("_t{}-{}", f(self.from), f(self.to)));
+        }
+        t
+    }
+}
+
+fn detrend_of(name: &str) -> Result<signal::Detrend, String> {
+    match name {
+        "none" => Ok(signal::Detrend::None),
+        "mean" => Ok(signal::Detrend::Mean),
+        "linear" => Ok(signal::Detrend::Linear),
+        d => Err(format!("--detrend {d}: none, mean or linear")),
+    }
 }
 
 fn read(input: &Input) -> Result<Series, String> {
@@ -231,15 +266,12 @@ pub fn run(a: Analysis) -> Result<(), String> {
                 String::new()
             };
             let fig = plot::time_series_figure(&stem(&input.csv), &t, &s.time_label(), &refs, &y);
-            save(
-                &fig,
-                &out_dir(&input.out)?,
-                &format!("{}_{}", stem(&input.csv), input.column),
-            )
+            save(&fig, &out_dir(&input.out)?, &input.tag())
         }
         Analysis::Spectrum {
             input,
             window: w,
+            detrend,
             fmax,
         } => {
             let s = read(&input)?;
@@ -251,6 +283,7 @@ pub fn run(a: Analysis) -> Result<(), String> {
                 s.dt,
                 &SpectrumOptions {
                     window: win,
+                    detrend: detrend_of(&detrend)?,
                     ..Default::default()
                 },
             )
@@ -277,7 +310,7 @@ pub fn run(a: Analysis) -> Result<(), String> {
             save(
                 &fig,
                 &out_dir(&input.out)?,
-                &format!("{}_{}_spectrum", stem(&input.csv), input.column),
+                &format!("{}_spectrum", input.tag()),
             )
         }
         Analysis::Spectrogram {
@@ -306,10 +339,14 @@ pub fn run(a: Analysis) -> Result<(), String> {
             save(
                 &fig,
                 &out_dir(&input.out)?,
-                &format!("{}_{}_spectrogram", stem(&input.csv), input.column),
+                &format!("{}_spectrogram", input.tag()),
             )
         }
-        Analysis::Bands { input, band } => {
+        Analysis::Bands {
+            input,
+            band,
+            detrend,
+        } => {
             let s = read(&input)?;
             let (_, x, _) = window(&s, &input.column, input.from, input.to)?;
             let bands = if band.is_empty() {
@@ -329,8 +366,11 @@ pub fn run(a: Analysis) -> Result<(), String> {
                     })
                     .collect::<Result<_, _>>()?
             };
-            let spec = signal::spectrum(&x, s.dt, &SpectrumOptions::default())
-                .map_err(|e| e.to_string())?;
+            let opts = SpectrumOptions {
+                detrend: detrend_of(&detrend)?,
+                ..Default::default()
+            };
+            let spec = signal::spectrum(&x, s.dt, &opts).map_err(|e| e.to_string())?;
             println!(
                 "{}: energy fractions (of the whole spectrum; bands may overlap)",
                 input.column
@@ -365,7 +405,7 @@ pub fn run(a: Analysis) -> Result<(), String> {
             save(
                 &fig,
                 &out_dir(&input.out)?,
-                &format!("{}_{}_phase", stem(&input.csv), input.column),
+                &format!("{}_phase", input.tag()),
             )
         }
         Analysis::Poincare {
@@ -431,7 +471,7 @@ pub fn run(a: Analysis) -> Result<(), String> {
             save(
                 &fig,
                 &out_dir(&input.out)?,
-                &format!("{}_{}_poincare", stem(&input.csv), input.column),
+                &format!("{}_poincare", input.tag()),
             )
         }
         Analysis::Bifurcation {
@@ -639,7 +679,7 @@ fn chaos(
         }
     );
     let dir = out_dir(&input.out)?;
-    let name = format!("{}_{}", stem(&input.csv), input.column);
+    let name = input.tag();
     let curve: Vec<(f64, f64)> = lle
         .curve
         .iter()
@@ -754,6 +794,6 @@ fn risk(
     save(
         &fig,
         &out_dir(&input.out)?,
-        &format!("{}_{}_risk", stem(&input.csv), input.column),
+        &format!("{}_risk", input.tag()),
     )
 }

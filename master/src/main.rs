@@ -79,6 +79,13 @@ enum Failure {
 }
 
 fn main() -> ExitCode {
+    // Die quietly on a closed pipe (`drillcosim info x.fmu | head`), as command-line tools do,
+    // instead of panicking in println!.
+    #[cfg(unix)]
+    // SAFETY: restoring the default disposition of one signal before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Input(e)) => {
