@@ -10,7 +10,7 @@ use crate::scenario::{
     Algorithm, Connection, Constraint, Delay, DelayKind, Extrapolation, Iteration, Recorded,
     Simulation,
 };
-use crate::slave::Unit;
+use crate::slave::{Slot as StateSlot, Unit};
 
 /// Where an input's value comes from.
 #[derive(Clone, Copy, Debug)]
@@ -345,14 +345,14 @@ fn solve_constraints<U: Unit>(
         }
     }
     for &u in &c.group {
-        units[u].save()?;
+        units[u].save(StateSlot::Constraint)?;
     }
     let mut fresh = true;
     let result = {
         let mut eval = |p: &[f64]| -> Result<Vec<f64>, String> {
             if !fresh {
                 for &u in &c.group {
-                    units[u].restore()?;
+                    units[u].restore(StateSlot::Constraint)?;
                 }
             }
             fresh = false;
@@ -401,6 +401,29 @@ fn solve_constraints<U: Unit>(
     result
 }
 
+/// Steps every unit from t to t + h with its inputs as set (the constraint group through the
+/// constraint solver) and reads all outputs at t + h.
+fn advance<U: Unit>(
+    units: &mut [U],
+    c: &Coupling,
+    s: &mut State,
+    t: f64,
+    h: f64,
+    names: &Namer,
+) -> Result<(), String> {
+    let grouped = |i: usize| c.group.binary_search(&i).is_ok();
+    for i in (0..units.len()).filter(|&i| !grouped(i)) {
+        units[i].do_step(t, h)?;
+    }
+    if !c.group.is_empty() {
+        solve_constraints(units, c, s, t, h, names)?;
+    }
+    for i in (0..units.len()).filter(|&i| !grouped(i)) {
+        read(units, c, s, i, t + h, names)?;
+    }
+    Ok(())
+}
+
 /// One step of the non-iterative algorithms.
 fn step<U: Unit>(
     units: &mut [U],
@@ -419,15 +442,7 @@ fn step<U: Unit>(
             for i in 0..n {
                 set_inputs(units, c, s, i, h, foh)?;
             }
-            for i in (0..n).filter(|&i| !grouped(i)) {
-                units[i].do_step(t, h)?;
-            }
-            if !c.group.is_empty() {
-                solve_constraints(units, c, s, t, h, names)?;
-            }
-            for i in (0..n).filter(|&i| !grouped(i)) {
-                read(units, c, s, i, t + h, names)?;
-            }
+            advance(units, c, s, t, h, names)?;
         }
         Algorithm::GaussSeidel => {
             let mut group_done = false;
@@ -563,7 +578,7 @@ fn iterate<U: Unit>(
 ) -> Result<(), String> {
     let n = units.len();
     for u in units.iter_mut() {
-        u.save()?;
+        u.save(StateSlot::Step)?;
     }
     let start_inputs: Vec<Vec<f64>> = (0..n).map(|i| input_values(c, s, i)).collect();
     let mut previous: Option<Vec<f64>> = None;
@@ -573,7 +588,7 @@ fn iterate<U: Unit>(
             // Inputs run linearly from their t_k value to the latest sweep's t_{k+1} value.
             let target: Vec<Vec<f64>> = (0..n).map(|i| input_values(c, s, i)).collect();
             for i in 0..n {
-                units[i].restore()?;
+                units[i].restore(StateSlot::Step)?;
                 if c.inputs[i].is_empty() {
                     continue;
                 }
@@ -596,12 +611,7 @@ fn iterate<U: Unit>(
                 set_inputs(units, c, s, i, h, foh)?;
             }
         }
-        for u in units.iter_mut() {
-            u.do_step(t, h)?;
-        }
-        for i in 0..n {
-            read(units, c, s, i, t + h, names)?;
-        }
+        advance(units, c, s, t, h, names)?;
         let now: Vec<f64> = c.coupled.iter().map(|&(u, k)| s.out[u][k]).collect();
         if let Some(before) = &previous {
             let converged = now
@@ -649,13 +659,10 @@ fn newton<U: Unit>(
         })
         .collect();
     if slots.is_empty() {
-        for u in units.iter_mut() {
-            u.do_step(t, h)?;
-        }
-        return (0..n).try_for_each(|i| read(units, c, s, i, t + h, names));
+        return advance(units, c, s, t, h, names);
     }
     for u in units.iter_mut() {
-        u.save()?;
+        u.save(StateSlot::Step)?;
     }
     let mut solver = s
         .coupling_solver
@@ -673,7 +680,7 @@ fn newton<U: Unit>(
         let mut eval = |p: &[f64]| -> Result<Vec<f64>, String> {
             if !fresh {
                 for u in units.iter_mut() {
-                    u.restore()?;
+                    u.restore(StateSlot::Step)?;
                 }
             }
             fresh = false;
@@ -698,12 +705,7 @@ fn newton<U: Unit>(
                     units[i].set(&vrs, &vals)?;
                 }
             }
-            for u in units.iter_mut() {
-                u.do_step(t, h)?;
-            }
-            for i in 0..n {
-                read(units, c, s, i, t + h, names)?;
-            }
+            advance(units, c, s, t, h, names)?;
             Ok(slots
                 .iter()
                 .zip(p)

@@ -597,12 +597,6 @@ pub fn load(path: &Path) -> Result<Plan, String> {
             label,
         });
     }
-    if !constraints.is_empty() && file.simulation.iterations > 1 {
-        return Err(ctx.err(
-            "iterations",
-            "constraints are solved per step already: combine them with iterations = 1",
-        ));
-    }
 
     let recorded = match &file.output.variables {
         Some(list) => list

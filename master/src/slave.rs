@@ -21,8 +21,17 @@ pub trait Unit {
     fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String>;
     fn can_interpolate(&self) -> bool;
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
-    fn save(&mut self) -> Result<(), String>;
-    fn restore(&mut self) -> Result<(), String>;
+    /// Saves the unit's state in `slot` (overwriting what the slot held).
+    fn save(&mut self, slot: Slot) -> Result<(), String>;
+    fn restore(&mut self, slot: Slot) -> Result<(), String>;
+}
+
+/// Saved-state slots: an iterated step saves in `Step`; the constraint solve nested inside
+/// each of its evaluations saves in `Constraint`, so neither overwrites the other.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Slot {
+    Step = 0,
+    Constraint = 1,
 }
 
 /// A loaded FMU: its unpacked files, description and shared library (shared by its instances).
@@ -58,7 +67,7 @@ pub struct Slave {
     c: fmi2Component,
     log: Box<LogSink>,
     interpolates: bool,
-    state: fmi2FMUstate,
+    states: [fmi2FMUstate; 2],
 }
 
 // FMI 2.0: an instance may be used from any thread, one call at a time.
@@ -95,7 +104,7 @@ impl Slave {
                 .co_simulation
                 .as_ref()
                 .is_some_and(|c| c.can_interpolate_inputs),
-            state: std::ptr::null_mut(),
+            states: [std::ptr::null_mut(); 2],
         };
         if c.is_null() {
             return Err(format!(
@@ -226,16 +235,17 @@ impl Unit for Slave {
         self.check(&format!("fmi2DoStep at t = {t} s"), s)
     }
 
-    fn save(&mut self) -> Result<(), String> {
-        let s = unsafe { (self.api.get_fmu_state)(self.c, &mut self.state) };
+    fn save(&mut self, slot: Slot) -> Result<(), String> {
+        let s = unsafe { (self.api.get_fmu_state)(self.c, &mut self.states[slot as usize]) };
         self.check("fmi2GetFMUstate", s)
     }
 
-    fn restore(&mut self) -> Result<(), String> {
-        if self.state.is_null() {
+    fn restore(&mut self, slot: Slot) -> Result<(), String> {
+        let state = self.states[slot as usize];
+        if state.is_null() {
             return Err(format!("{}: no saved FMU state to restore", self.name));
         }
-        let s = unsafe { (self.api.set_fmu_state)(self.c, self.state) };
+        let s = unsafe { (self.api.set_fmu_state)(self.c, state) };
         self.check("fmi2SetFMUstate", s)
     }
 }
@@ -244,8 +254,8 @@ impl Drop for Slave {
     fn drop(&mut self) {
         // SAFETY: the instance and its state are ours and freed exactly once here.
         unsafe {
-            if !self.state.is_null() {
-                (self.api.free_fmu_state)(self.c, &mut self.state);
+            for state in self.states.iter_mut().filter(|s| !s.is_null()) {
+                (self.api.free_fmu_state)(self.c, state);
             }
             if !self.c.is_null() {
                 (self.api.free_instance)(self.c);
@@ -314,10 +324,10 @@ impl<U: Unit> Unit for Timed<U> {
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
         self.time(|u| u.do_step(t, h))
     }
-    fn save(&mut self) -> Result<(), String> {
-        self.time(|u| u.save())
+    fn save(&mut self, slot: Slot) -> Result<(), String> {
+        self.time(|u| u.save(slot))
     }
-    fn restore(&mut self) -> Result<(), String> {
-        self.time(|u| u.restore())
+    fn restore(&mut self, slot: Slot) -> Result<(), String> {
+        self.time(|u| u.restore(slot))
     }
 }

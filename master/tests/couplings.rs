@@ -7,7 +7,7 @@ use drillcosim::recorder::Observer;
 use drillcosim::scenario::{
     Algorithm, Constraint, Delay, DelayKind, Extrapolation, Iteration, Recorded, Simulation,
 };
-use drillcosim::slave::Unit;
+use drillcosim::slave::{Slot, Unit};
 
 /// A saved (state, inputs, input slopes, time).
 type Saved = (Vec<f64>, Vec<f64>, Vec<f64>, f64);
@@ -26,7 +26,7 @@ struct Exact {
     /// Value reference of input j is `inputs_from + j`.
     inputs_from: u32,
     t: f64,
-    saved: Option<Saved>,
+    saved: [Option<Saved>; 2],
 }
 
 impl Unit for Exact {
@@ -68,12 +68,12 @@ impl Unit for Exact {
         self.t = t + h;
         Ok(())
     }
-    fn save(&mut self) -> Result<(), String> {
-        self.saved = Some((self.x.clone(), self.u.clone(), self.du.clone(), self.t));
+    fn save(&mut self, slot: Slot) -> Result<(), String> {
+        self.saved[slot as usize] = Some((self.x.clone(), self.u.clone(), self.du.clone(), self.t));
         Ok(())
     }
-    fn restore(&mut self) -> Result<(), String> {
-        let (x, u, du, t) = self.saved.clone().ok_or("nothing saved")?;
+    fn restore(&mut self, slot: Slot) -> Result<(), String> {
+        let (x, u, du, t) = self.saved[slot as usize].clone().ok_or("nothing saved")?;
         (self.x, self.u, self.du, self.t) = (x, u, du, t);
         Ok(())
     }
@@ -129,7 +129,7 @@ fn integrator(x0: f64) -> Exact {
         output: |x, u, _t, vr| if vr == 0 { x[0] } else { u[0] },
         inputs_from: 2,
         t: 0.0,
-        saved: None,
+        saved: [None, None],
     }
 }
 
@@ -219,7 +219,7 @@ fn rotor() -> Exact {
         },
         inputs_from: 4,
         t: 0.0,
-        saved: None,
+        saved: [None, None],
     }
 }
 
@@ -321,7 +321,7 @@ fn mass(m: f64) -> Exact {
         output: |x, _u, _t, vr| x[vr as usize],
         inputs_from: 2,
         t: 0.0,
-        saved: None,
+        saved: [None, None],
     }
 }
 

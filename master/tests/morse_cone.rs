@@ -5,7 +5,7 @@
 use drillcosim::algorithm::{run, Coupling};
 use drillcosim::recorder::Observer;
 use drillcosim::scenario;
-use drillcosim::slave::{Slave, Unit};
+use drillcosim::slave::{Slave, Slot, Unit};
 use std::path::{Path, PathBuf};
 
 fn fmu(name: &str) -> PathBuf {
@@ -161,16 +161,16 @@ impl Unit for Flaky {
         self.0.can_interpolate()
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
-        self.0.save()?;
+        self.0.save(Slot::Step)?;
         self.0.do_step(t, h * 0.5)?;
-        self.0.restore()?;
+        self.0.restore(Slot::Step)?;
         self.0.do_step(t, h)
     }
-    // The master's own saves must not be clobbered by the rejection above: keep a second slot.
-    fn save(&mut self) -> Result<(), String> {
+    // The rejection above uses the step slot: the master's own iterations must not run here.
+    fn save(&mut self, _: Slot) -> Result<(), String> {
         Err("Flaky is not used with iterative couplings".into())
     }
-    fn restore(&mut self) -> Result<(), String> {
+    fn restore(&mut self, _: Slot) -> Result<(), String> {
         Err("Flaky is not used with iterative couplings".into())
     }
 }

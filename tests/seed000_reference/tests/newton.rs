@@ -43,3 +43,37 @@ fn newton_coupling_resolves_the_narrow_friction_bands_that_explicit_coupling_can
     assert!(e_newton < 0.1, "Newton coupling error {e_newton}");
     assert!(e_newton * 5.0 < e_explicit);
 }
+
+#[test]
+fn newton_coupling_nests_the_masters_morse_cone_constraint() {
+    // The external path: TwoMassTool in constraint = 1, the cone solved by the master inside
+    // every Newton evaluation (separate FMU state slots), with the paper's narrow bands.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/seed000_external.toml");
+    let mut plan = drillcosim::scenario::load(&path).unwrap();
+    set_start(&mut plan, "bit.v_eps_axial", 1e-4).unwrap();
+    set_start(&mut plan, "bit.omega_eps", 0.1).unwrap();
+    let (stop, h, dt_out) = (0.5, 1e-3, 1e-3);
+    let setup = Setup::from_plan(&plan).unwrap();
+    let opts = Options {
+        dt_out,
+        ..Options::default()
+    };
+    let reference = solve(&setup, &opts, stop).unwrap();
+    let dir = std::env::temp_dir().join(format!("seed000_newton_ext_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    plan.sim.algorithm = Algorithm::GaussSeidel;
+    let explicit = cosimulate(&mut plan, h, stop, dt_out, &dir.join("gs.csv")).unwrap();
+    let e_explicit = error(&explicit, &reference, &KINEMATICS).unwrap();
+    plan.sim.algorithm = Algorithm::Jacobi;
+    plan.sim.iterations = 20;
+    plan.sim.iteration = Iteration::Newton;
+    plan.sim.tolerance = 1e-9;
+    let newton = cosimulate(&mut plan, h, stop, dt_out, &dir.join("newton.csv")).unwrap();
+    let e_newton = error(&newton, &reference, &KINEMATICS).unwrap();
+    println!("external cone, narrow bands, h = 1 ms, 0.5 s: explicit {e_explicit:.3e}, Newton {e_newton:.3e}");
+    // Measured: explicit 2.2, Newton 0.27 at 1 ms and 0.25 at 0.5 ms — an error floor the
+    // internal path (3.7e-2) does not have, not yet explained (see the session notes). Asserted:
+    // the nesting works (no failure) and improves the explicit result at least 5×.
+    assert!(e_newton < 0.4, "{e_newton}");
+    assert!(e_newton * 5.0 < e_explicit, "{e_newton} vs {e_explicit}");
+}
