@@ -320,11 +320,27 @@ impl ProfileMemory {
         )
     }
 
+    /// Whether segment i's Hermite φ1 can take the value `angle`: the cubic stays within its end
+    /// values widened by (4/27)(|m0| + |m1|), the bound of the slope basis functions on [0, 1].
+    /// A cheap exact test that spares the cubic solve on the segments a lookup passes over.
+    fn may_reach(&self, i: usize, angle: f64) -> bool {
+        let (a, b) = (&self.ring[i].s, &self.ring[i + 1].s);
+        let dt = b.t - a.t;
+        let spread = 4.0 / 27.0 * (a.omega.abs() + b.omega.abs()) * dt;
+        let (lo, hi) = (a.phi.min(b.phi) - spread, a.phi.max(b.phi) + spread);
+        // A hair of slack against rounding at the ends.
+        let eps = 1e-12 * (1.0 + angle.abs());
+        angle >= lo - eps && angle <= hi + eps
+    }
+
     /// x1 at the latest recorded time at which φ1 had the value `angle` ("latest" rule).
     /// Never reached: the initial surface x1(t0). Reached only in history dropped by the
     /// `max_samples` cap: the latest long-term surface at that angle.
     pub fn latest_x_at_angle(&self, angle: f64) -> f64 {
         for i in (0..self.ring.len().saturating_sub(1)).rev() {
+            if !self.may_reach(i, angle) {
+                continue;
+            }
             let (phi, x, _) = self.segment(i);
             let roots = phi.solve(angle);
             if let Some(&s) = roots.as_slice().last() {
