@@ -162,6 +162,13 @@ impl DelayBuffer {
         let n = self.samples.len();
         for i in (1..n).rev() {
             let (s0, s1) = (&self.samples[i - 1], &self.samples[i]);
+            // The Hermite angle stays within its end values widened by (4/27)(|m0| + |m1|): skip
+            // the root search on segments that cannot reach the target (most of them).
+            let spread = 4.0 / 27.0 * (s0.da.abs() + s1.da.abs()) * (s1.t - s0.t);
+            let eps = 1e-12 * (1.0 + target.abs());
+            if target < s0.a.min(s1.a) - spread - eps || target > s0.a.max(s1.a) + spread + eps {
+                continue;
+            }
             if let Some(t) = latest_root(s0, s1, target) {
                 let (y, dy) = interpolate(s0, s1, t, false);
                 let (_, da) = interpolate(s0, s1, t, true);
