@@ -119,6 +119,9 @@ impl Solver {
         }
         self.unconverged += 1;
         self.p = p;
+        // A regime change (stick to slip, loss of contact) can leave the carried secant
+        // Jacobian stale for every later step: rebuild it by finite differences next time.
+        self.jacobian = None;
         Ok(())
     }
 

@@ -598,6 +598,24 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         });
     }
 
+    // Iterative, Newton and constraint couplings roll FMUs back: they must support FMU state.
+    let rollback = file.simulation.iterations > 1 || !constraints.is_empty();
+    if rollback {
+        for inst in &instances {
+            let cs = inst.fmu.md().co_simulation.as_ref();
+            if !cs.is_some_and(|c| c.can_get_and_set_fmu_state) {
+                return Err(ctx.err(
+                    &format!("[fmus.{}", inst.name),
+                    format!(
+                        "fmus.{}: {:?} cannot save and restore its state (canGetAndSetFMUstate), which iterative coupling and constraints need",
+                        inst.name,
+                        inst.fmu.md().model_name
+                    ),
+                ));
+            }
+        }
+    }
+
     let recorded = match &file.output.variables {
         Some(list) => list
             .iter()

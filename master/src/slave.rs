@@ -66,6 +66,8 @@ pub struct Slave {
     api: Arc<Api>,
     c: fmi2Component,
     log: Box<LogSink>,
+    /// Kept for the instance's lifetime: FMI lets an FMU keep the pointer it was given.
+    _callbacks: Box<fmi2CallbackFunctions>,
     interpolates: bool,
     states: [fmi2FMUstate; 2],
 }
@@ -77,7 +79,7 @@ impl Slave {
     pub fn instantiate(fmu: &Fmu, name: &str) -> Result<Slave, String> {
         let md = fmu.md();
         let log = Box::new(LogSink::default());
-        let cb = callbacks(&log);
+        let cb = Box::new(callbacks(&log));
         let cname =
             CString::new(name).map_err(|_| format!("instance name {name:?} contains NUL"))?;
         let guid = CString::new(md.guid.clone()).map_err(|_| "GUID contains NUL".to_string())?;
@@ -90,7 +92,7 @@ impl Slave {
                 FMI2_CO_SIMULATION,
                 guid.as_ptr(),
                 res.as_ptr(),
-                &cb,
+                &*cb,
                 0,
                 0,
             )
@@ -100,6 +102,7 @@ impl Slave {
             api: fmu.api.clone(),
             c,
             log,
+            _callbacks: cb,
             interpolates: md
                 .co_simulation
                 .as_ref()
@@ -189,6 +192,18 @@ impl Slave {
     }
 }
 
+/// The FMU reads or writes as many values as there are value references: refuse a mismatch
+/// rather than let it run past a buffer.
+fn same_len(name: &str, vrs: usize, values: usize) -> Result<(), String> {
+    if vrs == values {
+        Ok(())
+    } else {
+        Err(format!(
+            "{name}: {vrs} value references but {values} values"
+        ))
+    }
+}
+
 impl Unit for Slave {
     fn name(&self) -> &str {
         &self.name
@@ -200,11 +215,13 @@ impl Unit for Slave {
     }
 
     fn get(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        same_len(&self.name, vrs.len(), out.len())?;
         let s = unsafe { (self.api.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         self.check("fmi2GetReal", s)
     }
 
     fn set(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
+        same_len(&self.name, vrs.len(), values.len())?;
         let s = unsafe { (self.api.set_real)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
         self.check("fmi2SetReal", s)
     }
@@ -213,6 +230,7 @@ impl Unit for Slave {
         if !self.interpolates || vrs.is_empty() {
             return Ok(());
         }
+        same_len(&self.name, vrs.len(), slopes.len())?;
         let order = vec![1i32; vrs.len()];
         let s = unsafe {
             (self.api.set_real_input_derivatives)(

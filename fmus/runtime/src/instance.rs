@@ -219,17 +219,19 @@ impl<M: Model> Instance<M> {
             self.s.integrator.atol = tol * 1e-2;
         }
         self.s.model = Some(model);
+        // The mode changes first, so the outputs come from the real model (not a trial one)
+        // and a failing evaluation leaves the instance in Error, not half initialised.
+        self.s.mode = if self.is_cs() {
+            Mode::StepComplete
+        } else {
+            Mode::EventMode
+        };
         self.s.stale = true;
         self.refresh()?;
         let (t, v) = (self.s.time, &self.s.values);
         if let Some(m) = self.s.model.as_mut() {
             m.step_accepted(v, t);
         }
-        self.s.mode = if self.is_cs() {
-            Mode::StepComplete
-        } else {
-            Mode::EventMode
-        };
         self.log(FMI2_OK, 2, "initialization done");
         Ok(())
     }
@@ -450,10 +452,15 @@ impl<M: Model> Instance<M> {
                     fmi_name(M::INFO.vars(), i)
                 ));
             }
-            if o != 1 {
+            if o < 1 {
                 return refuse(format!(
-                    "fmi2SetRealInputDerivatives: order {o} not supported (only 1)"
+                    "fmi2SetRealInputDerivatives: order {o} must be ≥ 1"
                 ));
+            }
+            if o > 1 {
+                // Inputs are interpolated linearly: higher derivatives are accepted and unused.
+                self.log(FMI2_WARNING, 1, &format!("fmi2SetRealInputDerivatives: order {o} ignored (inputs are interpolated linearly)"));
+                continue;
             }
             if !x.is_finite() {
                 return refuse(format!(
@@ -481,6 +488,11 @@ impl<M: Model> Instance<M> {
             ));
         }
         let t1 = t + h;
+        if let Some(stop) = self.stop_time {
+            if t1 > stop + tol.max(1e-9 * stop.abs()) {
+                return refuse(format!("fmi2DoStep: the step to t = {t1} s passes the stop time {stop} s set by fmi2SetupExperiment"));
+            }
+        }
         let model = self
             .s
             .model

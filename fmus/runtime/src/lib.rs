@@ -37,9 +37,14 @@ macro_rules! export_fmu {
             #[no_mangle]
             pub extern "C" fn drillcosim_model_description() -> *const c_char {
                 static XML: std::sync::OnceLock<std::ffi::CString> = std::sync::OnceLock::new();
+                // No panic across the C ABI: a table the generator rejects gives "".
                 XML.get_or_init(|| {
-                    let xml = $crate::description::model_description(&<M as $crate::Model>::INFO);
-                    std::ffi::CString::new(xml).unwrap_or_default()
+                    std::panic::catch_unwind(|| {
+                        $crate::description::model_description(&<M as $crate::Model>::INFO)
+                    })
+                    .ok()
+                    .and_then(|xml| std::ffi::CString::new(xml).ok())
+                    .unwrap_or_default()
                 })
                 .as_ptr()
             }

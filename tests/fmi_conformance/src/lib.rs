@@ -62,12 +62,12 @@ impl Loaded {
 
     pub fn instance_with_guid(&self, kind: fmi2Type, guid: &str) -> Option<Inst<'_>> {
         let log = Box::new(LogSink::default());
-        let cb = callbacks(&log);
+        let cb = Box::new(callbacks(&log));
         let name = CString::new(format!("{}-test", self.name)).unwrap();
         let guid = CString::new(guid).unwrap();
         let res = CString::new(self.file.resource_uri()).unwrap();
         let c = unsafe {
-            (self.api.instantiate)(name.as_ptr(), kind, guid.as_ptr(), res.as_ptr(), &cb, 0, 0)
+            (self.api.instantiate)(name.as_ptr(), kind, guid.as_ptr(), res.as_ptr(), &*cb, 0, 0)
         };
         if c.is_null() {
             None
@@ -76,6 +76,7 @@ impl Loaded {
                 fmu: self,
                 c,
                 log,
+                _callbacks: cb,
                 kind,
             })
         }
@@ -114,6 +115,8 @@ pub struct Inst<'a> {
     pub fmu: &'a Loaded,
     pub c: fmi2Component,
     pub log: Box<LogSink>,
+    /// Kept alive with the instance: an FMU may keep the pointer.
+    _callbacks: Box<fmu_runtime::abi::fmi2CallbackFunctions>,
     pub kind: fmi2Type,
 }
 

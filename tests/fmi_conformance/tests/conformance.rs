@@ -322,3 +322,51 @@ fn instances_in_two_threads_match_one_alone() {
         }
     }
 }
+
+#[test]
+fn the_stop_time_is_enforced_and_higher_input_derivatives_are_accepted() {
+    for f in all_fmus() {
+        let i = f.instance(FMI2_CO_SIMULATION);
+        unsafe {
+            assert_eq!((f.api.setup_experiment)(i.c, 0, 0.0, 0.0, 1, 0.05), FMI2_OK);
+            assert_eq!((f.api.enter_initialization_mode)(i.c), FMI2_OK);
+            assert_eq!(
+                (f.api.exit_initialization_mode)(i.c),
+                FMI2_OK,
+                "{}: {:?}",
+                f.name,
+                i.messages()
+            );
+        }
+        assert_eq!(i.step(0.0, 0.05), FMI2_OK, "{}: {:?}", f.name, i.messages());
+        refused(&i, i.step(0.05, 0.01), "stop time");
+        // Order 2 alongside order 1 is not an error (it is ignored with a warning).
+        let inputs = f.vrs("input", None, Type::Real);
+        if let Some(&u) = inputs.first() {
+            let j = f.instance(FMI2_CO_SIMULATION);
+            assert_eq!(j.init(), FMI2_OK);
+            let (vr, order, val) = ([u, u], [1i32, 2], [0.0, 0.0]);
+            let s = unsafe {
+                (f.api.set_real_input_derivatives)(
+                    j.c,
+                    vr.as_ptr(),
+                    2,
+                    order.as_ptr(),
+                    val.as_ptr(),
+                )
+            };
+            assert_eq!(s, FMI2_OK, "{}: {:?}", f.name, j.messages());
+            let order0 = [0i32];
+            let s = unsafe {
+                (f.api.set_real_input_derivatives)(
+                    j.c,
+                    vr.as_ptr(),
+                    1,
+                    order0.as_ptr(),
+                    val.as_ptr(),
+                )
+            };
+            refused(&j, s, "order 0");
+        }
+    }
+}
