@@ -401,6 +401,24 @@ fn solve_constraints<U: Unit>(
     result
 }
 
+/// Inputs that run linearly from `start` (at t_k) to `target` (at t_k + h): value and slope
+/// where the unit interpolates inputs, else the target held over the step.
+fn ramp<U: Unit>(
+    unit: &mut U,
+    vrs: &[u32],
+    start: &[f64],
+    target: &[f64],
+    h: f64,
+) -> Result<(), String> {
+    if unit.can_interpolate() {
+        unit.set(vrs, start)?;
+        let slopes: Vec<f64> = target.iter().zip(start).map(|(b, a)| (b - a) / h).collect();
+        unit.set_slopes(vrs, &slopes)
+    } else {
+        unit.set(vrs, target)
+    }
+}
+
 /// Steps every unit from t to t + h with its inputs as set (the constraint group through the
 /// constraint solver) and reads all outputs at t + h.
 fn advance<U: Unit>(
@@ -592,17 +610,7 @@ fn iterate<U: Unit>(
                 if c.inputs[i].is_empty() {
                     continue;
                 }
-                if units[i].can_interpolate() {
-                    units[i].set(&c.inputs[i], &start_inputs[i])?;
-                    let slopes: Vec<f64> = target[i]
-                        .iter()
-                        .zip(&start_inputs[i])
-                        .map(|(b, a)| (b - a) / h)
-                        .collect();
-                    units[i].set_slopes(&c.inputs[i], &slopes)?;
-                } else {
-                    units[i].set(&c.inputs[i], &target[i])?;
-                }
+                ramp(&mut units[i], &c.inputs[i], &start_inputs[i], &target[i], h)?;
             }
         } else {
             // The first sweep is an ordinary step with the scenario's extrapolation.
@@ -695,15 +703,9 @@ fn newton<U: Unit>(
                     continue;
                 }
                 let vrs: Vec<u32> = ks.iter().map(|&(j, _)| c.inputs[i][j]).collect();
-                if units[i].can_interpolate() {
-                    let u0: Vec<f64> = ks.iter().map(|&(j, _)| start[i][j]).collect();
-                    let slopes: Vec<f64> = ks.iter().map(|&(j, v)| (v - start[i][j]) / h).collect();
-                    units[i].set(&vrs, &u0)?;
-                    units[i].set_slopes(&vrs, &slopes)?;
-                } else {
-                    let vals: Vec<f64> = ks.iter().map(|&(_, v)| v).collect();
-                    units[i].set(&vrs, &vals)?;
-                }
+                let u0: Vec<f64> = ks.iter().map(|&(j, _)| start[i][j]).collect();
+                let target: Vec<f64> = ks.iter().map(|&(_, v)| v).collect();
+                ramp(&mut units[i], &vrs, &u0, &target, h)?;
             }
             advance(units, c, s, t, h, names)?;
             Ok(slots

@@ -6,9 +6,12 @@ use drillcosim::scenario::{Algorithm, Iteration};
 use seed000_reference::{cosimulate, error, set_start, solve, Options, Setup, KINEMATICS};
 use std::path::Path;
 
-#[test]
-fn newton_coupling_resolves_the_narrow_friction_bands_that_explicit_coupling_cannot() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/seed000_internal.toml");
+/// Explicit Gauss–Seidel and Newton coupling of `scenario` with the paper's narrow bands, h = 1
+/// ms over 0.5 s: their errors against the monolithic reference (of the signal ranges).
+fn explicit_and_newton_errors(scenario: &str, tag: &str) -> (f64, f64) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios")
+        .join(scenario);
     let mut plan = drillcosim::scenario::load(&path).unwrap();
     set_start(&mut plan, "bit.v_eps_axial", 1e-4).unwrap();
     set_start(&mut plan, "bit.omega_eps", 0.1).unwrap();
@@ -19,7 +22,7 @@ fn newton_coupling_resolves_the_narrow_friction_bands_that_explicit_coupling_can
         ..Options::default()
     };
     let reference = solve(&setup, &opts, stop).unwrap();
-    let dir = std::env::temp_dir().join(format!("seed000_newton_{}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("seed000_newton_{tag}_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
 
     plan.sim.algorithm = Algorithm::GaussSeidel;
@@ -31,7 +34,12 @@ fn newton_coupling_resolves_the_narrow_friction_bands_that_explicit_coupling_can
     plan.sim.iteration = Iteration::Newton;
     plan.sim.tolerance = 1e-9;
     let newton = cosimulate(&mut plan, h, stop, dt_out, &dir.join("newton.csv")).unwrap();
-    let e_newton = error(&newton, &reference, &KINEMATICS).unwrap();
+    (e_explicit, error(&newton, &reference, &KINEMATICS).unwrap())
+}
+
+#[test]
+fn newton_coupling_resolves_the_narrow_friction_bands_that_explicit_coupling_cannot() {
+    let (e_explicit, e_newton) = explicit_and_newton_errors("seed000_internal.toml", "int");
     println!("narrow bands, h = 1 ms, 0.5 s: explicit Gauss-Seidel error {e_explicit:.3e}, Newton {e_newton:.3e} (of the signal ranges)");
     // Measured: explicit ~2 (it is wrong by the whole range: the friction "damper" is integrated
     // unstably), Newton ~4e-2 (1 s run; 2e-3 at 0.2 ms). Asserted: explicit beyond 50 % of the
@@ -48,28 +56,7 @@ fn newton_coupling_resolves_the_narrow_friction_bands_that_explicit_coupling_can
 fn newton_coupling_nests_the_masters_morse_cone_constraint() {
     // The external path: TwoMassTool in constraint = 1, the cone solved by the master inside
     // every Newton evaluation (separate FMU state slots), with the paper's narrow bands.
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/seed000_external.toml");
-    let mut plan = drillcosim::scenario::load(&path).unwrap();
-    set_start(&mut plan, "bit.v_eps_axial", 1e-4).unwrap();
-    set_start(&mut plan, "bit.omega_eps", 0.1).unwrap();
-    let (stop, h, dt_out) = (0.5, 1e-3, 1e-3);
-    let setup = Setup::from_plan(&plan).unwrap();
-    let opts = Options {
-        dt_out,
-        ..Options::default()
-    };
-    let reference = solve(&setup, &opts, stop).unwrap();
-    let dir = std::env::temp_dir().join(format!("seed000_newton_ext_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    plan.sim.algorithm = Algorithm::GaussSeidel;
-    let explicit = cosimulate(&mut plan, h, stop, dt_out, &dir.join("gs.csv")).unwrap();
-    let e_explicit = error(&explicit, &reference, &KINEMATICS).unwrap();
-    plan.sim.algorithm = Algorithm::Jacobi;
-    plan.sim.iterations = 20;
-    plan.sim.iteration = Iteration::Newton;
-    plan.sim.tolerance = 1e-9;
-    let newton = cosimulate(&mut plan, h, stop, dt_out, &dir.join("newton.csv")).unwrap();
-    let e_newton = error(&newton, &reference, &KINEMATICS).unwrap();
+    let (e_explicit, e_newton) = explicit_and_newton_errors("seed000_external.toml", "ext");
     println!("external cone, narrow bands, h = 1 ms, 0.5 s: explicit {e_explicit:.3e}, Newton {e_newton:.3e}");
     // Measured: explicit 2.2, Newton 0.27 at 1 ms and 0.25 at 0.5 ms — an error floor the
     // internal path (3.7e-2) does not have, not yet explained (see the session notes). Asserted:
