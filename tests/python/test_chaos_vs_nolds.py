@@ -18,6 +18,7 @@ import json
 import os
 import pathlib
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -26,6 +27,9 @@ nolds = pytest.importorskip("nolds")
 from nolds.measures import logarithmic_r  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts"))
+
+from bench_chaos import lorenz_x  # noqa: E402  (one Lorenz generator for the test and the benchmark)
 
 
 @pytest.fixture(scope="module")
@@ -39,25 +43,6 @@ def chaos_bin():
     exe = target / "release" / "chaos"
     assert exe.exists(), exe
     return exe
-
-
-def lorenz_x(n, h=0.01, skip=2000):
-    def f(s):
-        return np.array(
-            [10.0 * (s[1] - s[0]), s[0] * (28.0 - s[2]) - s[1], s[0] * s[1] - 8.0 / 3.0 * s[2]]
-        )
-
-    s = np.array([1.0, 1.0, 20.0])
-    out = np.empty(n)
-    for i in range(skip + n):
-        k1 = f(s)
-        k2 = f(s + h / 2 * k1)
-        k3 = f(s + h / 2 * k2)
-        k4 = f(s + h * k3)
-        s = s + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        if i >= skip:
-            out[i - skip] = s[0]
-    return out
 
 
 def henon_x(n):
