@@ -6,8 +6,10 @@ use crate::abi::*;
 use crate::instance::{Fail, Instance, Outcome, Snapshot};
 use crate::variables::VarType;
 use crate::Model;
+use std::cell::{Cell, RefCell};
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::Once;
 
 /// A C-string argument, or `None` for a null pointer or non-UTF-8 text.
 unsafe fn cstr(p: fmi2String) -> Option<String> {
@@ -39,11 +41,51 @@ unsafe fn slice_mut<'a, T>(what: &str, p: *mut T, n: usize) -> Outcome<&'a mut [
     }
 }
 
-fn panic_text(e: Box<dyn std::any::Any + Send>) -> String {
-    e.downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| e.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
+thread_local! {
+    /// True while this thread runs FMU code under [`guarded`].
+    static IN_FMU: Cell<bool> = const { Cell::new(false) };
+    /// What the panic hook saw of the last panic inside FMU code (message and location).
+    static LAST_PANIC: RefCell<Option<String>> = const { RefCell::new(None) };
+}
+
+/// Installs, once, a panic hook that keeps panics inside FMU code off the importer's stderr:
+/// their text reaches the importer only through its logger callback. Panics elsewhere in the
+/// process (the library may share a process with Rust code of its own) go to the previous hook.
+fn install_panic_hook() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_FMU.with(Cell::get) {
+                let msg = info
+                    .payload()
+                    .downcast_ref::<&str>()
+                    .map(|s| s.to_string())
+                    .or_else(|| info.payload().downcast_ref::<String>().cloned())
+                    .unwrap_or_else(|| "unknown panic".into());
+                let at = info
+                    .location()
+                    .map(|l| format!(" ({}:{})", l.file(), l.line()))
+                    .unwrap_or_default();
+                LAST_PANIC.with(|p| *p.borrow_mut() = Some(format!("{msg}{at}")));
+            } else {
+                previous(info);
+            }
+        }));
+    });
+}
+
+/// Runs `f` under `catch_unwind` with the panic hook silenced; a panic comes back as its text.
+fn guarded<R>(f: impl FnOnce() -> R) -> Result<R, String> {
+    install_panic_hook();
+    let outer = IN_FMU.with(|g| g.replace(true));
+    let r = catch_unwind(AssertUnwindSafe(f));
+    IN_FMU.with(|g| g.set(outer));
+    r.map_err(|_| {
+        LAST_PANIC
+            .with(|p| p.borrow_mut().take())
+            .unwrap_or_else(|| "unknown panic".into())
+    })
 }
 
 /// Runs `f` on the instance behind `c`, turning refusals, failures and panics into a status
@@ -58,7 +100,7 @@ unsafe fn with<M: Model>(
     }
     let inst = &mut *(c as *mut Instance<M>);
     inst.log_call(function);
-    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
+    match guarded(|| f(inst)) {
         Ok(Ok(())) => FMI2_OK,
         Ok(Err(Fail::Refused(msg))) => {
             inst.log(FMI2_ERROR, 0, &msg);
@@ -70,12 +112,12 @@ unsafe fn with<M: Model>(
             FMI2_ERROR
         }
         Err(p) => {
-            let msg = format!("{function}: internal error: {}", panic_text(p));
+            let msg = format!("{function}: internal error: {p}");
             // The instance may be half-updated: only a restore or reset can continue.
-            let _ = catch_unwind(AssertUnwindSafe(|| {
+            let _ = guarded(|| {
                 inst.fail();
                 inst.log(FMI2_ERROR, 0, &msg)
-            }));
+            });
             FMI2_ERROR
         }
     }
@@ -100,7 +142,7 @@ pub unsafe fn instantiate<M: Model>(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    let r = catch_unwind(AssertUnwindSafe(|| {
+    let r = guarded(|| {
         if callbacks.is_null() {
             return std::ptr::null_mut();
         }
@@ -125,7 +167,7 @@ pub unsafe fn instantiate<M: Model>(
             return std::ptr::null_mut();
         }
         Box::into_raw(Box::new(inst)) as fmi2Component
-    }));
+    });
     r.unwrap_or(std::ptr::null_mut())
 }
 
@@ -133,9 +175,7 @@ pub unsafe fn instantiate<M: Model>(
 /// `c` from this library's `fmi2Instantiate`, not used afterwards.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
     if !c.is_null() {
-        let _ = catch_unwind(AssertUnwindSafe(|| {
-            drop(Box::from_raw(c as *mut Instance<M>))
-        }));
+        let _ = guarded(|| drop(Box::from_raw(c as *mut Instance<M>)));
     }
 }
 

@@ -44,6 +44,10 @@ pub const CATEGORIES: [&str; 4] = [
     "logCalls",
 ];
 
+/// The tightest relative tolerance of the CS integrator: below it Dormand–Prince only takes
+/// more steps without gaining accuracy (double precision), so tighter requests are raised to it.
+pub const MIN_RTOL: f64 = 1e-12;
+
 /// Everything an FMU state (fmi2GetFMUstate) captures.
 #[derive(Clone, serde::Serialize, serde::Deserialize)]
 pub struct Snapshot<M> {
@@ -194,8 +198,11 @@ impl<M: Model> Instance<M> {
             if !(t > 0.0 && t < 1.0) {
                 return refuse(format!("fmi2SetupExperiment: tolerance {t} not in (0, 1)"));
             }
+            if t < MIN_RTOL {
+                self.log(FMI2_WARNING, 1, &format!("fmi2SetupExperiment: tolerance {t} is below what double precision resolves; {MIN_RTOL} is used"));
+            }
         }
-        self.tolerance = tol;
+        self.tolerance = tol.map(|t| t.max(MIN_RTOL));
         self.start_time = start;
         self.stop_time = stop;
         self.s.time = start;
@@ -475,6 +482,11 @@ impl<M: Model> Instance<M> {
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
         self.expect("fmi2DoStep", &[Mode::StepComplete])?;
+        if !t.is_finite() {
+            return refuse(format!(
+                "fmi2DoStep: currentCommunicationPoint {t} is not a finite time"
+            ));
+        }
         if h.is_nan() || h <= 0.0 || !h.is_finite() {
             return refuse(format!(
                 "fmi2DoStep: communication step size {h} must be > 0"
@@ -651,36 +663,108 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn restore(&mut self, s: &Snapshot<M>) -> Outcome {
-        if s.model_name != M::INFO.name || s.values.0.len() != M::INFO.vars().len() {
-            return refuse(format!(
-                "fmi2SetFMUstate: the state belongs to model {:?}, not {:?}",
-                s.model_name,
-                M::INFO.name
-            ));
-        }
+        Self::validate_snapshot("fmi2SetFMUstate", s)?;
         self.s = s.clone();
         Ok(())
     }
 
     pub fn serialize(s: &Snapshot<M>) -> Outcome<Vec<u8>> {
-        postcard::to_stdvec(s)
-            .map_err(|e| Fail::Refused(format!("cannot serialize FMU state: {e}")))
+        let payload = postcard::to_stdvec(s)
+            .map_err(|e| Fail::Refused(format!("cannot serialize FMU state: {e}")))?;
+        Ok(crate::state_format::frame(
+            &crate::description::guid(&M::INFO),
+            &payload,
+        ))
     }
 
     pub fn deserialize(bytes: &[u8]) -> Outcome<Snapshot<M>> {
-        let s: Snapshot<M> = postcard::from_bytes(bytes).map_err(|e| {
-            Fail::Refused(format!(
-                "fmi2DeSerializeFMUstate: corrupt or foreign state: {e}"
-            ))
-        })?;
-        if s.model_name != M::INFO.name || s.values.0.len() != M::INFO.vars().len() {
+        let f = "fmi2DeSerializeFMUstate";
+        let guid = crate::description::guid(&M::INFO);
+        let payload = crate::state_format::unframe(&guid, bytes)
+            .map_err(|e| Fail::Refused(format!("{f}: {e}")))?;
+        let (s, rest): (Snapshot<M>, _) = postcard::take_from_bytes(payload)
+            .map_err(|e| Fail::Refused(format!("{f}: corrupt state: {e}")))?;
+        if !rest.is_empty() {
+            return refuse(format!("{f}: {} stray bytes after the state", rest.len()));
+        }
+        Self::validate_snapshot(f, &s)?;
+        Ok(s)
+    }
+
+    /// Every field of a state checked against what this FMU itself could have produced, so a
+    /// foreign or crafted state is refused here rather than making a later call fail or spin.
+    fn validate_snapshot(f: &str, s: &Snapshot<M>) -> Outcome {
+        let table = M::INFO.vars();
+        if s.model_name != M::INFO.name {
             return refuse(format!(
-                "fmi2DeSerializeFMUstate: the state belongs to model {:?}, not {:?}",
+                "{f}: the state belongs to model {:?}, not {:?}",
                 s.model_name,
                 M::INFO.name
             ));
         }
-        Ok(s)
+        if s.values.0.len() != table.len() || s.input_derivatives.len() != table.len() {
+            return refuse(format!(
+                "{f}: the state holds {} values and {} input derivatives, the model has {} variables",
+                s.values.0.len(),
+                s.input_derivatives.len(),
+                table.len()
+            ));
+        }
+        if !s.time.is_finite() {
+            return refuse(format!("{f}: time {} is not finite", s.time));
+        }
+        for (i, var) in table.iter().enumerate() {
+            let x = s.values.0[i];
+            let bounded = matches!(var.causality, Causality::Parameter | Causality::Input);
+            if !x.is_finite() || (bounded && (x < var.min || x > var.max)) {
+                return refuse(format!(
+                    "{f}: {} = {x} is not a value this model can hold",
+                    fmi_name(table, i)
+                ));
+            }
+            if !s.input_derivatives[i].is_finite()
+                || (s.input_derivatives[i] != 0.0 && var.causality != Causality::Input)
+            {
+                return refuse(format!(
+                    "{f}: bad input derivative {} for {}",
+                    s.input_derivatives[i],
+                    fmi_name(table, i)
+                ));
+            }
+        }
+        let ig = &s.integrator;
+        let h_ok = ig
+            .h_next
+            .is_none_or(|h| h.is_finite() && h > 0.0 && h <= ig.max_step);
+        if !(MIN_RTOL..1.0).contains(&ig.rtol)
+            || !(ig.atol.is_finite() && ig.atol > 0.0 && ig.atol < 1.0)
+            || ig.max_step != M::INFO.max_step
+            || !h_ok
+        {
+            return refuse(format!(
+                "{f}: integrator settings rtol {}, atol {}, max_step {}, h_next {:?} are not this FMU's",
+                ig.rtol, ig.atol, ig.max_step, ig.h_next
+            ));
+        }
+        let initialised = matches!(
+            s.mode,
+            Mode::StepComplete | Mode::EventMode | Mode::ContinuousTimeMode | Mode::Terminated
+        );
+        match (&s.model, initialised) {
+            (Some(m), true) => m
+                .check_restored(&s.values)
+                .map_err(|e| Fail::Refused(format!("{f}: {e}")))?,
+            (None, false) => {}
+            (Some(_), false) | (None, true) => {
+                if s.mode != Mode::Error {
+                    return refuse(format!(
+                        "{f}: mode {:?} does not match the model data in the state",
+                        s.mode
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     // ---------------------------------------------------------------- directional derivatives

@@ -13,6 +13,7 @@ pub mod ffi;
 pub mod instance;
 pub mod integrator;
 mod model;
+pub mod state_format;
 pub mod testing;
 mod variables;
 

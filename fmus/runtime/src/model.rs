@@ -53,4 +53,12 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// An integrator step was accepted at `t`; `v` was just evaluated there. Models with a
     /// history memory record it here (never at trial points).
     fn step_accepted(&mut self, _v: &Values, _t: f64) {}
+
+    /// Checks model data restored from an FMU state (fmi2SetFMUstate, fmi2DeSerializeFMUstate)
+    /// against the restored values: the runtime has already checked the values, the mode and
+    /// the integrator. The default rebuilds the model from the values, which refuses parameters
+    /// that `initialize` would refuse. Models with a history memory also check that memory.
+    fn check_restored(&self, v: &Values) -> Result<(), String> {
+        Self::initialize(&mut v.clone()).map(|_| ())
+    }
 }

@@ -370,3 +370,70 @@ fn the_stop_time_is_enforced_and_higher_input_derivatives_are_accepted() {
         }
     }
 }
+
+/// A communication point that is not a finite time is refused and leaves the instance where it
+/// was (it used to accept t = inf, then t = 0, silently rewinding).
+#[test]
+fn non_finite_communication_points_are_refused() {
+    for f in all_fmus() {
+        let h = f.step_size();
+        let i = f.instance(FMI2_CO_SIMULATION);
+        assert_eq!(i.init(), FMI2_OK);
+        i.run(0.0, h, 3);
+        for t in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+            refused(&i, i.step(t, h), "not a finite time");
+        }
+        // Still at t = 3h: the next step from there works, one from 0 is refused.
+        refused(&i, i.step(0.0, h), "differs from the instance time");
+        i.run(3.0 * h, h, 1);
+    }
+}
+
+/// Serialized states are framed (version, length, checksum, GUID): every flipped byte, a
+/// truncation and appended bytes are refused with a message, never accepted or crashing.
+#[test]
+fn corrupted_serialized_states_are_refused() {
+    for f in all_fmus() {
+        let h = f.step_size();
+        let i = f.instance(FMI2_CO_SIMULATION);
+        assert_eq!(i.init(), FMI2_OK);
+        i.run(0.0, h, 20);
+        unsafe {
+            let mut state: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!((f.api.get_fmu_state)(i.c, &mut state), FMI2_OK);
+            let mut size = 0usize;
+            assert_eq!(
+                (f.api.serialized_fmu_state_size)(i.c, state, &mut size),
+                FMI2_OK
+            );
+            let mut good = vec![0 as fmi2Byte; size];
+            assert_eq!(
+                (f.api.serialize_fmu_state)(i.c, state, good.as_mut_ptr(), size),
+                FMI2_OK
+            );
+            let try_load = |bytes: &[fmi2Byte]| {
+                let mut s: fmi2FMUstate = std::ptr::null_mut();
+                let st = (f.api.deserialize_fmu_state)(i.c, bytes.as_ptr(), bytes.len(), &mut s);
+                if !s.is_null() {
+                    (f.api.free_fmu_state)(i.c, &mut s);
+                }
+                st
+            };
+            assert_eq!(try_load(&good), FMI2_OK);
+            // Every byte position, one bit each (the low bit, then the high bit on odd bytes).
+            for k in 0..size {
+                let mut bad = good.clone();
+                bad[k] ^= if k % 2 == 0 { 0x01 } else { -0x80 };
+                refused(&i, try_load(&bad), "fmi2DeSerializeFMUstate");
+            }
+            let mut longer = good.clone();
+            longer.extend_from_slice(&[0; 5]);
+            refused(&i, try_load(&longer), "payload bytes");
+            refused(&i, try_load(&good[..size - 1]), "payload bytes");
+            refused(&i, try_load(&good[..8]), "header");
+            assert_eq!((f.api.free_fmu_state)(i.c, &mut state), FMI2_OK);
+            // The instance itself was never touched by the refused buffers.
+            i.run(20.0 * h, h, 1);
+        }
+    }
+}
