@@ -736,11 +736,12 @@ impl<M: Model> Instance<M> {
         let h_ok = ig
             .h_next
             .is_none_or(|h| h.is_finite() && h > 0.0 && h <= ig.max_step);
-        if !(MIN_RTOL..1.0).contains(&ig.rtol)
-            || !(ig.atol.is_finite() && ig.atol > 0.0 && ig.atol < 1.0)
-            || ig.max_step != M::INFO.max_step
-            || !h_ok
-        {
+        let settings_ok = (MIN_RTOL..1.0).contains(&ig.rtol)
+            && ig.atol > 0.0
+            && ig.atol < 1.0
+            && ig.max_step == M::INFO.max_step
+            && h_ok;
+        if !settings_ok {
             return refuse(format!(
                 "{f}: integrator settings rtol {}, atol {}, max_step {}, h_next {:?} are not this FMU's",
                 ig.rtol, ig.atol, ig.max_step, ig.h_next
