@@ -4,6 +4,7 @@
 
 pub mod algorithm;
 pub mod analyze;
+pub mod binary_check;
 pub mod constraint;
 pub mod delay;
 pub mod fmi2;

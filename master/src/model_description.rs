@@ -151,6 +151,25 @@ impl ScalarVariable {
     }
 }
 
+const CAUSALITIES: [&str; 6] = [
+    "parameter",
+    "calculatedParameter",
+    "input",
+    "output",
+    "local",
+    "independent",
+];
+const VARIABILITIES: [&str; 5] = ["constant", "fixed", "tunable", "discrete", "continuous"];
+
+/// A C identifier: what FMI requires of a modelIdentifier, which becomes a file name.
+pub fn is_c_identifier(s: &str) -> bool {
+    let mut chars = s.chars();
+    chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
 impl ModelDescription {
     /// Parses description text; `origin` names the file in errors.
     pub fn parse(xml: &str, origin: &str) -> Result<Self, String> {
@@ -167,14 +186,80 @@ impl ModelDescription {
                 "{origin}: neither <CoSimulation> nor <ModelExchange> is declared"
             ));
         }
-        let mut seen = std::collections::HashMap::new();
-        for v in &md.model_variables.variables {
-            if let Some(other) = seen.insert(v.name.as_str(), v.value_reference) {
-                let _ = other;
+        // serde fills a missing element with its default: ask whether it was there at all.
+        #[derive(Deserialize)]
+        struct Presence {
+            #[serde(rename = "ModelVariables")]
+            model_variables: Option<serde::de::IgnoredAny>,
+        }
+        let presence: Presence = quick_xml::de::from_str(xml)
+            .map_err(|e| format!("{origin}: invalid modelDescription.xml: {e}"))?;
+        if presence.model_variables.is_none() {
+            return Err(format!("{origin}: no <ModelVariables> element"));
+        }
+        if md.guid.trim().is_empty() {
+            return Err(format!("{origin}: the guid attribute is empty"));
+        }
+        for (tag, i) in [
+            ("CoSimulation", &md.co_simulation),
+            ("ModelExchange", &md.model_exchange),
+        ] {
+            if let Some(i) = i {
+                if !is_c_identifier(&i.model_identifier) {
+                    return Err(format!(
+                        "{origin}: <{tag} modelIdentifier=\"{}\">: not a C identifier (FMI 2.0 §2.2.1: letters, digits and '_', not starting with a digit); it names the binary",
+                        i.model_identifier
+                    ));
+                }
+            }
+        }
+        let n = md.model_variables.variables.len();
+        let mut seen = std::collections::HashSet::new();
+        for (k, v) in md.model_variables.variables.iter().enumerate() {
+            let at = format!("{origin}: variable {:?} (#{})", v.name, k + 1);
+            if v.name.is_empty() || !seen.insert(v.name.as_str()) {
+                return Err(format!("{at}: the name is empty or declared twice"));
+            }
+            if !CAUSALITIES.contains(&v.causality.as_str()) {
+                return Err(format!("{at}: unknown causality {:?}", v.causality));
+            }
+            if !VARIABILITIES.contains(&v.variability.as_str()) {
+                return Err(format!("{at}: unknown variability {:?}", v.variability));
+            }
+            let kinds = [&v.real, &v.integer, &v.boolean, &v.string, &v.enumeration];
+            if kinds.iter().filter(|a| a.is_some()).count() != 1 {
                 return Err(format!(
-                    "{origin}: variable name {:?} is declared twice",
-                    v.name
+                    "{at}: needs exactly one type element (Real, Integer, Boolean, String or Enumeration)"
                 ));
+            }
+            let a = v.attrs();
+            if let (Some(lo), Some(hi)) = (a.min, a.max) {
+                if !(lo <= hi) {
+                    return Err(format!("{at}: min = {lo} exceeds max = {hi}"));
+                }
+            }
+            if let Some(d) = a.derivative {
+                if d == 0 || d as usize > n || d as usize == k + 1 {
+                    return Err(format!(
+                        "{at}: derivative=\"{d}\" does not index another variable (1…{n})"
+                    ));
+                }
+            }
+            if let (Some(text), Type::Real | Type::Integer) = (&a.start, v.ty()) {
+                let x: f64 = text
+                    .trim()
+                    .parse()
+                    .map_err(|_| format!("{at}: start {text:?} is not a number"))?;
+                if v.ty() == Type::Integer && (x.fract() != 0.0 || x.abs() > i32::MAX as f64) {
+                    return Err(format!("{at}: start {text:?} is not a 32-bit integer"));
+                }
+                if a.min.is_some_and(|lo| x < lo) || a.max.is_some_and(|hi| x > hi) {
+                    return Err(format!(
+                        "{at}: start {x} is outside [{}, {}]",
+                        a.min.unwrap_or(f64::NEG_INFINITY),
+                        a.max.unwrap_or(f64::INFINITY)
+                    ));
+                }
             }
         }
         Ok(md)

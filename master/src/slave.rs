@@ -48,6 +48,16 @@ impl Fmu {
                 format!("{}: the FMU does not support Co-Simulation", path.display())
             })?;
         let binary = file.binary(&cs.model_identifier)?;
+        crate::binary_check::check_shared_library(&binary).map_err(|e| {
+            format!(
+                "{}: {} cannot be loaded: {e}",
+                path.display(),
+                binary
+                    .strip_prefix(file.root())
+                    .unwrap_or(&binary)
+                    .display()
+            )
+        })?;
         // SAFETY: loading an FMU binary is what an importer does; its initialisers run.
         let api = unsafe { Api::load(&binary)? };
         Ok(Fmu {

@@ -222,3 +222,141 @@ fn a_failing_run_names_instance_variable_and_time_and_keeps_results() {
         "the rows before the failure are kept: {csv}"
     );
 }
+
+/// Runs the `drillcosim` binary; returns (exit code, stderr). A crash has no exit code.
+fn drillcosim(args: &[&str]) -> (Option<i32>, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_drillcosim"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// An FMU like TwoMassTool.fmu whose binary is replaced by `binary` (and its modelDescription
+/// by `xml`, when given).
+fn repacked(dir: &Path, name: &str, binary: &[u8], xml: Option<&str>) -> PathBuf {
+    let md = model_description();
+    let p = dir.join(name);
+    zip_with(
+        &p,
+        &[
+            ("modelDescription.xml", xml.map_or(&md[..], str::as_bytes)),
+            ("binaries/linux64/TwoMassTool.so", binary),
+        ],
+    );
+    p
+}
+
+/// A binary cut to 64 KiB used to kill `info` and `run` with SIGBUS inside dlopen; now it is
+/// refused before loading, exit 2, naming the .fmu and the binary.
+#[test]
+fn a_truncated_or_foreign_binary_is_refused_before_loading() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = std::fs::read(dist("TwoMassTool.fmu")).unwrap();
+    let mut z = zip::ZipArchive::new(std::io::Cursor::new(fmu)).unwrap();
+    let mut so = Vec::new();
+    std::io::Read::read_to_end(
+        &mut z.by_name("binaries/linux64/TwoMassTool.so").unwrap(),
+        &mut so,
+    )
+    .unwrap();
+    let cut = repacked(dir.path(), "cut.fmu", &so[..64 << 10], None);
+    for cmd in ["info", "validate"] {
+        let target = if cmd == "info" {
+            cut.display().to_string()
+        } else {
+            let scn = dir.path().join("s.toml");
+            std::fs::write(
+                &scn,
+                format!(
+                    "[simulation]\nstop = 1.0\nstep = 0.1\n[fmus.tool]\npath = {:?}\n",
+                    cut.display().to_string()
+                ),
+            )
+            .unwrap();
+            scn.display().to_string()
+        };
+        let (code, err) = drillcosim(&[cmd, &target]);
+        assert_eq!(code, Some(2), "{cmd}: {err}");
+        assert!(
+            err.contains("cut.fmu") && err.contains("TwoMassTool.so") && err.contains("truncated"),
+            "{cmd}: {err}"
+        );
+    }
+    let mut arm = so.clone();
+    arm[18..20].copy_from_slice(
+        &(if cfg!(target_arch = "x86_64") {
+            183u16
+        } else {
+            62
+        })
+        .to_le_bytes(),
+    );
+    let foreign = repacked(dir.path(), "arm.fmu", &arm, None);
+    let (code, err) = drillcosim(&["info", &foreign.display().to_string()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("arm.fmu") && err.contains("built for"),
+        "{err}"
+    );
+}
+
+/// `modelIdentifier="../../outside"` joined the binary path unchecked: run loaded a library
+/// from outside the FMU. FMI requires a C identifier there.
+#[test]
+fn a_model_identifier_that_is_not_a_c_identifier_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let xml = String::from_utf8(model_description()).unwrap();
+    for bad in ["../../outside", "Two Mass", "9lives", ""] {
+        let evil = xml.replace(
+            "modelIdentifier=\"TwoMassTool\"",
+            &format!("modelIdentifier=\"{bad}\""),
+        );
+        assert_ne!(evil, xml);
+        let p = repacked(dir.path(), "evil.fmu", b"", Some(&evil));
+        let e = err_of(FmuFile::open(&p).map(|_| ()));
+        assert!(
+            e.contains("evil.fmu") && e.contains("not a C identifier"),
+            "{bad}: {e}"
+        );
+    }
+}
+
+#[test]
+fn model_descriptions_that_break_the_standard_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let xml = String::from_utf8(model_description()).unwrap();
+    let start = xml.find("<ModelVariables>").unwrap();
+    let end = xml.find("</ModelVariables>").unwrap() + "</ModelVariables>".len();
+    let cases = [
+        (
+            format!("{}{}", &xml[..start], &xml[end..]),
+            "ModelVariables",
+        ),
+        (
+            xml.replacen("causality=\"parameter\"", "causality=\"sometimes\"", 1),
+            "unknown causality",
+        ),
+        (
+            xml.replacen("variability=\"fixed\"", "variability=\"wobbly\"", 1),
+            "unknown variability",
+        ),
+        (
+            xml.replacen("<Real start=\"", "<Real start=\"x", 1),
+            "not a number",
+        ),
+        (
+            xml.replacen("derivative=\"", "derivative=\"9999", 1),
+            "does not index",
+        ),
+    ];
+    for (text, needle) in cases {
+        assert_ne!(text, xml, "{needle}: the mutation did not apply");
+        let p = repacked(dir.path(), "md.fmu", b"", Some(&text));
+        let e = err_of(FmuFile::open(&p).map(|_| ()));
+        assert!(e.contains("md.fmu") && e.contains(needle), "{needle}: {e}");
+    }
+}
