@@ -124,7 +124,7 @@ pub fn check_shared_library(path: &Path) -> Result<(), String> {
         }
         loads += usize::from(p_type == PT_LOAD);
         let (offset, filesz) = (u64_at(e, 8), u64_at(e, 32));
-        let end = offset.checked_add(filesz).unwrap_or(u64::MAX);
+        let end = offset.saturating_add(filesz);
         if end > size {
             return Err(format!(
                 "truncated: segment {k} ends at byte {end}, the file has {size} bytes"

@@ -234,7 +234,7 @@ impl ModelDescription {
             }
             let a = v.attrs();
             if let (Some(lo), Some(hi)) = (a.min, a.max) {
-                if !(lo <= hi) {
+                if lo > hi || lo.is_nan() || hi.is_nan() {
                     return Err(format!("{at}: min = {lo} exceeds max = {hi}"));
                 }
             }
