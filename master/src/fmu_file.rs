@@ -15,9 +15,26 @@ pub struct FmuFile {
     dir: tempfile::TempDir,
 }
 
+/// Refuses anything but a regular file (after symlinks): reading a FIFO or a device would
+/// block or never end, a directory is a mistake.
+pub fn check_regular_file(path: &Path) -> Result<(), String> {
+    let meta = std::fs::metadata(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    if meta.is_file() {
+        Ok(())
+    } else if meta.is_dir() {
+        Err(format!("{}: is a directory, not a file", path.display()))
+    } else {
+        Err(format!(
+            "{}: not a regular file (a FIFO, socket or device)",
+            path.display()
+        ))
+    }
+}
+
 impl FmuFile {
     pub fn open(path: &Path) -> Result<Self, String> {
         let origin = path.display().to_string();
+        check_regular_file(path)?;
         let file = std::fs::File::open(path).map_err(|e| format!("{origin}: {e}"))?;
         let mut zip = zip::ZipArchive::new(file)
             .map_err(|e| format!("{origin}: not a valid FMU (zip archive): {e}"))?;

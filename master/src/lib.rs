@@ -14,6 +14,7 @@ pub mod recorder;
 pub mod scenario;
 pub mod slave;
 pub mod sweep;
+pub mod toml_lines;
 
 use recorder::{CsvRecorder, Observer};
 use scenario::Plan;

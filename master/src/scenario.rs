@@ -279,6 +279,10 @@ impl Plan {
         if !value.is_finite() {
             return Err(format!("{name} = {value} is not finite"));
         }
+        if v.ty() != Type::Real && value.abs() > i32::MAX as f64 {
+            return Err(format!("{name} = {value} does not fit an FMI Integer"));
+        }
+        within_bounds(v, value).map_err(|e| format!("{name}: {e}"))?;
         Ok(Override {
             instance,
             variable: v.clone(),
@@ -324,57 +328,69 @@ fn clean(p: &Path) -> PathBuf {
     out
 }
 
-/// Line (1-based) of the first occurrence of `needle` in `text`, for error messages.
-fn line_of(text: &str, needle: &str) -> Option<usize> {
-    text.find(needle).map(|i| text[..i].lines().count().max(1))
-}
+/// Longest run a scenario may ask for: beyond it a typo (`step = 5e-324`), not a study.
+pub const MAX_STEPS: f64 = 1e9;
+/// Most coupling iterations per step: more never converges where fewer did not.
+pub const MAX_ITERATIONS: usize = 1000;
 
 struct Ctx<'a> {
     path: &'a Path,
-    text: &'a str,
+    lines: crate::toml_lines::TomlLines,
 }
 
 impl Ctx<'_> {
-    fn err(&self, near: &str, msg: impl std::fmt::Display) -> String {
-        match line_of(self.text, near) {
-            Some(l) => format!("{}:{l}: {msg}", self.path.display()),
-            None => format!("{}: {msg}", self.path.display()),
+    /// `file:line: msg`, the line of the key or array item at `at` (a dotted path such as
+    /// `simulation.step` or `connections.2`); a path the file lacks (a default) falls back to
+    /// its nearest enclosing table.
+    fn err(&self, at: &str, msg: impl std::fmt::Display) -> String {
+        let mut p = at;
+        loop {
+            if let Some(l) = self.lines.key(p) {
+                return format!("{}:{l}: {msg}", self.path.display());
+            }
+            match p.rsplit_once('.') {
+                Some((parent, _)) => p = parent,
+                None => return format!("{}: {msg}", self.path.display()),
+            }
         }
     }
 }
 
 /// Reads, parses and resolves a scenario (opening every FMU it names).
 pub fn load(path: &Path) -> Result<Plan, String> {
+    crate::fmu_file::check_regular_file(path)?;
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let file: File = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-    let ctx = Ctx { path, text: &text };
+    let ctx = Ctx {
+        path,
+        lines: crate::toml_lines::TomlLines::new(&text),
+    };
     let base = path.parent().unwrap_or(Path::new("."));
     check_simulation(&ctx, &file.simulation)?;
 
     let mut instances = Vec::new();
     for (name, value) in &file.fmus {
-        if name.is_empty() || name.contains('.') || name.contains(char::is_whitespace) {
+        let at = format!("fmus.{name}");
+        let fine = |c: char| c.is_alphanumeric() || c == '_' || c == '-';
+        if name.is_empty() || !name.chars().all(fine) {
             return Err(ctx.err(
-                name,
-                format!("instance name {name:?} must be non-empty, without dots or spaces"),
+                &at,
+                format!("instance name {name:?} must be non-empty letters, digits, '_' or '-'"),
             ));
         }
         let entry: FmuEntry = value
             .clone()
             .try_into()
-            .map_err(|e| ctx.err(&format!("[fmus.{name}"), format!("[fmus.{name}]: {e}")))?;
+            .map_err(|e| ctx.err(&at, format!("[fmus.{name}]: {e}")))?;
         let fmu_path = clean(&base.join(&entry.path));
-        let fmu = Fmu::open(&fmu_path).map_err(|e| {
-            ctx.err(
-                &entry.path.display().to_string(),
-                format!("fmus.{name}: {e}"),
-            )
-        })?;
+        let fmu = Fmu::open(&fmu_path)
+            .map_err(|e| ctx.err(&format!("{at}.path"), format!("fmus.{name}: {e}")))?;
         let mut starts = Vec::new();
         for (var, val) in &entry.start {
+            let key = format!("{at}.start.{var}");
             let v = fmu.md().variable(var).ok_or_else(|| {
                 ctx.err(
-                    var,
+                    &key,
                     format!(
                         "fmus.{name}.start: {:?} has no variable {var:?}",
                         fmu.md().model_name
@@ -382,15 +398,17 @@ pub fn load(path: &Path) -> Result<Plan, String> {
                 )
             })?;
             let x = start_value(v, val)
-                .map_err(|e| ctx.err(var, format!("fmus.{name}.start.{var}: {e}")))?;
+                .map_err(|e| ctx.err(&key, format!("fmus.{name}.start.{var}: {e}")))?;
             if !matches!(v.causality.as_str(), "parameter" | "input")
                 && !matches!(v.initial.as_deref(), Some("exact") | Some("approx"))
             {
                 return Err(ctx.err(
-                    var,
+                    &key,
                     format!("{name}.{var} ({}) has no settable start value", v.causality),
                 ));
             }
+            within_bounds(v, x)
+                .map_err(|e| ctx.err(&key, format!("fmus.{name}.start.{var}: {e}")))?;
             starts.push((v.clone(), x));
         }
         instances.push(Instance {
@@ -401,45 +419,51 @@ pub fn load(path: &Path) -> Result<Plan, String> {
     }
     if instances.is_empty() {
         return Err(ctx.err(
-            "[fmus",
+            "fmus",
             "the scenario declares no FMU ([fmus.<name>] tables)",
         ));
     }
 
     let mut connections = Vec::new();
-    let specs = file
-        .connections
-        .iter()
-        .map(|c| parse_arrow(c).map_err(|e| ctx.err(c, e)))
-        .collect::<Result<Vec<_>, _>>()?
-        .into_iter()
-        .map(|(f, t)| (f, t, None, 0.0))
-        .chain(
-            file.connection_tables
-                .iter()
-                .map(|c| (c.from.clone(), c.to.clone(), c.gain, c.offset)),
-        );
-    for (from, to, gain, offset) in specs {
+    // (from, to, gain, offset, where from is written, where to is written)
+    let mut specs = Vec::new();
+    for (k, c) in file.connections.iter().enumerate() {
+        let at = format!("connections.{k}");
+        let (f, t) = parse_arrow(c).map_err(|e| ctx.err(&at, e))?;
+        specs.push((f, t, None, 0.0, at.clone(), at));
+    }
+    for (k, c) in file.connection_tables.iter().enumerate() {
+        let (f, t) = (c.from.clone(), c.to.clone());
+        specs.push((
+            f,
+            t,
+            c.gain,
+            c.offset,
+            format!("connection.{k}.from"),
+            format!("connection.{k}.to"),
+        ));
+    }
+    for (from, to, gain, offset, from_at, to_at) in specs {
         let label = format!("{from} -> {to}");
-        let (fi, fv) = resolve(&ctx, &instances, &from, &from)?;
-        let (ti, tv) = resolve(&ctx, &instances, &to, &to)?;
+        let (fi, fv) = resolve(&ctx, &instances, &from, &from_at)?;
+        let (ti, tv) = resolve(&ctx, &instances, &to, &to_at)?;
         let fvar = &instances[fi].fmu.md().model_variables.variables[fv];
         let tvar = &instances[ti].fmu.md().model_variables.variables[tv];
         if !matches!(fvar.causality.as_str(), "output") {
             return Err(ctx.err(
-                &from,
+                &from_at,
                 format!("{label}: {from} is a {}, not an output", fvar.causality),
             ));
         }
         if tvar.causality != "input" {
             return Err(ctx.err(
-                &to,
+                &to_at,
                 format!("{label}: {to} is a {}, not an input", tvar.causality),
             ));
         }
         if fvar.ty() != Type::Real || tvar.ty() != Type::Real {
             return Err(ctx.err(
-                &to,
+                &to_at,
                 format!(
                     "{label}: type mismatch ({:?} -> {:?}); only Real connections are supported",
                     fvar.ty(),
@@ -449,18 +473,18 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         }
         if gain.is_none() && fvar.unit() != tvar.unit() {
             return Err(ctx.err(
-                &to,
+                &to_at,
                 format!("{label}: unit mismatch ({:?} -> {:?}); give an explicit conversion with a [[connection]] gain", fvar.unit(), tvar.unit()),
             ));
         }
         let (gain, offset) = (gain.unwrap_or(1.0), offset);
         if !gain.is_finite() || !offset.is_finite() {
-            return Err(ctx.err(&to, format!("{label}: gain and offset must be finite")));
+            return Err(ctx.err(&to_at, format!("{label}: gain and offset must be finite")));
         }
         let to_key = (ti, tvar.value_reference);
         if let Some(other) = connections.iter().find(|c: &&Connection| c.to == to_key) {
             return Err(ctx.err(
-                &to,
+                &to_at,
                 format!("{to} is driven twice: by {} and by {from}", other.label),
             ));
         }
@@ -489,43 +513,49 @@ pub fn load(path: &Path) -> Result<Plan, String> {
     };
 
     let mut delays = Vec::new();
-    for d in &file.delays {
+    for (k, d) in file.delays.iter().enumerate() {
+        let at = |key: &str| format!("delay.{k}.{key}");
         let label = format!("delay {} -> {}", d.from, d.to);
-        let (fi, fv) = resolve(&ctx, &instances, &d.from, &d.from)?;
-        let (ti, tv) = resolve(&ctx, &instances, &d.to, &d.to)?;
+        let (fi, fv) = resolve(&ctx, &instances, &d.from, &at("from"))?;
+        let (ti, tv) = resolve(&ctx, &instances, &d.to, &at("to"))?;
         let fvar = variable(&instances, fi, fv);
         let tvar = variable(&instances, ti, tv);
         if fvar.ty() != Type::Real || !matches!(fvar.causality.as_str(), "output" | "local") {
             return Err(ctx.err(
-                &d.from,
+                &at("from"),
                 format!("{label}: {} must be a Real output", d.from),
             ));
         }
         if tvar.ty() != Type::Real || tvar.causality != "input" {
-            return Err(ctx.err(&d.to, format!("{label}: {} must be a Real input", d.to)));
+            return Err(ctx.err(&at("to"), format!("{label}: {} must be a Real input", d.to)));
         }
         let kind = match (d.time, &d.angle, d.delta) {
             (Some(tau), None, None) if tau.is_finite() && tau > 0.0 => DelayKind::Time(tau),
             (None, Some(a), Some(delta)) if delta.is_finite() && delta > 0.0 => {
-                let (ai, av) = resolve(&ctx, &instances, a, a)?;
+                let (ai, av) = resolve(&ctx, &instances, a, &at("angle"))?;
                 let avar = variable(&instances, ai, av);
                 if avar.ty() != Type::Real {
-                    return Err(ctx.err(a, format!("{label}: angle {a} must be a Real")));
+                    return Err(ctx.err(&at("angle"), format!("{label}: angle {a} must be a Real")));
                 }
                 let reach = d.reach.unwrap_or(delta);
                 if !(reach.is_finite() && reach >= 0.0) {
-                    return Err(ctx.err(&d.to, format!("{label}: reach = {reach} must be ≥ 0")));
+                    return Err(ctx.err(&at("reach"), format!("{label}: reach = {reach} must be ≥ 0")));
                 }
                 DelayKind::Angle { var: (ai, avar.value_reference), rate: rate_of(&instances, ai, av), delta, reach }
             }
             _ => {
                 return Err(ctx.err(
-                    &d.to,
+                    &format!("delay.{k}"),
                     format!("{label}: give either time = τ > 0 (fixed delay) or angle = \"instance.variable\" with delta > 0"),
                 ))
             }
         };
-        drive((ti, tvar.value_reference), &label, &d.to)?;
+        for (key, x) in [("gain", d.gain), ("offset", d.offset)] {
+            if !x.is_finite() {
+                return Err(ctx.err(&at(key), format!("{label}: {key} = {x} must be finite")));
+            }
+        }
+        drive((ti, tvar.value_reference), &label, &at("to"))?;
         delays.push(Delay {
             from: (fi, fvar.value_reference),
             from_rate: rate_of(&instances, fi, fv),
@@ -538,56 +568,68 @@ pub fn load(path: &Path) -> Result<Plan, String> {
     }
 
     let mut constraints = Vec::new();
-    let lines = file
-        .constraints
-        .iter()
-        .map(|l| parse_constraint_line(l).map_err(|e| ctx.err(l, e)));
-    let tables = file
-        .constraint_tables
-        .iter()
-        .map(|t| Ok((t.expression.clone(), t.multiplier.clone(), t.tolerance)));
-    for spec in lines.collect::<Vec<_>>().into_iter().chain(tables) {
-        let (expr, mults, tol) = spec?;
+    // (expression, multipliers, tolerance, where the expression and each multiplier are written)
+    let mut specs = Vec::new();
+    for (k, l) in file.constraints.iter().enumerate() {
+        let at = format!("constraints.{k}");
+        let (e, m, tol) = parse_constraint_line(l).map_err(|e| ctx.err(&at, e))?;
+        let m_at = vec![at.clone(); m.len()];
+        specs.push((e, m, tol, at, m_at));
+    }
+    for (k, t) in file.constraint_tables.iter().enumerate() {
+        let m_at = (0..t.multiplier.len())
+            .map(|j| format!("constraint.{k}.multiplier.{j}"))
+            .collect();
+        let at = format!("constraint.{k}.expression");
+        specs.push((
+            t.expression.clone(),
+            t.multiplier.clone(),
+            t.tolerance,
+            at,
+            m_at,
+        ));
+    }
+    for (expr, mults, tol, expr_at, mult_at) in specs {
         let label = format!("constraint {expr} = 0");
         let (terms, constant) =
-            crate::constraint::parse_linear(&expr).map_err(|e| ctx.err(&expr, e))?;
+            crate::constraint::parse_linear(&expr).map_err(|e| ctx.err(&expr_at, e))?;
         let mut resolved = Vec::new();
         for (c, name) in terms {
-            let (i, v) = resolve(&ctx, &instances, &name, &expr)?;
+            let (i, v) = resolve(&ctx, &instances, &name, &expr_at)?;
             let var = variable(&instances, i, v);
             if var.ty() != Type::Real || !matches!(var.causality.as_str(), "output" | "local") {
-                return Err(ctx.err(&expr, format!("{label}: {name} must be a Real output")));
+                return Err(ctx.err(&expr_at, format!("{label}: {name} must be a Real output")));
             }
             resolved.push((c, i, var.value_reference, rate_of(&instances, i, v)));
         }
         let mut multipliers = Vec::new();
-        for m in &mults {
+        for (m, m_at) in mults.iter().zip(&mult_at) {
             let (gain, name) = match crate::constraint::parse_linear(m) {
                 Ok((t, c)) if t.len() == 1 && c == 0.0 => t[0].clone(),
                 _ => {
                     return Err(ctx.err(
-                        m,
+                        m_at,
                         format!("{label}: multiplier {m:?} must be [±][gain *] instance.input"),
                     ))
                 }
             };
-            let (i, v) = resolve(&ctx, &instances, &name, m)?;
+            let (i, v) = resolve(&ctx, &instances, &name, m_at)?;
             let var = variable(&instances, i, v);
             if var.ty() != Type::Real || var.causality != "input" {
                 return Err(ctx.err(
-                    m,
+                    m_at,
                     format!("{label}: multiplier {name} must be a Real input"),
                 ));
             }
-            drive((i, var.value_reference), &label, m)?;
+            drive((i, var.value_reference), &label, m_at)?;
             multipliers.push((gain, i, var.value_reference));
         }
         if multipliers.is_empty() {
-            return Err(ctx.err(&expr, format!("{label}: no multiplier input")));
+            return Err(ctx.err(&expr_at, format!("{label}: no multiplier input")));
         }
         let tolerance = tol.unwrap_or(1e-10);
         if !(tolerance.is_finite() && tolerance > 0.0) {
-            return Err(ctx.err(&expr, format!("{label}: tolerance must be > 0")));
+            return Err(ctx.err(&expr_at, format!("{label}: tolerance must be > 0")));
         }
         constraints.push(Constraint {
             terms: resolved,
@@ -605,7 +647,7 @@ pub fn load(path: &Path) -> Result<Plan, String> {
             let cs = inst.fmu.md().co_simulation.as_ref();
             if !cs.is_some_and(|c| c.can_get_and_set_fmu_state) {
                 return Err(ctx.err(
-                    &format!("[fmus.{}", inst.name),
+                    &format!("fmus.{}", inst.name),
                     format!(
                         "fmus.{}: {:?} cannot save and restore its state (canGetAndSetFMUstate), which iterative coupling and constraints need",
                         inst.name,
@@ -619,11 +661,13 @@ pub fn load(path: &Path) -> Result<Plan, String> {
     let recorded = match &file.output.variables {
         Some(list) => list
             .iter()
-            .map(|full| {
-                let (i, v) = resolve(&ctx, &instances, full, full)?;
+            .enumerate()
+            .map(|(k, full)| {
+                let at = format!("output.variables.{k}");
+                let (i, v) = resolve(&ctx, &instances, full, &at)?;
                 let var = &instances[i].fmu.md().model_variables.variables[v];
                 if var.ty() != Type::Real {
-                    return Err(ctx.err(full, format!("output.variables: {full} is not a Real")));
+                    return Err(ctx.err(&at, format!("output.variables: {full} is not a Real")));
                 }
                 Ok(recorded(&instances[i].name, i, var))
             })
@@ -643,7 +687,7 @@ pub fn load(path: &Path) -> Result<Plan, String> {
             .collect(),
     };
     if file.output.every == 0 {
-        return Err(ctx.err("every", "output.every must be ≥ 1"));
+        return Err(ctx.err("output.every", "output.every must be ≥ 1"));
     }
     let stem = path
         .file_stem()
@@ -716,7 +760,7 @@ fn recorded(instance: &str, i: usize, v: &ScalarVariable) -> Recorded {
 fn check_simulation(ctx: &Ctx, s: &Simulation) -> Result<(), String> {
     if !(s.start.is_finite() && s.stop.is_finite() && s.stop > s.start) {
         return Err(ctx.err(
-            "stop",
+            "simulation.stop",
             format!(
                 "simulation: stop = {} must be after start = {}",
                 s.stop, s.start
@@ -725,19 +769,35 @@ fn check_simulation(ctx: &Ctx, s: &Simulation) -> Result<(), String> {
     }
     if !(s.step.is_finite() && s.step > 0.0 && s.step <= s.stop - s.start) {
         return Err(ctx.err(
-            "step",
+            "simulation.step",
             format!(
                 "simulation: step = {} must be > 0 and ≤ stop − start",
                 s.step
             ),
         ));
     }
-    if s.iterations == 0 {
-        return Err(ctx.err("iterations", "simulation: iterations must be ≥ 1"));
+    let steps = (s.stop - s.start) / s.step;
+    if steps > MAX_STEPS {
+        return Err(ctx.err(
+            "simulation.step",
+            format!(
+                "simulation: step = {} s makes {steps:.3e} steps from {} to {} s, more than the {MAX_STEPS:e} a run may take",
+                s.step, s.start, s.stop
+            ),
+        ));
+    }
+    if s.iterations == 0 || s.iterations > MAX_ITERATIONS {
+        return Err(ctx.err(
+            "simulation.iterations",
+            format!(
+                "simulation: iterations = {} must be between 1 and {MAX_ITERATIONS}",
+                s.iterations
+            ),
+        ));
     }
     if !(s.tolerance.is_finite() && s.tolerance > 0.0) {
         return Err(ctx.err(
-            "tolerance",
+            "simulation.tolerance",
             format!("simulation: tolerance = {} must be > 0", s.tolerance),
         ));
     }
@@ -777,6 +837,24 @@ fn resolve(
         )
     })?;
     Ok((i, v))
+}
+
+/// A start value inside the variable's declared [min, max].
+fn within_bounds(v: &ScalarVariable, x: f64) -> Result<(), String> {
+    let a = v.attrs();
+    if a.min.is_some_and(|lo| x < lo) || a.max.is_some_and(|hi| x > hi) {
+        return Err(format!(
+            "{x} is outside the declared range [{}, {}]{}",
+            a.min.unwrap_or(f64::NEG_INFINITY),
+            a.max.unwrap_or(f64::INFINITY),
+            if v.unit().is_empty() {
+                String::new()
+            } else {
+                format!(" {}", v.unit())
+            }
+        ));
+    }
+    Ok(())
 }
 
 fn start_value(v: &ScalarVariable, val: &toml::Value) -> Result<f64, String> {
@@ -861,11 +939,16 @@ mod tests {
             ("a.x".into(), "b.u".into())
         );
         assert!(parse_arrow("a.x => b.u").is_err());
-        let text = "x = 1\n\nconnections = [\"a.y -> b.u\"]\n";
+        // The line of the key, not of a comment that mentions it; a missing key falls back to
+        // its table.
+        let text =
+            "# connections = [] was here\nx = 1\n\nconnections = [\"a.y -> b.u\"]\n[output]\n";
         let ctx = Ctx {
             path: Path::new("s.toml"),
-            text,
+            lines: crate::toml_lines::TomlLines::new(text),
         };
-        assert_eq!(ctx.err("a.y", "bad"), "s.toml:3: bad");
+        assert_eq!(ctx.err("connections.0", "bad"), "s.toml:4: bad");
+        assert_eq!(ctx.err("output.every", "bad"), "s.toml:5: bad");
+        assert_eq!(ctx.err("simulation.step", "bad"), "s.toml: bad");
     }
 }

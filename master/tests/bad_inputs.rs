@@ -360,3 +360,94 @@ fn model_descriptions_that_break_the_standard_are_refused() {
         assert!(e.contains("md.fmu") && e.contains(needle), "{needle}: {e}");
     }
 }
+
+/// In every shipped scenario, a bad stop, step or every is reported at the exact line of its
+/// key — the first textual match used to win, often a comment. The expected line is found here
+/// independently: the one line where the key starts a statement.
+#[test]
+fn errors_in_shipped_scenarios_name_the_exact_line_of_the_key() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let dist = root.join("dist/fmi2").canonicalize().unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let mut checked = 0;
+    for entry in std::fs::read_dir(root.join("scenarios")).unwrap() {
+        let p = entry.unwrap().path();
+        if p.extension().is_none_or(|e| e != "toml") {
+            continue;
+        }
+        // FMU paths made absolute on their own lines, so the copy keeps every line number.
+        let text = std::fs::read_to_string(&p)
+            .unwrap()
+            .replace("\"../dist/fmi2/", &format!("\"{}/", dist.display()));
+        for (key, bad) in [("stop", "-1.0"), ("step", "-1.0"), ("every", "0")] {
+            let lines: Vec<&str> = text.lines().collect();
+            let hits: Vec<usize> = (0..lines.len())
+                .filter(|&i| {
+                    let l = lines[i].trim_start();
+                    l.strip_prefix(key)
+                        .is_some_and(|r| r.trim_start().starts_with('='))
+                })
+                .collect();
+            let [line] = hits[..] else { continue };
+            let mut mutated: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+            mutated[line] = format!("{key} = {bad}");
+            let q = dir.path().join(p.file_name().unwrap());
+            std::fs::write(&q, mutated.join("\n")).unwrap();
+            let e = err_of(scenario::load(&q).map(|_| ()));
+            let want = format!("{}:{}:", q.display(), line + 1);
+            assert!(
+                e.starts_with(&want),
+                "{}: {key}: {e} (want {want})",
+                p.display()
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 20, "only {checked} keys checked");
+}
+
+#[test]
+fn start_values_outside_their_bounds_and_special_files_are_refused_at_load() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = dist("TwoMassTool.fmu");
+    let scn = dir.path().join("s.toml");
+    std::fs::write(
+        &scn,
+        format!("[simulation]\nstop = 1.0\nstep = 0.1\n\n[fmus.tool]\npath = {:?}\n[fmus.tool.start]\n# m1 is the bit mass\nm1 = -5.0\n", fmu.display().to_string()),
+    )
+    .unwrap();
+    let e = err_of(scenario::load(&scn).map(|_| ()));
+    assert!(
+        e.contains("s.toml:9:") && e.contains("m1") && e.contains("outside"),
+        "{e}"
+    );
+    // A tiny step that would mean 2^64 steps, an absurd iteration cap, a NaN delay gain.
+    for (extra, needle) in [
+        ("[simulation]\nstop = 1.0\nstep = 5e-324\n", "more than"),
+        (
+            "[simulation]\nstop = 1.0\nstep = 0.1\niterations = 9223372036854775807\n",
+            "iterations",
+        ),
+    ] {
+        std::fs::write(
+            &scn,
+            format!(
+                "{extra}[fmus.tool]\npath = {:?}\n",
+                fmu.display().to_string()
+            ),
+        )
+        .unwrap();
+        let e = err_of(scenario::load(&scn).map(|_| ()));
+        assert!(e.contains("s.toml:") && e.contains(needle), "{e}");
+    }
+    #[cfg(unix)]
+    {
+        let fifo = dir.path().join("fifo.toml");
+        let c = std::ffi::CString::new(fifo.display().to_string()).unwrap();
+        assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+        let e = err_of(scenario::load(&fifo).map(|_| ()));
+        assert!(e.contains("not a regular file"), "{e}");
+        let e = err_of(FmuFile::open(&fifo).map(|_| ()));
+        assert!(e.contains("not a regular file"), "{e}");
+    }
+}
