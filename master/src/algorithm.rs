@@ -180,6 +180,8 @@ pub struct Stats {
     pub constraint_evaluations: usize,
     /// Delay buffers that dropped history a lookup might have needed (hard cap).
     pub delay_truncated: usize,
+    /// The run stopped early at the user's request (Ctrl-C), after a complete step.
+    pub interrupted: bool,
 }
 
 struct State {
@@ -569,6 +571,15 @@ pub fn run<U: Unit>(
             stats.rows += 1;
         }
         progress(k + 1);
+        if crate::interrupt::requested() {
+            // The step is complete: record it unless it just was, then stop cleanly.
+            if (k + 1) % every != 0 && k + 1 != steps {
+                record(c, &mut s, t1, obs)?;
+                stats.rows += 1;
+            }
+            stats.interrupted = true;
+            break;
+        }
     }
     if let Some(solver) = &s.solver {
         stats.constraint_unconverged = solver.unconverged;

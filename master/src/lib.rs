@@ -9,6 +9,7 @@ pub mod constraint;
 pub mod delay;
 pub mod fmi2;
 pub mod fmu_file;
+pub mod interrupt;
 pub mod model_description;
 pub mod recorder;
 pub mod scenario;
@@ -43,6 +44,17 @@ pub fn run_with(
         u.terminate()?;
     }
     Ok(stats)
+}
+
+/// Instantiates, sets up and initialises every FMU of the plan, then frees them: what
+/// `validate` checks beyond the scenario file (GUIDs, start values the FMUs accept, their own
+/// parameter checks at the end of initialisation).
+pub fn initialise_only(plan: &Plan) -> Result<(), String> {
+    let mut units = instantiate(plan, &[])?;
+    for u in &mut units {
+        slave::Unit::exit_initialization(u)?;
+    }
+    Ok(())
 }
 
 /// What [`run_profiled`] measured.

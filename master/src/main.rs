@@ -76,6 +76,8 @@ enum Command {
 enum Failure {
     Input(String),
     Run(String),
+    /// Stopped by Ctrl-C after a complete step; what was written is kept.
+    Interrupted(String),
 }
 
 fn main() -> ExitCode {
@@ -95,6 +97,10 @@ fn main() -> ExitCode {
         Err(Failure::Run(e)) => {
             eprintln!("simulation failed: {e}");
             ExitCode::from(1)
+        }
+        Err(Failure::Interrupted(e)) => {
+            eprintln!("interrupted: {e}");
+            ExitCode::from(drillcosim::interrupt::EXIT_CODE)
         }
     }
 }
@@ -130,6 +136,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             let out = out.unwrap_or_else(|| plan.output_file.clone());
             let steps = plan.steps();
+            drillcosim::interrupt::install();
             let bar = if quiet {
                 indicatif::ProgressBar::hidden()
             } else {
@@ -168,6 +175,15 @@ fn run(cli: Cli) -> Result<(), Failure> {
             };
             let total = start.elapsed().as_secs_f64();
             bar.finish_and_clear();
+            if stats.interrupted {
+                return Err(Failure::Interrupted(format!(
+                    "stopped after {} of {steps} steps (t = {} s); {} rows kept in {}",
+                    stats.steps,
+                    plan.sim.start + stats.steps as f64 * plan.sim.step,
+                    stats.rows + 1,
+                    out.display()
+                )));
+            }
             if let Some(p) = busy {
                 let busy = p.busy.as_secs_f64();
                 let timers = pair.as_secs_f64() * p.calls as f64;
@@ -237,6 +253,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .build()
                 .map_err(|e| Failure::Input(format!("--jobs: {e}")))?;
             let start = std::time::Instant::now();
+            drillcosim::interrupt::install();
             let results = pool
                 .install(|| {
                     drillcosim::sweep::run(&plan, &parameter, &values, &dir, &|k| {
@@ -245,6 +262,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 })
                 .map_err(Failure::Input)?;
             bar.finish_and_clear();
+            if drillcosim::interrupt::requested() {
+                return Err(Failure::Interrupted(format!(
+                    "the points running at the interruption stopped early; see {}/index.csv",
+                    dir.display()
+                )));
+            }
             let failed: Vec<_> = results.iter().filter(|r| r.error.is_some()).collect();
             eprintln!(
                 "{}: {} runs of {parameter} in [{from}, {to}] in {:.1} s → {}/index.csv",
@@ -274,6 +297,11 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Analyze { what } => drillcosim::analyze::run(what).map_err(Failure::Input),
         Command::Validate { scenario } => {
             let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            // Everything short of stepping: each FMU instantiated (its GUID checked by the
+            // binary), given its start values and initialised (its own parameter checks).
+            drillcosim::initialise_only(&plan).map_err(|e| {
+                Failure::Input(format!("{}: {e}", scenario.display()))
+            })?;
             println!("{}: valid", scenario.display());
             if !plan.description.is_empty() {
                 println!("  {}", plan.description);

@@ -24,6 +24,18 @@ pub struct CsvRecorder {
 impl CsvRecorder {
     pub fn create(path: &Path, headers: &[String]) -> Result<Self, String> {
         let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+        // A results file is a .csv: a typo must not overwrite a scenario or an FMU.
+        if !path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("csv"))
+        {
+            return Err(err(&"a results file must end in .csv (refusing to overwrite anything else)"));
+        }
+        if let Ok(meta) = std::fs::metadata(path) {
+            if !meta.is_file() {
+                return Err(err(&"exists and is not a regular file"));
+            }
+        }
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
         }
