@@ -234,6 +234,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             out,
             jobs,
         } => {
+            check_sweep_size(count, jobs).map_err(Failure::Input)?;
             let plan = scenario::load(&scenario).map_err(Failure::Input)?;
             let stem = scenario
                 .file_stem()
@@ -299,9 +300,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let plan = scenario::load(&scenario).map_err(Failure::Input)?;
             // Everything short of stepping: each FMU instantiated (its GUID checked by the
             // binary), given its start values and initialised (its own parameter checks).
-            drillcosim::initialise_only(&plan).map_err(|e| {
-                Failure::Input(format!("{}: {e}", scenario.display()))
-            })?;
+            drillcosim::initialise_only(&plan)
+                .map_err(|e| Failure::Input(format!("{}: {e}", scenario.display())))?;
             println!("{}: valid", scenario.display());
             if !plan.description.is_empty() {
                 println!("  {}", plan.description);
@@ -351,6 +351,25 @@ fn run(cli: Cli) -> Result<(), Failure> {
             Ok(())
         }
     }
+}
+
+/// Most points one sweep may have (each writes its own CSV).
+const MAX_SWEEP_POINTS: usize = 100_000;
+/// Most parallel runs: beyond a few per core they only compete for memory.
+const MAX_JOBS: usize = 256;
+
+fn check_sweep_size(count: usize, jobs: Option<usize>) -> Result<(), String> {
+    if !(1..=MAX_SWEEP_POINTS).contains(&count) {
+        return Err(format!(
+            "--count {count}: a sweep has 1 to {MAX_SWEEP_POINTS} points"
+        ));
+    }
+    if let Some(j) = jobs.filter(|j| !(1..=MAX_JOBS).contains(j)) {
+        return Err(format!(
+            "--jobs {j}: between 1 and {MAX_JOBS} parallel runs"
+        ));
+    }
+    Ok(())
 }
 
 fn print_info(md: &ModelDescription) {

@@ -29,7 +29,9 @@ impl CsvRecorder {
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("csv"))
         {
-            return Err(err(&"a results file must end in .csv (refusing to overwrite anything else)"));
+            return Err(err(
+                &"a results file must end in .csv (refusing to overwrite anything else)",
+            ));
         }
         if let Ok(meta) = std::fs::metadata(path) {
             if !meta.is_file() {

@@ -6,8 +6,14 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 fn fmu(name: &str) -> String {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../dist/fmi2").join(name);
-    assert!(p.is_file(), "{} missing: run scripts/build_fmus.sh", p.display());
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../dist/fmi2")
+        .join(name);
+    assert!(
+        p.is_file(),
+        "{} missing: run scripts/build_fmus.sh",
+        p.display()
+    );
     p.display().to_string()
 }
 
@@ -51,7 +57,10 @@ fn ctrl_c_finishes_the_row_flushes_cleans_up_and_exits_130() {
     let mut err = String::new();
     std::io::Read::read_to_string(child.stderr.as_mut().unwrap(), &mut err).unwrap();
     assert_eq!(status.code(), Some(130), "{err}");
-    assert!(err.contains("interrupted") && err.contains("rows kept"), "{err}");
+    assert!(
+        err.contains("interrupted") && err.contains("rows kept"),
+        "{err}"
+    );
     // Every row complete: as many fields as the header, the file ends with a newline.
     let csv = std::fs::read_to_string(&out).unwrap();
     assert!(csv.ends_with('\n'));
@@ -75,13 +84,23 @@ fn a_results_path_that_is_not_a_csv_is_refused_and_the_file_kept() {
     let scn = long_scenario(dir.path(), &dir.path().join("x.csv"));
     let before = std::fs::read(&scn).unwrap();
     let out = Command::new(env!("CARGO_BIN_EXE_drillcosim"))
-        .args(["run", "--quiet", "--out", &scn.display().to_string(), &scn.display().to_string()])
+        .args([
+            "run",
+            "--quiet",
+            "--out",
+            &scn.display().to_string(),
+            &scn.display().to_string(),
+        ])
         .output()
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_ne!(out.status.code(), Some(0), "{err}");
     assert!(err.contains(".csv"), "{err}");
-    assert_eq!(std::fs::read(&scn).unwrap(), before, "the scenario was overwritten");
+    assert_eq!(
+        std::fs::read(&scn).unwrap(),
+        before,
+        "the scenario was overwritten"
+    );
 }
 
 /// `validate` instantiates every FMU: a modelDescription GUID that differs from the binary's
@@ -105,14 +124,18 @@ fn validate_refuses_a_guid_that_differs_from_the_binary() {
             x[at] = if x[at] == b'0' { b'1' } else { b'0' };
             data = x;
         }
-        w.start_file(name, zip::write::SimpleFileOptions::default()).unwrap();
+        w.start_file(name, zip::write::SimpleFileOptions::default())
+            .unwrap();
         w.write_all(&data).unwrap();
     }
     w.finish().unwrap();
     let scn = dir.path().join("s.toml");
     std::fs::write(
         &scn,
-        format!("[simulation]\nstop = 1.0\nstep = 0.1\n[fmus.chain]\npath = {:?}\n", p.display().to_string()),
+        format!(
+            "[simulation]\nstop = 1.0\nstep = 0.1\n[fmus.chain]\npath = {:?}\n",
+            p.display().to_string()
+        ),
     )
     .unwrap();
     let out = Command::new(env!("CARGO_BIN_EXE_drillcosim"))
@@ -122,4 +145,41 @@ fn validate_refuses_a_guid_that_differs_from_the_binary() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("GUID") && err.contains("s.toml"), "{err}");
+}
+
+/// `--count 18446744073709551615` panicked (capacity overflow), 2^40 aborted on allocation,
+/// `--jobs 20000` started 16,000 threads: each is now an exit-2 message before anything runs.
+#[test]
+fn sweep_sizes_beyond_reason_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let scn = long_scenario(dir.path(), &dir.path().join("x.csv"));
+    let scn = scn.display().to_string();
+    let base = [
+        "sweep",
+        scn.as_str(),
+        "--parameter",
+        "chain.T_drive",
+        "--from",
+        "0",
+        "--to",
+        "1",
+    ];
+    for (extra, needle) in [
+        (["--count", "18446744073709551615"], "--count"),
+        (["--count", "1099511627776"], "--count"),
+        (["--count", "0"], "--count"),
+        (["--jobs", "20000"], "--jobs"),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_drillcosim"))
+            .args(base)
+            .args(extra)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(
+            err.contains(needle) && !err.contains("panicked"),
+            "{extra:?}: {err}"
+        );
+    }
 }

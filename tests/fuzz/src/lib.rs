@@ -89,7 +89,11 @@ fn files(dir: &Path, ext: &str) -> Vec<PathBuf> {
 
 pub fn dist() -> PathBuf {
     let d = root().join("dist/fmi2");
-    assert!(d.is_dir(), "{} missing: run scripts/build_fmus.sh", d.display());
+    assert!(
+        d.is_dir(),
+        "{} missing: run scripts/build_fmus.sh",
+        d.display()
+    );
     d
 }
 

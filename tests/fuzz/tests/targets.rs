@@ -87,7 +87,10 @@ fn state_of(f: &Loaded) -> Vec<u8> {
         let mut n = 0usize;
         assert_eq!((f.api.serialized_fmu_state_size)(i.c, s, &mut n), FMI2_OK);
         let mut buf = vec![0 as fmi2Byte; n];
-        assert_eq!((f.api.serialize_fmu_state)(i.c, s, buf.as_mut_ptr(), n), FMI2_OK);
+        assert_eq!(
+            (f.api.serialize_fmu_state)(i.c, s, buf.as_mut_ptr(), n),
+            FMI2_OK
+        );
         (f.api.free_fmu_state)(i.c, &mut s);
         buf.iter().map(|&b| b as u8).collect()
     }
@@ -99,10 +102,19 @@ fn load_state(f: &Loaded, bytes: &[u8]) -> bool {
     assert_eq!(i.init(), FMI2_OK);
     unsafe {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        let ok = (f.api.deserialize_fmu_state)(i.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s)
-            == FMI2_OK;
+        let ok = (f.api.deserialize_fmu_state)(
+            i.c,
+            bytes.as_ptr() as *const fmi2Byte,
+            bytes.len(),
+            &mut s,
+        ) == FMI2_OK;
         if ok {
-            assert_eq!((f.api.set_fmu_state)(i.c, s), FMI2_OK, "{}: an accepted state", f.name);
+            assert_eq!(
+                (f.api.set_fmu_state)(i.c, s),
+                FMI2_OK,
+                "{}: an accepted state",
+                f.name
+            );
             let mut t = [0.0];
             (f.api.get_real)(i.c, [0u32].as_ptr(), 1, t.as_mut_ptr());
             let _ = i.step(t[0], f.step_size());
@@ -120,7 +132,11 @@ fn fmu_state_deserialiser() {
     for f in &fmus {
         assert!(load_state(f, &state_of(f)), "{}: its own state", f.name);
     }
-    let cases: Vec<(usize, Vec<u8>)> = fmus.iter().enumerate().map(|(k, f)| (k, state_of(f))).collect();
+    let cases: Vec<(usize, Vec<u8>)> = fmus
+        .iter()
+        .enumerate()
+        .map(|(k, f)| (k, state_of(f)))
+        .collect();
     let mut r = runner(100);
     let strategy = (0..fmus.len()).prop_flat_map(|k| {
         let seed = cases[k].1.clone();
@@ -129,7 +145,11 @@ fn fmu_state_deserialiser() {
     if let Err(e) = r.run(&strategy, |(k, bytes)| {
         let accepted = load_state(&fmus[k], &bytes);
         // Only the unmodified state may load: the checksum guards every byte.
-        prop_assert!(!accepted || bytes == cases[k].1, "{}: a mutated state was accepted", fmus[k].name);
+        prop_assert!(
+            !accepted || bytes == cases[k].1,
+            "{}: a mutated state was accepted",
+            fmus[k].name
+        );
         Ok(())
     }) {
         panic!("{e}");
