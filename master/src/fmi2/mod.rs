@@ -100,17 +100,15 @@ unsafe fn text(p: fmi2String) -> String {
     }
 }
 
-/// The logger we hand to FMUs. FMI declares it variadic; Rust cannot define variadic functions
-/// on stable, so this takes the fixed arguments only and reads the message as the final text:
-/// printf escapes (`%%`) are undone, other format directives are kept verbatim. Calling a
-/// non-variadic function through a variadic pointer is sound on the x86_64 and aarch64 C ABIs
-/// for these (integer/pointer) fixed arguments.
-unsafe extern "C" fn collect(
+/// Receives every message an FMU logs, formatted by the C shim `drillcosim_logger`
+/// (`logger.c`: FMI's logger is variadic, printf-style, which Rust cannot define on stable).
+#[no_mangle]
+unsafe extern "C" fn drillcosim_log_sink(
     env: fmi2ComponentEnvironment,
     _instance: fmi2String,
     status: fmi2Status,
     category: fmi2String,
-    message: fmi2String,
+    text_ptr: fmi2String,
 ) {
     if env.is_null() {
         return;
@@ -119,42 +117,82 @@ unsafe extern "C" fn collect(
     let m = LogMessage {
         status,
         category: text(category),
-        message: text(message).replace("%%", "%"),
+        message: text(text_ptr),
     };
     if let Ok(mut v) = sink.messages.lock() {
         v.push(m);
     }
 }
 
+extern "C" {
+    /// The variadic logger of `logger.c`.
+    fn drillcosim_logger(
+        env: fmi2ComponentEnvironment,
+        instance: fmi2String,
+        status: fmi2Status,
+        category: fmi2String,
+        message: fmi2String,
+        ...
+    );
+}
+
 /// Callback functions whose logger appends to `sink`.
 pub fn callbacks(sink: &LogSink) -> fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-    );
-    // SAFETY: see `collect`: the variadic tail is never read.
-    let logger = unsafe {
-        std::mem::transmute::<
-            Fixed,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(collect)
-    };
     fmi2CallbackFunctions {
-        logger: Some(logger),
+        logger: Some(drillcosim_logger),
         allocateMemory: Some(calloc),
         freeMemory: Some(free),
         stepFinished: None,
         componentEnvironment: sink as *const LogSink as *mut _,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Third-party FMUs log printf-style: the directives are formatted with their arguments;
+    /// our own FMUs escape '%' as "%%", which comes out as one '%'.
+    #[test]
+    fn the_logger_formats_printf_directives() {
+        let sink = LogSink::default();
+        let cb = callbacks(&sink);
+        let log = cb.logger.unwrap();
+        unsafe {
+            log(
+                cb.componentEnvironment,
+                c"m".as_ptr(),
+                FMI2_WARNING,
+                c"logStatusWarning".as_ptr(),
+                c"x = %d, y = %.2f, %s: 5%% done".as_ptr(),
+                42 as std::ffi::c_int,
+                1.5f64,
+                c"ok".as_ptr(),
+            );
+            let long = "a".repeat(5000);
+            let long_c = std::ffi::CString::new(long.clone()).unwrap();
+            log(
+                cb.componentEnvironment,
+                c"m".as_ptr(),
+                FMI2_OK,
+                c"c".as_ptr(),
+                c"%s".as_ptr(),
+                long_c.as_ptr(),
+            );
+            log(
+                cb.componentEnvironment,
+                c"m".as_ptr(),
+                FMI2_OK,
+                c"c".as_ptr(),
+                std::ptr::null(),
+            );
+            let m = sink.messages.lock().unwrap();
+            assert_eq!(m[0].message, "x = 42, y = 1.50, ok: 5% done");
+            assert_eq!(m[0].status, FMI2_WARNING);
+            assert_eq!(m[0].category, "logStatusWarning");
+            assert_eq!(m[1].message, long);
+            assert_eq!(m[2].message, "");
+        }
     }
 }
 
