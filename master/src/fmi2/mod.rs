@@ -147,6 +147,19 @@ pub fn callbacks(sink: &LogSink) -> fmi2CallbackFunctions {
     }
 }
 
+unsafe extern "C" fn calloc(n: usize, size: usize) -> *mut std::ffi::c_void {
+    libc_calloc(n, size)
+}
+unsafe extern "C" fn free(p: *mut std::ffi::c_void) {
+    libc_free(p)
+}
+extern "C" {
+    #[link_name = "calloc"]
+    fn libc_calloc(n: usize, size: usize) -> *mut std::ffi::c_void;
+    #[link_name = "free"]
+    fn libc_free(p: *mut std::ffi::c_void);
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -194,17 +207,4 @@ mod tests {
             assert_eq!(m[2].message, "");
         }
     }
-}
-
-unsafe extern "C" fn calloc(n: usize, size: usize) -> *mut std::ffi::c_void {
-    libc_calloc(n, size)
-}
-unsafe extern "C" fn free(p: *mut std::ffi::c_void) {
-    libc_free(p)
-}
-extern "C" {
-    #[link_name = "calloc"]
-    fn libc_calloc(n: usize, size: usize) -> *mut std::ffi::c_void;
-    #[link_name = "free"]
-    fn libc_free(p: *mut std::ffi::c_void);
 }
