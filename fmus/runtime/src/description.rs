@@ -6,7 +6,7 @@ use crate::ModelInfo;
 use std::fmt::Write;
 
 /// SI base-unit exponents (kg, m, s, A, K, mol, cd, rad) and factor of the units our models use.
-fn base_unit(unit: &str) -> Option<(&'static str, f64)> {
+pub(crate) fn base_unit(unit: &str) -> Option<(&'static str, f64)> {
     Some(match unit {
         "s" => (r#"s="1""#, 1.0),
         "m" => (r#"m="1""#, 1.0),
@@ -36,7 +36,7 @@ fn base_unit(unit: &str) -> Option<(&'static str, f64)> {
     })
 }
 
-fn escape(s: &str) -> String {
+pub(crate) fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -44,11 +44,11 @@ fn escape(s: &str) -> String {
 }
 
 /// Shortest decimal that round-trips the f64 (so the XML and the binary hold the same number).
-fn num(x: f64) -> String {
+pub(crate) fn num(x: f64) -> String {
     format!("{x:?}")
 }
 
-fn causality(c: Causality) -> &'static str {
+pub(crate) fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -59,7 +59,7 @@ fn causality(c: Causality) -> &'static str {
     }
 }
 
-fn variability(v: Variability) -> &'static str {
+pub(crate) fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Constant => "constant",
         Variability::Fixed => "fixed",
@@ -69,7 +69,7 @@ fn variability(v: Variability) -> &'static str {
     }
 }
 
-fn initial(i: Initial) -> &'static str {
+pub(crate) fn initial(i: Initial) -> &'static str {
     match i {
         Initial::Exact => "exact",
         Initial::Approx => "approx",

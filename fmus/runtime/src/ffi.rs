@@ -1,4 +1,5 @@
-//! The FMI 2.0 C functions, generic over the model; [`export_fmu!`](crate::export_fmu) puts
+//! The FMI 2.0 C functions (the FMI 2.0 entry file over the version-neutral [`Instance`]),
+//! generic over the model; [`export_fmu!`](crate::export_fmu) puts
 //! `#[no_mangle]` names on them. Every entry point checks its pointers and runs the instance
 //! code under `catch_unwind`: no panic crosses the C ABI.
 
@@ -12,7 +13,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Once;
 
 /// A C-string argument, or `None` for a null pointer or non-UTF-8 text.
-unsafe fn cstr(p: fmi2String) -> Option<String> {
+pub(crate) unsafe fn cstr(p: fmi2String) -> Option<String> {
     if p.is_null() {
         None
     } else {
@@ -21,7 +22,7 @@ unsafe fn cstr(p: fmi2String) -> Option<String> {
 }
 
 /// A slice from an importer's (pointer, length); a null pointer with n > 0 is refused.
-unsafe fn slice<'a, T>(what: &str, p: *const T, n: usize) -> Outcome<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(what: &str, p: *const T, n: usize) -> Outcome<&'a [T]> {
     if n == 0 {
         Ok(&[])
     } else if p.is_null() {
@@ -31,7 +32,7 @@ unsafe fn slice<'a, T>(what: &str, p: *const T, n: usize) -> Outcome<&'a [T]> {
     }
 }
 
-unsafe fn slice_mut<'a, T>(what: &str, p: *mut T, n: usize) -> Outcome<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(what: &str, p: *mut T, n: usize) -> Outcome<&'a mut [T]> {
     if n == 0 {
         Ok(&mut [])
     } else if p.is_null() {
@@ -76,7 +77,7 @@ fn install_panic_hook() {
 }
 
 /// Runs `f` under `catch_unwind` with the panic hook silenced; a panic comes back as its text.
-fn guarded<R>(f: impl FnOnce() -> R) -> Result<R, String> {
+pub(crate) fn guarded<R>(f: impl FnOnce() -> R) -> Result<R, String> {
     install_panic_hook();
     let outer = IN_FMU.with(|g| g.replace(true));
     let r = catch_unwind(AssertUnwindSafe(f));
@@ -90,7 +91,7 @@ fn guarded<R>(f: impl FnOnce() -> R) -> Result<R, String> {
 
 /// Runs `f` on the instance behind `c`, turning refusals, failures and panics into a status
 /// and a logged message that names the function.
-unsafe fn with<M: Model>(
+pub(crate) unsafe fn with<M: Model>(
     c: fmi2Component,
     function: &str,
     f: impl FnOnce(&mut Instance<M>) -> Outcome,

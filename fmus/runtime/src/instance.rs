@@ -1,13 +1,44 @@
-//! One FMU instance: the FMI 2.0 state machine around a [`Model`], independent of the C ABI
-//! (the `ffi` module only converts pointers and catches panics).
+//! One FMU instance: the version-neutral core of the FMI 2.0 and FMI 3.0 layers. The state
+//! machine around a [`Model`], values and their checks, logging, the Co-Simulation integrator
+//! with input interpolation, Model Exchange and the FMU state live here once; the C ABIs
+//! (`ffi` for FMI 2.0, `ffi3` for FMI 3.0) only convert pointers, catch panics and name the
+//! function. Messages name the function of the version the instance was created by.
 
 use crate::abi::*;
+use crate::abi3::{fmi3InstanceEnvironment, fmi3LogMessageCallback};
 use crate::integrator::{Dopri5, OdeSystem};
 use crate::variables::{fmi_name, Causality, VarType, Variability};
 use crate::{Model, Values};
 use std::ffi::CString;
 
-/// FMI 2.0 model states (spec §4.2.4 for CS, §3.2.3 for ME).
+/// The FMI version of the C ABI an instance was created through.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fmi {
+    V2,
+    V3,
+}
+
+/// The importer's callbacks: FMI 2.0's struct, or FMI 3.0's environment and log callback.
+#[derive(Clone, Copy)]
+pub enum Callbacks {
+    V2(fmi2CallbackFunctions),
+    V3 {
+        environment: fmi3InstanceEnvironment,
+        log: fmi3LogMessageCallback,
+    },
+}
+
+impl Callbacks {
+    pub fn version(&self) -> Fmi {
+        match self {
+            Callbacks::V2(_) => Fmi::V2,
+            Callbacks::V3 { .. } => Fmi::V3,
+        }
+    }
+}
+
+/// Model states (FMI 2.0 §4.2.4 for CS, §3.2.3 for ME; FMI 3.0 §3.2 and §4.2, where
+/// `StepComplete` is the Step Mode and `Instantiated` the Instantiated state).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Mode {
     Instantiated,
@@ -63,8 +94,10 @@ pub struct Snapshot<M> {
 
 pub struct Instance<M: Model> {
     pub name: String,
+    /// FMI2_MODEL_EXCHANGE or FMI2_CO_SIMULATION (also for FMI 3.0 instances).
     pub kind: fmi2Type,
-    callbacks: fmi2CallbackFunctions,
+    pub version: Fmi,
+    callbacks: Callbacks,
     /// Enabled log categories, indexed like [`CATEGORIES`].
     log_on: [bool; 4],
     pub s: Snapshot<M>,
@@ -82,12 +115,18 @@ pub struct Instance<M: Model> {
 unsafe impl<M: Model> Send for Instance<M> {}
 
 impl<M: Model> Instance<M> {
+    /// An FMI 2.0 instance.
     pub fn new(
         name: &str,
         kind: fmi2Type,
         callbacks: fmi2CallbackFunctions,
         logging: bool,
     ) -> Self {
+        Self::with_callbacks(name, kind, Callbacks::V2(callbacks), logging)
+    }
+
+    /// An instance of the FMI version the callbacks belong to.
+    pub fn with_callbacks(name: &str, kind: fmi2Type, callbacks: Callbacks, logging: bool) -> Self {
         let table = M::INFO.vars();
         let derivatives: Vec<usize> = (0..table.len())
             .filter(|&i| table[i].derivative_of.is_some())
@@ -103,6 +142,7 @@ impl<M: Model> Instance<M> {
         Instance {
             name: name.to_string(),
             kind,
+            version: callbacks.version(),
             callbacks,
             log_on: [true, true, logging, false],
             s: Snapshot {
@@ -131,23 +171,37 @@ impl<M: Model> Instance<M> {
         if !self.log_on[category] {
             return;
         }
-        let Some(logger) = self.callbacks.logger else {
-            return;
-        };
-        // The message is the format string of a C printf-style logger: escape '%'.
-        let text = CString::new(msg.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
-        let name = CString::new(self.name.replace('\0', " ")).unwrap_or_default();
         let cat = CString::new(CATEGORIES[category]).unwrap_or_default();
-        // SAFETY: the importer supplied the logger for exactly this signature.
-        unsafe {
-            logger(
-                self.callbacks.componentEnvironment,
-                name.as_ptr(),
-                status,
-                cat.as_ptr(),
-                text.as_ptr(),
-            )
-        };
+        match self.callbacks {
+            Callbacks::V2(cb) => {
+                let Some(logger) = cb.logger else {
+                    return;
+                };
+                // The message is the format string of a C printf-style logger: escape '%'.
+                let text =
+                    CString::new(msg.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
+                let name = CString::new(self.name.replace('\0', " ")).unwrap_or_default();
+                // SAFETY: the importer supplied the logger for exactly this signature.
+                unsafe {
+                    logger(
+                        cb.componentEnvironment,
+                        name.as_ptr(),
+                        status,
+                        cat.as_ptr(),
+                        text.as_ptr(),
+                    )
+                };
+            }
+            Callbacks::V3 { environment, log } => {
+                let Some(logger) = log else {
+                    return;
+                };
+                // FMI 3.0 messages are plain text (the callback is not printf-style).
+                let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
+                // SAFETY: the importer supplied the callback for exactly this signature.
+                unsafe { logger(environment, status, cat.as_ptr(), text.as_ptr()) };
+            }
+        }
     }
 
     pub fn log_call(&self, what: &str) {
@@ -172,13 +226,31 @@ impl<M: Model> Instance<M> {
 
     // ---------------------------------------------------------------- state machine
 
+    /// The name of a function in this instance's FMI version.
+    pub fn n(&self, fmi2: &'static str, fmi3: &'static str) -> &'static str {
+        match self.version {
+            Fmi::V2 => fmi2,
+            Fmi::V3 => fmi3,
+        }
+    }
+
+    /// The current mode as the instance's FMI version calls it.
+    pub fn mode_name(&self) -> String {
+        match (self.version, self.s.mode) {
+            (Fmi::V2, m) => format!("{m:?}"),
+            (Fmi::V3, Mode::StepComplete) => "StepMode".into(),
+            (Fmi::V3, Mode::Error) => "Terminated after an error (Error)".into(),
+            (Fmi::V3, m) => format!("{m:?}"),
+        }
+    }
+
     fn expect(&self, function: &str, allowed: &[Mode]) -> Outcome {
         if allowed.contains(&self.s.mode) {
             Ok(())
         } else {
             refuse(format!(
-                "{function}: illegal call sequence (instance is in {:?})",
-                self.s.mode
+                "{function}: illegal call sequence (instance is in {})",
+                self.mode_name()
             ))
         }
     }
@@ -188,18 +260,19 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Outcome {
-        self.expect("fmi2SetupExperiment", &[Mode::Instantiated])?;
+        let f = self.n("fmi2SetupExperiment", "fmi3EnterInitializationMode");
+        self.expect(f, &[Mode::Instantiated])?;
         if !start.is_finite() || stop.is_some_and(|s| s.is_nan() || s < start) {
             return refuse(format!(
-                "fmi2SetupExperiment: bad time interval start = {start}, stop = {stop:?}"
+                "{f}: bad time interval start = {start}, stop = {stop:?}"
             ));
         }
         if let Some(t) = tol {
             if !(t > 0.0 && t < 1.0) {
-                return refuse(format!("fmi2SetupExperiment: tolerance {t} not in (0, 1)"));
+                return refuse(format!("{f}: tolerance {t} not in (0, 1)"));
             }
             if t < MIN_RTOL {
-                self.log(FMI2_WARNING, 1, &format!("fmi2SetupExperiment: tolerance {t} is below what double precision resolves; {MIN_RTOL} is used"));
+                self.log(FMI2_WARNING, 1, &format!("{f}: tolerance {t} is below what double precision resolves; {MIN_RTOL} is used"));
             }
         }
         self.tolerance = tol.map(|t| t.max(MIN_RTOL));
@@ -210,14 +283,16 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Outcome {
-        self.expect("fmi2EnterInitializationMode", &[Mode::Instantiated])?;
+        let f = self.n("fmi2EnterInitializationMode", "fmi3EnterInitializationMode");
+        self.expect(f, &[Mode::Instantiated])?;
         self.s.mode = Mode::InitializationMode;
         self.log(FMI2_OK, 2, "entered initialization mode");
         Ok(())
     }
 
     pub fn exit_initialization_mode(&mut self) -> Outcome {
-        self.expect("fmi2ExitInitializationMode", &[Mode::InitializationMode])?;
+        let f = self.n("fmi2ExitInitializationMode", "fmi3ExitInitializationMode");
+        self.expect(f, &[Mode::InitializationMode])?;
         self.check_all_bounds()?;
         let model = M::initialize(&mut self.s.values).map_err(Fail::Failed)?;
         if let Some(tol) = self.tolerance {
@@ -245,7 +320,7 @@ impl<M: Model> Instance<M> {
 
     pub fn terminate(&mut self) -> Outcome {
         self.expect(
-            "fmi2Terminate",
+            self.n("fmi2Terminate", "fmi3Terminate"),
             &[
                 Mode::StepComplete,
                 Mode::EventMode,
@@ -258,7 +333,8 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn reset(&mut self) -> Outcome {
-        let fresh = Instance::<M>::new(&self.name, self.kind, self.callbacks, self.log_on[2]);
+        let fresh =
+            Instance::<M>::with_callbacks(&self.name, self.kind, self.callbacks, self.log_on[2]);
         let log_on = self.log_on;
         *self = fresh;
         self.log_on = log_on;
@@ -396,7 +472,8 @@ impl<M: Model> Instance<M> {
         );
         if !before_init && !running {
             return refuse(format!(
-                "{function}: illegal call sequence (instance is in {mode:?})"
+                "{function}: illegal call sequence (instance is in {})",
+                self.mode_name()
             ));
         }
         // Check everything first: a refused call changes nothing.
@@ -418,10 +495,11 @@ impl<M: Model> Instance<M> {
             };
             if !settable {
                 return refuse(format!(
-                    "{function}: {} ({:?}, {:?}) cannot be set in {mode:?}",
+                    "{function}: {} ({:?}, {:?}) cannot be set in {}",
                     fmi_name(table, i),
                     v.causality,
-                    v.variability
+                    v.variability,
+                    self.mode_name()
                 ));
             }
             self.check_bounds(i, x)?;
@@ -443,8 +521,9 @@ impl<M: Model> Instance<M> {
         orders: &[fmi2Integer],
         d: &[f64],
     ) -> Outcome {
+        let f = self.n("fmi2SetRealInputDerivatives", "fmi3SetFloat64");
         self.expect(
-            "fmi2SetRealInputDerivatives",
+            f,
             &[
                 Mode::Instantiated,
                 Mode::InitializationMode,
@@ -452,26 +531,26 @@ impl<M: Model> Instance<M> {
             ],
         )?;
         for ((&vr, &o), &x) in vrs.iter().zip(orders).zip(d) {
-            let i = self.lookup("fmi2SetRealInputDerivatives", vr, VarType::Real)?;
+            let i = self.lookup(f, vr, VarType::Real)?;
             if M::INFO.vars()[i].causality != Causality::Input {
                 return refuse(format!(
-                    "fmi2SetRealInputDerivatives: {} is not an input",
+                    "{f}: {} is not an input",
                     fmi_name(M::INFO.vars(), i)
                 ));
             }
             if o < 1 {
                 return refuse(format!(
-                    "fmi2SetRealInputDerivatives: order {o} must be ≥ 1"
+                    "{f}: order {o} must be ≥ 1"
                 ));
             }
             if o > 1 {
                 // Inputs are interpolated linearly: higher derivatives are accepted and unused.
-                self.log(FMI2_WARNING, 1, &format!("fmi2SetRealInputDerivatives: order {o} ignored (inputs are interpolated linearly)"));
+                self.log(FMI2_WARNING, 1, &format!("{f}: order {o} ignored (inputs are interpolated linearly)"));
                 continue;
             }
             if !x.is_finite() {
                 return refuse(format!(
-                    "fmi2SetRealInputDerivatives: derivative of {} is {x}",
+                    "{f}: derivative of {} is {x}",
                     fmi_name(M::INFO.vars(), i)
                 ));
             }
@@ -481,28 +560,30 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
-        self.expect("fmi2DoStep", &[Mode::StepComplete])?;
+        let f = self.n("fmi2DoStep", "fmi3DoStep");
+        self.expect(f, &[Mode::StepComplete])?;
         if !t.is_finite() {
             return refuse(format!(
-                "fmi2DoStep: currentCommunicationPoint {t} is not a finite time"
+                "{f}: currentCommunicationPoint {t} is not a finite time"
             ));
         }
         if h.is_nan() || h <= 0.0 || !h.is_finite() {
             return refuse(format!(
-                "fmi2DoStep: communication step size {h} must be > 0"
+                "{f}: communication step size {h} must be > 0"
             ));
         }
         let tol = 1e-9 * h.max(t.abs() * 1e-3).max(1e-12);
         if (t - self.s.time).abs() > tol.max(1e-9 * self.s.time.abs()) {
             return refuse(format!(
-                "fmi2DoStep: currentCommunicationPoint {t} differs from the instance time {}",
+                "{f}: currentCommunicationPoint {t} differs from the instance time {}",
                 self.s.time
             ));
         }
         let t1 = t + h;
         if let Some(stop) = self.stop_time {
             if t1 > stop + tol.max(1e-9 * stop.abs()) {
-                return refuse(format!("fmi2DoStep: the step to t = {t1} s passes the stop time {stop} s set by fmi2SetupExperiment"));
+                let by = self.n("fmi2SetupExperiment", "fmi3EnterInitializationMode");
+                return refuse(format!("{f}: the step to t = {t1} s passes the stop time {stop} s set by {by}"));
             }
         }
         let model = self
@@ -532,10 +613,10 @@ impl<M: Model> Instance<M> {
         };
         let StepSystem { model, values, .. } = sys;
         self.s.model = Some(model);
-        result.map_err(|e| Fail::Failed(format!("fmi2DoStep from t = {t} s: {e}")))?;
+        result.map_err(|e| Fail::Failed(format!("{f} from t = {t} s: {e}")))?;
         if let Some(bad) = values.0.iter().position(|x| !x.is_finite()) {
             return Err(Fail::Failed(format!(
-                "fmi2DoStep: {} became {} at t = {t1} s",
+                "{f}: {} became {} at t = {t1} s",
                 fmi_name(M::INFO.vars(), bad),
                 values.0[bad]
             )));
@@ -551,9 +632,10 @@ impl<M: Model> Instance<M> {
     // ---------------------------------------------------------------- model exchange
 
     pub fn set_time(&mut self, t: f64) -> Outcome {
-        self.expect("fmi2SetTime", &[Mode::EventMode, Mode::ContinuousTimeMode])?;
+        let f = self.n("fmi2SetTime", "fmi3SetTime");
+        self.expect(f, &[Mode::EventMode, Mode::ContinuousTimeMode])?;
         if !t.is_finite() {
-            return refuse(format!("fmi2SetTime: time {t} is not finite"));
+            return refuse(format!("{f}: time {t} is not finite"));
         }
         self.s.time = t;
         self.s.stale = true;
@@ -561,11 +643,12 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Outcome {
-        self.expect("fmi2SetContinuousStates", &[Mode::ContinuousTimeMode])?;
-        self.check_len("fmi2SetContinuousStates", x.len())?;
+        let f = self.n("fmi2SetContinuousStates", "fmi3SetContinuousStates");
+        self.expect(f, &[Mode::ContinuousTimeMode])?;
+        self.check_len(f, x.len())?;
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             return refuse(format!(
-                "fmi2SetContinuousStates: {} = {} is not finite",
+                "{f}: {} = {} is not finite",
                 fmi_name(M::INFO.vars(), self.states[k]),
                 x[k]
             ));
@@ -620,34 +703,54 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn nominals(&self, out: &mut [f64]) -> Outcome {
-        self.check_len("fmi2GetNominalsOfContinuousStates", out.len())?;
+        self.check_len(
+            self.n(
+                "fmi2GetNominalsOfContinuousStates",
+                "fmi3GetNominalsOfContinuousStates",
+            ),
+            out.len(),
+        )?;
         out.iter_mut().for_each(|x| *x = 1.0);
         Ok(())
     }
 
     pub fn enter_event_mode(&mut self) -> Outcome {
-        self.expect(
-            "fmi2EnterEventMode",
-            &[Mode::EventMode, Mode::ContinuousTimeMode],
-        )?;
+        match self.version {
+            Fmi::V2 => self.expect(
+                "fmi2EnterEventMode",
+                &[Mode::EventMode, Mode::ContinuousTimeMode],
+            )?,
+            // FMI 3.0: from Continuous-Time Mode only (CS has no Event Mode: hasEventMode is
+            // false).
+            Fmi::V3 => self.expect("fmi3EnterEventMode", &[Mode::ContinuousTimeMode])?,
+        }
         self.s.mode = Mode::EventMode;
         Ok(())
     }
 
     pub fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> Outcome {
-        self.expect("fmi2NewDiscreteStates", &[Mode::EventMode])?;
+        self.expect(
+            self.n("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
+            &[Mode::EventMode],
+        )?;
         *info = fmi2EventInfo::default();
         Ok(())
     }
 
     pub fn enter_continuous_time_mode(&mut self) -> Outcome {
-        self.expect("fmi2EnterContinuousTimeMode", &[Mode::EventMode])?;
+        self.expect(
+            self.n("fmi2EnterContinuousTimeMode", "fmi3EnterContinuousTimeMode"),
+            &[Mode::EventMode],
+        )?;
         self.s.mode = Mode::ContinuousTimeMode;
         Ok(())
     }
 
     pub fn completed_integrator_step(&mut self) -> Outcome {
-        self.expect("fmi2CompletedIntegratorStep", &[Mode::ContinuousTimeMode])?;
+        self.expect(
+            self.n("fmi2CompletedIntegratorStep", "fmi3CompletedIntegratorStep"),
+            &[Mode::ContinuousTimeMode],
+        )?;
         self.refresh()?;
         let (t, v) = (self.s.time, &self.s.values);
         if let Some(m) = self.s.model.as_mut() {
@@ -663,23 +766,43 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn restore(&mut self, s: &Snapshot<M>) -> Outcome {
-        Self::validate_snapshot("fmi2SetFMUstate", s)?;
+        Self::validate_snapshot(self.n("fmi2SetFMUstate", "fmi3SetFMUState"), s)?;
         self.s = s.clone();
         Ok(())
     }
 
-    pub fn serialize(s: &Snapshot<M>) -> Outcome<Vec<u8>> {
-        let payload = postcard::to_stdvec(s)
-            .map_err(|e| Fail::Refused(format!("cannot serialize FMU state: {e}")))?;
-        Ok(crate::state_format::frame(
-            &crate::description::guid(&M::INFO),
-            &payload,
-        ))
+    /// The GUID (FMI 2.0) or instantiationToken (FMI 3.0) of this binary's description.
+    pub fn token(version: Fmi) -> String {
+        match version {
+            Fmi::V2 => crate::description::guid(&M::INFO),
+            Fmi::V3 => crate::description3::token(&M::INFO),
+        }
     }
 
+    /// An FMI 2.0 serialized state.
+    pub fn serialize(s: &Snapshot<M>) -> Outcome<Vec<u8>> {
+        Self::serialize_as(Fmi::V2, s)
+    }
+
+    /// A serialized state, framed with the token of `version`'s description: an FMI 2.0 state
+    /// is refused by the FMI 3.0 layer and the other way round.
+    pub fn serialize_as(version: Fmi, s: &Snapshot<M>) -> Outcome<Vec<u8>> {
+        let payload = postcard::to_stdvec(s)
+            .map_err(|e| Fail::Refused(format!("cannot serialize FMU state: {e}")))?;
+        Ok(crate::state_format::frame(&Self::token(version), &payload))
+    }
+
+    /// An FMI 2.0 state from its bytes.
     pub fn deserialize(bytes: &[u8]) -> Outcome<Snapshot<M>> {
-        let f = "fmi2DeSerializeFMUstate";
-        let guid = crate::description::guid(&M::INFO);
+        Self::deserialize_as(Fmi::V2, bytes)
+    }
+
+    pub fn deserialize_as(version: Fmi, bytes: &[u8]) -> Outcome<Snapshot<M>> {
+        let f = match version {
+            Fmi::V2 => "fmi2DeSerializeFMUstate",
+            Fmi::V3 => "fmi3DeserializeFMUState",
+        };
+        let guid = Self::token(version);
         let payload = crate::state_format::unframe(&guid, bytes)
             .map_err(|e| Fail::Refused(format!("{f}: {e}")))?;
         let (s, rest): (Snapshot<M>, _) = postcard::take_from_bytes(payload)
@@ -779,8 +902,12 @@ impl<M: Model> Instance<M> {
         seed: &[f64],
         out: &mut [f64],
     ) -> Outcome {
-        self.expect(
+        let f = self.n(
             "fmi2GetDirectionalDerivative",
+            "fmi3GetDirectionalDerivative",
+        );
+        self.expect(
+            f,
             &[
                 Mode::InitializationMode,
                 Mode::StepComplete,
@@ -789,7 +916,6 @@ impl<M: Model> Instance<M> {
             ],
         )?;
         self.refresh()?;
-        let f = "fmi2GetDirectionalDerivative";
         for &k in knowns {
             self.lookup(f, k, VarType::Real)?;
         }

@@ -1,4 +1,8 @@
-//! drillcosim's FMI 2.0 export layer, written once and generic over [`Model`].
+//! drillcosim's FMI export layer, written once and generic over [`Model`]: one version-neutral
+//! core ([`instance`]) with the FMI 2.0 ([`ffi`]) and FMI 3.0 ([`ffi3`]) C ABIs as thin entry
+//! files over it. [`export_fmu!`] exports both sets of functions from the same shared library
+//! (their names differ by prefix, so they cannot clash): the packager ships that one binary in
+//! `dist/fmi2/<Model>.fmu` and in `dist/fmi3/<Model>.fmu`, each with its own description.
 //!
 //! A model crate declares its variables with [`variables!`], implements [`Model`] (initialise,
 //! evaluate, optionally record accepted steps) and its FMU crate calls [`export_fmu!`]. This
@@ -8,10 +12,14 @@
 //! derivatives, and the modelDescription.xml generated from the same variable table.
 
 pub mod abi;
+pub mod abi3;
 pub mod description;
+pub mod description3;
 pub mod ffi;
+pub mod ffi3;
 pub mod instance;
 pub mod integrator;
+mod exports3;
 mod model;
 pub mod state_format;
 pub mod testing;
@@ -20,11 +28,12 @@ mod variables;
 pub use model::{Experiment, Model, ModelInfo};
 pub use variables::{fmi_name, Causality, Initial, Values, VarId, VarType, Variability, Variable};
 
-/// Exports the FMI 2.0 C functions for model type `$m` from a `cdylib` crate. Call it once per
-/// shared library.
+/// Exports the FMI 2.0 and FMI 3.0 C functions for model type `$m` from a `cdylib` crate. Call
+/// it once per shared library.
 #[macro_export]
 macro_rules! export_fmu {
     ($m:ty) => {
+        $crate::export_fmi3!($m);
         mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;
