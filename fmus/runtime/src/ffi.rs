@@ -3,6 +3,7 @@
 //! code under `catch_unwind`: no panic crosses the C ABI.
 
 use crate::abi::*;
+use crate::handles;
 use crate::instance::{Fail, Instance, Outcome, Snapshot};
 use crate::variables::VarType;
 use crate::Model;
@@ -95,7 +96,8 @@ unsafe fn with<M: Model>(
     function: &str,
     f: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
-    if c.is_null() {
+    // A component this library did not hand out (or already freed) has no logger to report to.
+    if !handles::is_live(c as *const Instance<M>) {
         return FMI2_ERROR;
     }
     let inst = &mut *(c as *mut Instance<M>);
@@ -166,17 +168,44 @@ pub unsafe fn instantiate<M: Model>(
             inst.log(FMI2_ERROR, 0, &msg);
             return std::ptr::null_mut();
         }
-        Box::into_raw(Box::new(inst)) as fmi2Component
+        handles::register(inst) as fmi2Component
     });
     r.unwrap_or(std::ptr::null_mut())
 }
 
 /// # Safety
-/// `c` from this library's `fmi2Instantiate`, not used afterwards.
+/// FMI 2.0 argument contract; a pointer this library did not hand out is ignored.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    if !c.is_null() {
-        let _ = guarded(|| drop(Box::from_raw(c as *mut Instance<M>)));
+    let _ = guarded(|| drop(handles::release(c as *mut Instance<M>)));
+}
+
+/// The snapshot behind an FMU state this library handed out for model `M`.
+unsafe fn snapshot<'a, M: Model>(
+    function: &str,
+    state: fmi2FMUstate,
+) -> Outcome<&'a mut Snapshot<M>> {
+    if state.is_null() {
+        Err(Fail::Refused(format!(
+            "{function}: FMUstate is a null pointer"
+        )))
+    } else if !handles::is_live(state as *const Snapshot<M>) {
+        Err(Fail::Refused(format!(
+            "{function}: FMUstate {state:p} was not made by this FMU's fmi2GetFMUstate or \
+             fmi2DeSerializeFMUstate, or has been freed"
+        )))
+    } else {
+        Ok(&mut *(state as *mut Snapshot<M>))
     }
+}
+
+/// Stores `snap` in `*state`: into the existing FMU state if one is passed, else a new one.
+unsafe fn store<M: Model>(function: &str, state: *mut fmi2FMUstate, snap: Snapshot<M>) -> Outcome {
+    if (*state).is_null() {
+        *state = handles::register(snap) as fmi2FMUstate;
+    } else {
+        *snapshot::<M>(function, *state)? = snap;
+    }
+    Ok(())
 }
 
 /// # Safety
@@ -378,13 +407,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
                 "fmi2GetFMUstate: FMUstate is a null pointer".into(),
             ));
         }
-        let snap = i.snapshot();
-        if (*state).is_null() {
-            *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
-        } else {
-            *(*state as *mut Snapshot<M>) = snap;
-        }
-        Ok(())
+        store("fmi2GetFMUstate", state, i.snapshot())
     })
 }
 
@@ -392,12 +415,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
 /// FMI 2.0 argument contract; `state` from this model's fmi2GetFMUstate.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     with::<M>(c, "fmi2SetFMUstate", |i| {
-        if state.is_null() {
-            return Err(Fail::Refused(
-                "fmi2SetFMUstate: FMUstate is a null pointer".into(),
-            ));
-        }
-        i.restore(&*(state as *const Snapshot<M>))
+        i.restore(snapshot::<M>("fmi2SetFMUstate", state)?)
     })
 }
 
@@ -405,11 +423,17 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 /// FMI 2.0 argument contract.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with::<M>(c, "fmi2FreeFMUstate", |_| {
-        if !state.is_null() && !(*state).is_null() {
-            drop(Box::from_raw(*state as *mut Snapshot<M>));
-            *state = std::ptr::null_mut();
+        if state.is_null() || (*state).is_null() {
+            return Ok(());
         }
-        Ok(())
+        match handles::release(*state as *mut Snapshot<M>) {
+            Some(snap) => {
+                drop(snap);
+                *state = std::ptr::null_mut();
+                Ok(())
+            }
+            None => snapshot::<M>("fmi2FreeFMUstate", *state).map(|_| ()),
+        }
     })
 }
 
@@ -421,12 +445,13 @@ pub unsafe fn serialized_size<M: Model>(
     size: *mut usize,
 ) -> fmi2Status {
     with::<M>(c, "fmi2SerializedFMUstateSize", |_| {
-        if state.is_null() || size.is_null() {
+        if size.is_null() {
             return Err(Fail::Refused(
-                "fmi2SerializedFMUstateSize: null pointer".into(),
+                "fmi2SerializedFMUstateSize: size is a null pointer".into(),
             ));
         }
-        *size = Instance::<M>::serialize(&*(state as *const Snapshot<M>))?.len();
+        *size =
+            Instance::<M>::serialize(snapshot::<M>("fmi2SerializedFMUstateSize", state)?)?.len();
         Ok(())
     })
 }
@@ -440,12 +465,7 @@ pub unsafe fn serialize<M: Model>(
     size: usize,
 ) -> fmi2Status {
     with::<M>(c, "fmi2SerializeFMUstate", |_| {
-        if state.is_null() {
-            return Err(Fail::Refused(
-                "fmi2SerializeFMUstate: FMUstate is a null pointer".into(),
-            ));
-        }
-        let bytes = Instance::<M>::serialize(&*(state as *const Snapshot<M>))?;
+        let bytes = Instance::<M>::serialize(snapshot::<M>("fmi2SerializeFMUstate", state)?)?;
         if bytes.len() > size {
             return Err(Fail::Refused(format!(
                 "fmi2SerializeFMUstate: buffer of {size} bytes, {} needed",
@@ -473,13 +493,11 @@ pub unsafe fn deserialize<M: Model>(
             ));
         }
         let bytes = slice("serializedState", buf as *const u8, size)?;
-        let snap = Instance::<M>::deserialize(bytes)?;
-        if (*state).is_null() {
-            *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
-        } else {
-            *(*state as *mut Snapshot<M>) = snap;
-        }
-        Ok(())
+        store(
+            "fmi2DeSerializeFMUstate",
+            state,
+            Instance::<M>::deserialize(bytes)?,
+        )
     })
 }
 

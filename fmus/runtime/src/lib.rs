@@ -10,6 +10,7 @@
 pub mod abi;
 pub mod description;
 pub mod ffi;
+pub mod handles;
 pub mod instance;
 pub mod integrator;
 mod model;

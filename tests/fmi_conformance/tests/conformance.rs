@@ -437,3 +437,73 @@ fn corrupted_serialized_states_are_refused() {
         }
     }
 }
+
+#[test]
+fn foreign_freed_and_forged_handles_are_refused() {
+    let fmus = all_fmus();
+    for (k, f) in fmus.iter().enumerate() {
+        let other = &fmus[(k + 1) % fmus.len()];
+        let i = f.instance(FMI2_CO_SIMULATION);
+        let j = other.instance(FMI2_CO_SIMULATION);
+        assert_eq!(i.init(), FMI2_OK);
+        assert_eq!(j.init(), FMI2_OK);
+        unsafe {
+            // A state made by another FMU (another library, another model type).
+            let mut theirs: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!((other.api.get_fmu_state)(j.c, &mut theirs), FMI2_OK);
+            refused(
+                &i,
+                (f.api.set_fmu_state)(i.c, theirs),
+                "was not made by this FMU",
+            );
+            let mut size = 0usize;
+            refused(
+                &i,
+                (f.api.serialized_fmu_state_size)(i.c, theirs, &mut size),
+                "was not made by this FMU",
+            );
+            // Overwriting someone else's state through fmi2GetFMUstate is refused too.
+            let mut into_theirs = theirs;
+            refused(
+                &i,
+                (f.api.get_fmu_state)(i.c, &mut into_theirs),
+                "was not made by this FMU",
+            );
+            let mut free_theirs = theirs;
+            refused(
+                &i,
+                (f.api.free_fmu_state)(i.c, &mut free_theirs),
+                "was not made by this FMU",
+            );
+            assert_eq!(
+                free_theirs, theirs,
+                "a refused free leaves the pointer alone"
+            );
+            assert_eq!((other.api.free_fmu_state)(j.c, &mut theirs), FMI2_OK);
+
+            // A forged pointer (never handed out) and a freed one.
+            let mut junk = [0u64; 64];
+            let forged = junk.as_mut_ptr() as fmi2FMUstate;
+            refused(
+                &i,
+                (f.api.set_fmu_state)(i.c, forged),
+                "was not made by this FMU",
+            );
+            let mut ours: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!((f.api.get_fmu_state)(i.c, &mut ours), FMI2_OK);
+            let stale = ours;
+            assert_eq!((f.api.free_fmu_state)(i.c, &mut ours), FMI2_OK);
+            assert!(ours.is_null());
+            refused(&i, (f.api.set_fmu_state)(i.c, stale), "has been freed");
+
+            // Another FMU's component, or a forged one, is an error, not a dereference.
+            assert_eq!((f.api.do_step)(j.c, 0.0, f.step_size(), 1), FMI2_ERROR);
+            assert_eq!(
+                (f.api.do_step)(forged as fmi2Component, 0.0, 1e-3, 1),
+                FMI2_ERROR
+            );
+            // The instance is unharmed by all of it.
+            i.run(0.0, f.step_size(), 2);
+        }
+    }
+}
