@@ -182,6 +182,9 @@ pub struct Stats {
     pub delay_truncated: usize,
     /// The run stopped early at the user's request (Ctrl-C), after a complete step.
     pub interrupted: bool,
+    /// An FMU ended the simulation (fmi2Discard with fmi2Terminated): which instance, and the
+    /// time it reached, where the last row is recorded.
+    pub stopped: Option<(String, f64)>,
 }
 
 struct State {
@@ -544,6 +547,7 @@ pub fn run<U: Unit>(
         s.delayed[d] = s.buffers[d].value(&x).0;
     }
     record(c, &mut s, sim.start, obs)?;
+    let mut recorded_at = sim.start;
     let mut stats = Stats::default();
     let steps = ((sim.stop - sim.start) / h).round() as usize;
     for k in 0..steps {
@@ -555,6 +559,23 @@ pub fn run<U: Unit>(
         } else {
             step(units, c, &mut s, t, h, sim, names)
         };
+        if result.is_err() {
+            if let Some((u, at)) = units
+                .iter()
+                .enumerate()
+                .find_map(|(u, x)| x.stopped_at().map(|at| (u, at)))
+            {
+                // A normal end: the last row has the stopping unit's outputs at the time it
+                // reached and every other unit's as the master last read them.
+                read(units, c, &mut s, u, at, names)?;
+                if at > recorded_at {
+                    record(c, &mut s, at, obs)?;
+                    stats.rows += 1;
+                }
+                stats.stopped = Some((units[u].name().to_string(), at));
+                break;
+            }
+        }
         result.map_err(|e| {
             if e.contains(" at t = ") {
                 e
@@ -568,6 +589,7 @@ pub fn run<U: Unit>(
         stats.steps = k + 1;
         if (k + 1) % every == 0 || k + 1 == steps {
             record(c, &mut s, t1, obs)?;
+            recorded_at = t1;
             stats.rows += 1;
         }
         progress(k + 1);

@@ -184,6 +184,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     out.display()
                 )));
             }
+            if let Some((instance, at)) = &stats.stopped {
+                eprintln!(
+                    "{instance} ended the simulation at t = {at} s (fmi2Discard with \
+                     fmi2Terminated); {} rows in {}",
+                    stats.rows + 1,
+                    out.display()
+                );
+            }
             if let Some(p) = busy {
                 let busy = p.busy.as_secs_f64();
                 let timers = pair.as_secs_f64() * p.calls as f64;

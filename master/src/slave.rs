@@ -20,7 +20,14 @@ pub trait Unit {
     /// Slopes of real inputs over the coming step; ignored by units that cannot interpolate.
     fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String>;
     fn can_interpolate(&self) -> bool;
+    /// Steps from `t` to `t + h`. A unit that ends the simulation itself (FMI 2.0: fmi2Discard
+    /// with fmi2Terminated) returns an error and reports the time it reached in
+    /// [`Unit::stopped_at`].
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
+    /// The time at which the unit asked to end the simulation, if it did.
+    fn stopped_at(&self) -> Option<f64> {
+        None
+    }
     /// Saves the unit's state in `slot` (overwriting what the slot held).
     fn save(&mut self, slot: Slot) -> Result<(), String>;
     fn restore(&mut self, slot: Slot) -> Result<(), String>;
@@ -80,6 +87,8 @@ pub struct Slave {
     _callbacks: Box<fmi2CallbackFunctions>,
     interpolates: bool,
     states: [fmi2FMUstate; 2],
+    /// fmi2LastSuccessfulTime of an FMU that asked to terminate.
+    stopped_at: Option<f64>,
 }
 
 // FMI 2.0: an instance may be used from any thread, one call at a time.
@@ -118,6 +127,7 @@ impl Slave {
                 .as_ref()
                 .is_some_and(|c| c.can_interpolate_inputs),
             states: [std::ptr::null_mut(); 2],
+            stopped_at: None,
         };
         if c.is_null() {
             return Err(format!(
@@ -196,6 +206,39 @@ impl Slave {
         self.check(&format!("setting {} = {x}", v.name), s)
     }
 
+    /// After fmi2Discard: an FMU that asks to terminate (fmi2Terminated) stopped at its
+    /// fmi2LastSuccessfulTime; any other discarded step is an error (fixed steps cannot retry).
+    fn discarded(&mut self, t: f64, h: f64) -> String {
+        let mut terminated: fmi2Boolean = FMI2_FALSE;
+        let asked = self.api.get_boolean_status.is_some_and(|f| {
+            let status = unsafe { f(self.c, FMI2_TERMINATED, &mut terminated) };
+            status == FMI2_OK && terminated != FMI2_FALSE
+        });
+        if !asked {
+            return format!(
+                "{}: fmi2DoStep from t = {t} s to {} s returned fmi2Discard without asking to \
+                 terminate (the master uses fixed communication steps: try a smaller step){}",
+                self.name,
+                t + h,
+                self.last_message()
+            );
+        }
+        let mut last = t;
+        if let Some(f) = self.api.get_real_status {
+            let mut x = f64::NAN;
+            let status = unsafe { f(self.c, FMI2_LAST_SUCCESSFUL_TIME, &mut x) };
+            if status == FMI2_OK && x.is_finite() && (t..=t + h).contains(&x) {
+                last = x;
+            }
+        }
+        self.stopped_at = Some(last);
+        format!(
+            "{}: the FMU asked to terminate at t = {last} s{}",
+            self.name,
+            self.last_message()
+        )
+    }
+
     pub fn terminate(&mut self) -> Result<(), String> {
         let s = unsafe { (self.api.terminate)(self.c) };
         self.check("fmi2Terminate", s)
@@ -260,7 +303,21 @@ impl Unit for Slave {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
         let s = unsafe { (self.api.do_step)(self.c, t, h, 0) };
-        self.check(&format!("fmi2DoStep at t = {t} s"), s)
+        match s {
+            FMI2_DISCARD => Err(self.discarded(t, h)),
+            // Asynchronous doStep needs canRunAsynchronuously, which the master never uses.
+            FMI2_PENDING => Err(format!(
+                "{}: fmi2DoStep at t = {t} s returned fmi2Pending: asynchronous steps are not \
+                 supported (the FMU must finish fmi2DoStep before returning){}",
+                self.name,
+                self.last_message()
+            )),
+            s => self.check(&format!("fmi2DoStep at t = {t} s"), s),
+        }
+    }
+
+    fn stopped_at(&self) -> Option<f64> {
+        self.stopped_at
     }
 
     fn save(&mut self, slot: Slot) -> Result<(), String> {
@@ -351,6 +408,9 @@ impl<U: Unit> Unit for Timed<U> {
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
         self.time(|u| u.do_step(t, h))
+    }
+    fn stopped_at(&self) -> Option<f64> {
+        self.inner.stopped_at()
     }
     fn save(&mut self, slot: Slot) -> Result<(), String> {
         self.time(|u| u.save(slot))

@@ -13,8 +13,10 @@
 //!
 //! Needs `cc`, dist/fmi2 (scripts/build_fmus.sh) and the venv (scripts/setup_venv.sh).
 
+mod common;
+
+use common::root;
 use drillcosim::algorithm::Stats;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 
@@ -27,10 +29,6 @@ const C_BHA: f64 = 0.02; // N·m·s/rad
 const T_DRIVE: f64 = 1.0; // N·m
 const STEP: f64 = 1e-2; // s
 const STOP: f64 = 30.0; // s
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
 
 fn python() -> PathBuf {
     let p = root().join(".venv/bin/python");
@@ -54,39 +52,7 @@ fn chain_fmu() -> PathBuf {
 
 /// Compiles torque_source.c into `dir` and packs `dir/TorqueSource.fmu`.
 fn build_torque_source(dir: &Path) -> PathBuf {
-    let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/third_party");
-    let so = dir.join("TorqueSource.so");
-    let out = Command::new("cc")
-        .args([
-            "-shared", "-fPIC", "-O2", "-std=c99", "-Wall", "-Wextra", "-o",
-        ])
-        .arg(&so)
-        .arg(src.join("torque_source.c"))
-        .arg("-lm")
-        .output()
-        .expect("cannot run cc (a C compiler is needed for this test)");
-    assert!(
-        out.status.success(),
-        "cc failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(
-        out.stderr.is_empty(),
-        "cc warnings:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let fmu = dir.join("TorqueSource.fmu");
-    let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
-    for (name, file) in [
-        ("modelDescription.xml", src.join("modelDescription.xml")),
-        ("binaries/linux64/TorqueSource.so", so),
-    ] {
-        z.start_file(name, zip::write::SimpleFileOptions::default())
-            .unwrap();
-        z.write_all(&std::fs::read(file).unwrap()).unwrap();
-    }
-    z.finish().unwrap();
-    fmu
+    common::build_c_fmu(dir, "third_party", "torque_source.c", "TorqueSource")
 }
 
 /// A scenario coupling the chain (declared first: it leads the Gauss–Seidel cycle) and the load.

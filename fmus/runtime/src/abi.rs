@@ -32,6 +32,10 @@ pub const FMI2_MODEL_EXCHANGE: fmi2Type = 0;
 pub const FMI2_CO_SIMULATION: fmi2Type = 1;
 
 pub type fmi2StatusKind = c_int;
+pub const FMI2_DO_STEP_STATUS: fmi2StatusKind = 0;
+pub const FMI2_PENDING_STATUS: fmi2StatusKind = 1;
+pub const FMI2_LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
+pub const FMI2_TERMINATED: fmi2StatusKind = 3;
 
 pub type fmi2CallbackLogger = Option<
     unsafe extern "C" fn(

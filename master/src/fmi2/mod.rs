@@ -66,6 +66,9 @@ api! {
     do_step: "fmi2DoStep" => fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status;
     }
     optional {
+    // Required by the standard for Co-Simulation, but a master only needs them after fmi2Discard.
+    get_real_status: "fmi2GetRealStatus" => fn(fmi2Component, fmi2StatusKind, *mut f64) -> fmi2Status;
+    get_boolean_status: "fmi2GetBooleanStatus" => fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status;
     enter_event_mode: "fmi2EnterEventMode" => fn(fmi2Component) -> fmi2Status;
     new_discrete_states: "fmi2NewDiscreteStates" => fn(fmi2Component, *mut fmi2EventInfo) -> fmi2Status;
     enter_continuous_time_mode: "fmi2EnterContinuousTimeMode" => fn(fmi2Component) -> fmi2Status;

@@ -1,0 +1,54 @@
+//! Helpers shared by the master's integration tests.
+#![allow(dead_code)] // each test binary uses its own subset
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The repository root.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// Compiles the hand-written C FMU `tests/<dir>/<c_file>` with its `modelDescription.xml` into
+/// `out/<identifier>.fmu` (linux64 binary). Warnings fail the test: the C is held to -Wall -Wextra.
+pub fn build_c_fmu(out: &Path, dir: &str, c_file: &str, identifier: &str) -> PathBuf {
+    let src = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join(dir);
+    let so = out.join(format!("{identifier}.so"));
+    let cc = Command::new("cc")
+        .args([
+            "-shared", "-fPIC", "-O2", "-std=c99", "-Wall", "-Wextra", "-o",
+        ])
+        .arg(&so)
+        .arg(src.join(c_file))
+        .arg("-lm")
+        .output()
+        .expect("cannot run cc (a C compiler is needed for this test)");
+    assert!(
+        cc.status.success(),
+        "cc failed:\n{}",
+        String::from_utf8_lossy(&cc.stderr)
+    );
+    assert!(
+        cc.stderr.is_empty(),
+        "cc warnings:\n{}",
+        String::from_utf8_lossy(&cc.stderr)
+    );
+    let fmu = out.join(format!("{identifier}.fmu"));
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
+    for (name, file) in [
+        (
+            "modelDescription.xml".to_string(),
+            src.join("modelDescription.xml"),
+        ),
+        (format!("binaries/linux64/{identifier}.so"), so),
+    ] {
+        z.start_file(name, zip::write::SimpleFileOptions::default())
+            .unwrap();
+        z.write_all(&std::fs::read(file).unwrap()).unwrap();
+    }
+    z.finish().unwrap();
+    fmu
+}
