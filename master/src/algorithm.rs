@@ -5,12 +5,13 @@
 
 use crate::constraint::Solver;
 use crate::delay::{self, DelayBuffer, Sample};
+use crate::model_description::Type;
 use crate::recorder::Observer;
 use crate::scenario::{
     Algorithm, Connection, Constraint, Delay, DelayKind, Extrapolation, Iteration, Recorded,
     Simulation,
 };
-use crate::slave::{Slot as StateSlot, Unit};
+use crate::slave::{Slot as StateSlot, Unit, Vars};
 
 /// Where an input's value comes from.
 #[derive(Clone, Copy, Debug)]
@@ -46,10 +47,10 @@ struct ConstraintLink {
 
 /// Everything the loop needs about the coupling, precomputed once.
 pub struct Coupling {
-    /// Per unit: the value references read after each step.
-    reads: Vec<Vec<u32>>,
+    /// Per unit: the variables read after each step.
+    reads: Vec<Vars>,
     /// Per unit: its driven inputs and where each comes from.
-    inputs: Vec<Vec<u32>>,
+    inputs: Vec<Vars>,
     sources: Vec<Vec<Src>>,
     recorded: Vec<Slot>,
     /// Connected source outputs: the iterative coupling's convergence test.
@@ -72,24 +73,17 @@ pub struct Elements<'a> {
 
 impl Coupling {
     pub fn new(n: usize, e: &Elements) -> Self {
-        let mut reads: Vec<Vec<u32>> = vec![Vec::new(); n];
-        let mut slot = |unit: usize, vr: u32| -> Slot {
-            let k = match reads[unit].iter().position(|&v| v == vr) {
-                Some(k) => k,
-                None => {
-                    reads[unit].push(vr);
-                    reads[unit].len() - 1
-                }
-            };
-            (unit, k)
+        let mut reads: Vec<Vars> = vec![Vars::new(); n];
+        let mut typed_slot = |unit: usize, ty: Type, vr: u32| -> Slot {
+            (unit, reads[unit].position_or_push(ty, vr))
         };
-        let mut inputs = vec![Vec::new(); n];
+        let mut inputs = vec![Vars::new(); n];
         let mut sources = vec![Vec::new(); n];
         let mut coupled = Vec::new();
         for c in e.connections {
-            let (unit, k) = slot(c.from.0, c.from.1);
+            let (unit, k) = typed_slot(c.from.0, c.types.0, c.from.1);
             coupled.push((unit, k));
-            inputs[c.to.0].push(c.to.1);
+            inputs[c.to.0].push(c.types.1, c.to.1);
             sources[c.to.0].push(Src::Output {
                 unit,
                 k,
@@ -97,6 +91,7 @@ impl Coupling {
                 offset: c.offset,
             });
         }
+        let mut slot = |unit: usize, vr: u32| typed_slot(unit, Type::Real, vr);
         let mut delays = Vec::new();
         for (d, x) in e.delays.iter().enumerate() {
             let y = slot(x.from.0, x.from.1);
@@ -121,7 +116,7 @@ impl Coupling {
                 }
             };
             delays.push(DelayLink { y, dy, angle, kind });
-            inputs[x.to.0].push(x.to.1);
+            inputs[x.to.0].push(Type::Real, x.to.1);
             sources[x.to.0].push(Src::Delay {
                 d,
                 gain: x.gain,
@@ -150,7 +145,11 @@ impl Coupling {
         }
         group.sort_unstable();
         group.dedup();
-        let recorded = e.recorded.iter().map(|r| slot(r.instance, r.vr)).collect();
+        let recorded = e
+            .recorded
+            .iter()
+            .map(|r| typed_slot(r.instance, r.ty, r.vr))
+            .collect();
         coupled.sort_unstable();
         coupled.dedup();
         Coupling {
@@ -216,11 +215,11 @@ fn read<U: Unit>(
     t: f64,
     names: &Namer,
 ) -> Result<(), String> {
-    units[i].get(&c.reads[i], &mut s.out[i])?;
+    c.reads[i].read(&mut units[i], &mut s.out[i])?;
     if let Some(k) = s.out[i].iter().position(|x| !x.is_finite()) {
         return Err(format!(
             "{} = {} at t = {t} s",
-            names(i, c.reads[i][k]),
+            names(i, c.reads[i].get(k).1),
             s.out[i][k]
         ));
     }
@@ -266,7 +265,7 @@ fn set_inputs<U: Unit>(
     // The step loop's hot path: reuse the buffers, allocate nothing.
     let mut u = std::mem::take(&mut s.scratch);
     input_values_into(c, s, i, &mut u);
-    units[i].set(&c.inputs[i], &u)?;
+    c.inputs[i].write(&mut units[i], &u)?;
     if foh {
         s.slopes.clear();
         if s.have_last {
@@ -275,7 +274,7 @@ fn set_inputs<U: Unit>(
         } else {
             s.slopes.resize(u.len(), 0.0);
         }
-        units[i].set_slopes(&c.inputs[i], &s.slopes)?;
+        c.inputs[i].write_slopes(&mut units[i], &s.slopes)?;
     }
     s.scratch = std::mem::replace(&mut s.last_in[i], u);
     Ok(())
@@ -407,20 +406,24 @@ fn solve_constraints<U: Unit>(
 }
 
 /// Inputs that run linearly from `start` (at t_k) to `target` (at t_k + h): value and slope
-/// where the unit interpolates inputs, else the target held over the step.
+/// where the unit interpolates inputs, else the target held over the step. Discrete (Integer,
+/// Boolean) inputs cannot ramp: they take the target.
 fn ramp<U: Unit>(
     unit: &mut U,
-    vrs: &[u32],
+    vars: &Vars,
     start: &[f64],
     target: &[f64],
     h: f64,
 ) -> Result<(), String> {
     if unit.can_interpolate() {
-        unit.set(vrs, start)?;
-        let slopes: Vec<f64> = target.iter().zip(start).map(|(b, a)| (b - a) / h).collect();
-        unit.set_slopes(vrs, &slopes)
+        let from: Vec<f64> = (0..vars.len())
+            .map(|k| if vars.is_real(k) { start[k] } else { target[k] })
+            .collect();
+        vars.write(unit, &from)?;
+        let slopes: Vec<f64> = target.iter().zip(&from).map(|(b, a)| (b - a) / h).collect();
+        vars.write_slopes(unit, &slopes)
     } else {
-        unit.set(vrs, target)
+        vars.write(unit, target)
     }
 }
 
@@ -531,7 +534,7 @@ pub fn run<U: Unit>(
         }
         if !c.inputs[i].is_empty() {
             let u = input_values(c, &s, i);
-            units[i].set(&c.inputs[i], &u).map_err(during_init)?;
+            c.inputs[i].write(&mut units[i], &u).map_err(during_init)?;
         }
     }
     for u in units.iter_mut() {
@@ -695,7 +698,10 @@ fn newton<U: Unit>(
             c.sources[i]
                 .iter()
                 .enumerate()
-                .filter(|(_, src)| matches!(src, Src::Output { .. }))
+                // Discrete inputs are not unknowns: they keep their values at t_k.
+                .filter(move |(j, src)| {
+                    matches!(src, Src::Output { .. }) && c.inputs[i].is_real(*j)
+                })
                 .map(move |(j, _)| (i, j))
         })
         .collect();
@@ -735,10 +741,14 @@ fn newton<U: Unit>(
                 if ks.is_empty() {
                     continue;
                 }
-                let vrs: Vec<u32> = ks.iter().map(|&(j, _)| c.inputs[i][j]).collect();
+                let mut vars = Vars::new();
+                for &(j, _) in &ks {
+                    let (ty, vr) = c.inputs[i].get(j);
+                    vars.push(ty, vr);
+                }
                 let u0: Vec<f64> = ks.iter().map(|&(j, _)| start[i][j]).collect();
                 let target: Vec<f64> = ks.iter().map(|&(_, v)| v).collect();
-                ramp(&mut units[i], &vrs, &u0, &target, h)?;
+                ramp(&mut units[i], &vars, &u0, &target, h)?;
             }
             advance(units, c, s, t, h, names)?;
             Ok(slots

@@ -111,7 +111,12 @@ fn run_units<U: slave::Unit>(
     progress: &mut dyn FnMut(usize),
 ) -> Result<algorithm::Stats, String> {
     let headers: Vec<String> = plan.recorded.iter().map(|r| r.header.clone()).collect();
-    let mut csv = CsvRecorder::create(out, &headers)?;
+    let integer = plan
+        .recorded
+        .iter()
+        .map(|r| r.ty != model_description::Type::Real)
+        .collect();
+    let mut csv = CsvRecorder::create(out, &headers)?.integer_columns(integer);
     let coupling = algorithm::Coupling::new(units.len(), &plan.elements());
     let names = |i: usize, vr: u32| plan.variable_name(i, vr);
     let result = algorithm::run(

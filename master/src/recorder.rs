@@ -18,6 +18,8 @@ pub struct CsvRecorder {
     path: PathBuf,
     out: BufWriter<File>,
     number: ryu::Buffer,
+    /// Columns of Integer, Enumeration and Boolean variables, written as integers.
+    integer: Vec<bool>,
     pub rows: usize,
 }
 
@@ -53,8 +55,15 @@ impl CsvRecorder {
             path: path.to_path_buf(),
             out,
             number: ryu::Buffer::new(),
+            integer: Vec::new(),
             rows: 0,
         })
+    }
+
+    /// Marks the value columns (after time) that hold integers: `3`, not `3.0`.
+    pub fn integer_columns(mut self, integer: Vec<bool>) -> Self {
+        self.integer = integer;
+        self
     }
 }
 
@@ -63,8 +72,15 @@ impl Observer for CsvRecorder {
         let mut w = |bytes: &[u8]| self.out.write_all(bytes);
         // Ryū: the shortest text that reads back as the same f64, without allocating.
         let mut result = Ok(());
+        let mut int_text = String::new();
         for (i, &x) in std::iter::once(&t).chain(values).enumerate() {
-            let text = if x.is_finite() {
+            let text = if i > 0 && self.integer.get(i - 1) == Some(&true) {
+                // FMI Integers and Booleans are exact in f64.
+                int_text.clear();
+                std::fmt::Write::write_fmt(&mut int_text, format_args!("{}", x as i64))
+                    .expect("writing to a String");
+                int_text.as_str()
+            } else if x.is_finite() {
                 self.number.format_finite(x)
             } else if x.is_nan() {
                 "NaN"

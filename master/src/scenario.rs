@@ -163,6 +163,8 @@ pub struct Instance {
 pub struct Connection {
     pub from: (usize, u32),
     pub to: (usize, u32),
+    /// FMI types of the output and the input (equal, or a discrete output into a Real input).
+    pub types: (Type, Type),
     pub gain: f64,
     pub offset: f64,
     pub label: String,
@@ -217,6 +219,7 @@ pub struct Override {
 pub struct Recorded {
     pub instance: usize,
     pub vr: u32,
+    pub ty: Type,
     pub header: String,
 }
 
@@ -269,6 +272,14 @@ impl Plan {
                 "{name} ({}) has no settable start value",
                 v.causality
             ));
+        }
+        if v.ty() == Type::String {
+            return Err(format!(
+                "{name} is a String: only numbers can be set this way"
+            ));
+        }
+        if v.ty() == Type::Boolean && value != 0.0 && value != 1.0 {
+            return Err(format!("{name} is a Boolean: give 0 or 1, not {value}"));
         }
         if v.ty() != Type::Real && value.fract() != 0.0 {
             return Err(format!(
@@ -461,13 +472,30 @@ pub fn load(path: &Path) -> Result<Plan, String> {
                 format!("{label}: {to} is a {}, not an input", tvar.causality),
             ));
         }
-        if fvar.ty() != Type::Real || tvar.ty() != Type::Real {
+        let types = (fvar.ty(), tvar.ty());
+        let discrete = |t: Type| matches!(t, Type::Integer | Type::Boolean | Type::Enumeration);
+        if types.0 == Type::String || types.1 == Type::String {
+            return Err(ctx.err(
+                &to_at,
+                format!("{label}: String variables cannot be connected by this master"),
+            ));
+        }
+        if types.0 != types.1 && !(discrete(types.0) && types.1 == Type::Real) {
             return Err(ctx.err(
                 &to_at,
                 format!(
-                    "{label}: type mismatch ({:?} -> {:?}); only Real connections are supported",
-                    fvar.ty(),
-                    tvar.ty()
+                    "{label}: type mismatch ({:?} -> {:?}); connect equal types, or an Integer, \
+                     Boolean or Enumeration output to a Real input",
+                    types.0, types.1
+                ),
+            ));
+        }
+        if types.1 != Type::Real && (gain.is_some_and(|g| g != 1.0) || offset != 0.0) {
+            return Err(ctx.err(
+                &to_at,
+                format!(
+                    "{label}: a {:?} input takes its source's value as it is (no gain or offset)",
+                    types.1
                 ),
             ));
         }
@@ -482,7 +510,10 @@ pub fn load(path: &Path) -> Result<Plan, String> {
             return Err(ctx.err(&to_at, format!("{label}: gain and offset must be finite")));
         }
         let to_key = (ti, tvar.value_reference);
-        if let Some(other) = connections.iter().find(|c: &&Connection| c.to == to_key) {
+        if let Some(other) = connections
+            .iter()
+            .find(|c: &&Connection| c.to == to_key && c.types.1 == types.1)
+        {
             return Err(ctx.err(
                 &to_at,
                 format!("{to} is driven twice: by {} and by {from}", other.label),
@@ -491,14 +522,17 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         connections.push(Connection {
             from: (fi, fvar.value_reference),
             to: to_key,
+            types,
             gain,
             offset,
             label,
         });
     }
 
+    // Inputs driven so far; delays and multipliers drive Real inputs only.
     let mut driven: Vec<((usize, u32), String)> = connections
         .iter()
+        .filter(|c| c.types.1 == Type::Real)
         .map(|c| (c.to, c.label.clone()))
         .collect();
     let mut drive = |key: (usize, u32), label: &str, near: &str| -> Result<(), String> {
@@ -666,8 +700,11 @@ pub fn load(path: &Path) -> Result<Plan, String> {
                 let at = format!("output.variables.{k}");
                 let (i, v) = resolve(&ctx, &instances, full, &at)?;
                 let var = &instances[i].fmu.md().model_variables.variables[v];
-                if var.ty() != Type::Real {
-                    return Err(ctx.err(&at, format!("output.variables: {full} is not a Real")));
+                if var.ty() == Type::String {
+                    return Err(ctx.err(
+                        &at,
+                        format!("output.variables: {full} is a String, which cannot be recorded"),
+                    ));
                 }
                 Ok(recorded(&instances[i].name, i, var))
             })
@@ -681,7 +718,7 @@ pub fn load(path: &Path) -> Result<Plan, String> {
                     .model_variables
                     .variables
                     .iter()
-                    .filter(|v| v.causality == "output" && v.ty() == Type::Real)
+                    .filter(|v| v.causality == "output" && v.ty() != Type::String)
                     .map(move |v| recorded(&inst.name, i, v))
             })
             .collect(),
@@ -753,6 +790,7 @@ fn recorded(instance: &str, i: usize, v: &ScalarVariable) -> Recorded {
     Recorded {
         instance: i,
         vr: v.value_reference,
+        ty: v.ty(),
         header: format!("{instance}.{} [{unit}]", v.name),
     }
 }
@@ -910,6 +948,7 @@ mod tests {
         Connection {
             from: (a, 0),
             to: (b, 0),
+            types: (Type::Real, Type::Real),
             gain: 1.0,
             offset: 0.0,
             label: String::new(),

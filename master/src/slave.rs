@@ -9,14 +9,122 @@ use fmu_runtime::abi::*;
 use std::ffi::CString;
 use std::sync::Arc;
 
+/// The variables of one read or write, in the master's order, with their FMI types. Real ones go
+/// to one fmi2GetReal/fmi2SetReal call (all of them, directly, when every variable is Real: the
+/// hot path); Integer, Enumeration and Boolean ones are carried as f64, which holds every FMI
+/// Integer and Boolean (0/1) exactly.
+#[derive(Clone, Debug, Default)]
+pub struct Vars {
+    list: Vec<(Type, u32)>,
+    real: Vec<u32>,
+    real_pos: Vec<usize>,
+}
+
+impl Vars {
+    pub fn new() -> Vars {
+        Vars::default()
+    }
+
+    /// Position of `(ty, vr)`, appended if new.
+    pub fn position_or_push(&mut self, ty: Type, vr: u32) -> usize {
+        if let Some(k) = self.list.iter().position(|&x| x == (ty, vr)) {
+            return k;
+        }
+        self.push(ty, vr);
+        self.list.len() - 1
+    }
+
+    pub fn push(&mut self, ty: Type, vr: u32) {
+        if ty == Type::Real {
+            self.real.push(vr);
+            self.real_pos.push(self.list.len());
+        }
+        self.list.push((ty, vr));
+    }
+
+    pub fn len(&self) -> usize {
+        self.list.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.list.is_empty()
+    }
+
+    pub fn get(&self, k: usize) -> (Type, u32) {
+        self.list[k]
+    }
+
+    pub fn is_real(&self, k: usize) -> bool {
+        self.list[k].0 == Type::Real
+    }
+
+    fn all_real(&self) -> bool {
+        self.real.len() == self.list.len()
+    }
+
+    /// Reads every variable into `out` (same order).
+    pub fn read<U: Unit + ?Sized>(&self, unit: &mut U, out: &mut [f64]) -> Result<(), String> {
+        if self.all_real() {
+            return unit.get(&self.real, out);
+        }
+        let mut real = vec![0.0; self.real.len()];
+        unit.get(&self.real, &mut real)?;
+        for (&k, x) in self.real_pos.iter().zip(real) {
+            out[k] = x;
+        }
+        for (k, &(ty, vr)) in self.list.iter().enumerate() {
+            if ty != Type::Real {
+                out[k] = unit.get_discrete(ty, vr)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Writes `values` (same order) to every variable.
+    pub fn write<U: Unit + ?Sized>(&self, unit: &mut U, values: &[f64]) -> Result<(), String> {
+        if self.all_real() {
+            return unit.set(&self.real, values);
+        }
+        let real: Vec<f64> = self.real_pos.iter().map(|&k| values[k]).collect();
+        unit.set(&self.real, &real)?;
+        for (k, &(ty, vr)) in self.list.iter().enumerate() {
+            if ty != Type::Real {
+                unit.set_discrete(ty, vr, values[k])?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Slopes of the Real variables (`slopes` in the same order as all of them).
+    pub fn write_slopes<U: Unit + ?Sized>(
+        &self,
+        unit: &mut U,
+        slopes: &[f64],
+    ) -> Result<(), String> {
+        if self.all_real() {
+            return unit.set_slopes(&self.real, slopes);
+        }
+        let real: Vec<f64> = self.real_pos.iter().map(|&k| slopes[k]).collect();
+        unit.set_slopes(&self.real, &real)
+    }
+}
+
 /// What the step loop needs from a co-simulation unit (libcosim's slave abstraction): the master
 /// algorithms are written against this, not against FMI.
 pub trait Unit {
     fn name(&self) -> &str;
     /// Ends initialisation (after the master's initial propagation of inputs).
     fn exit_initialization(&mut self) -> Result<(), String>;
+    /// Real variables.
     fn get(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String>;
     fn set(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String>;
+    /// An Integer, Enumeration or Boolean variable, as f64 (Boolean: 0 or 1).
+    fn get_discrete(&mut self, ty: Type, vr: u32) -> Result<f64, String> {
+        Err(format!("{}: has no {ty:?} variable {vr}", self.name()))
+    }
+    fn set_discrete(&mut self, ty: Type, vr: u32, _x: f64) -> Result<(), String> {
+        Err(format!("{}: has no {ty:?} variable {vr}", self.name()))
+    }
     /// Slopes of real inputs over the coming step; ignored by units that cannot interpolate.
     fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String>;
     fn can_interpolate(&self) -> bool;
@@ -279,6 +387,40 @@ impl Unit for Slave {
         self.check("fmi2SetReal", s)
     }
 
+    fn get_discrete(&mut self, ty: Type, vr: u32) -> Result<f64, String> {
+        let mut x: i32 = 0;
+        let s = unsafe {
+            match ty {
+                Type::Integer | Type::Enumeration => (self.api.get_integer)(self.c, &vr, 1, &mut x),
+                Type::Boolean => (self.api.get_boolean)(self.c, &vr, 1, &mut x),
+                Type::Real | Type::String => {
+                    return Err(format!("{}: {ty:?} {vr} is not discrete", self.name))
+                }
+            }
+        };
+        self.check(&format!("reading {ty:?} {vr}"), s)?;
+        Ok(if ty == Type::Boolean {
+            (x != FMI2_FALSE) as i32 as f64
+        } else {
+            x as f64
+        })
+    }
+
+    fn set_discrete(&mut self, ty: Type, vr: u32, x: f64) -> Result<(), String> {
+        // The scenario admits only integral values here (equal-type connections, checked starts).
+        let v = x as i32;
+        let s = unsafe {
+            match ty {
+                Type::Integer | Type::Enumeration => (self.api.set_integer)(self.c, &vr, 1, &v),
+                Type::Boolean => (self.api.set_boolean)(self.c, &vr, 1, &((x != 0.0) as i32)),
+                Type::Real | Type::String => {
+                    return Err(format!("{}: {ty:?} {vr} is not discrete", self.name))
+                }
+            }
+        };
+        self.check(&format!("setting {ty:?} {vr} = {x}"), s)
+    }
+
     fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String> {
         if !self.interpolates || vrs.is_empty() {
             return Ok(());
@@ -399,6 +541,12 @@ impl<U: Unit> Unit for Timed<U> {
     }
     fn set(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
         self.time(|u| u.set(vrs, values))
+    }
+    fn get_discrete(&mut self, ty: Type, vr: u32) -> Result<f64, String> {
+        self.time(|u| u.get_discrete(ty, vr))
+    }
+    fn set_discrete(&mut self, ty: Type, vr: u32, x: f64) -> Result<(), String> {
+        self.time(|u| u.set_discrete(ty, vr, x))
     }
     fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String> {
         self.time(|u| u.set_slopes(vrs, slopes))

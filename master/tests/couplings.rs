@@ -114,6 +114,7 @@ fn rec(instance: usize, vr: u32) -> Recorded {
     Recorded {
         instance,
         vr,
+        ty: drillcosim::model_description::Type::Real,
         header: String::new(),
     }
 }

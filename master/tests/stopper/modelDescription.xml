@@ -33,10 +33,28 @@
     <ScalarVariable name="behaviour" valueReference="0" causality="parameter" variability="fixed" description="0 terminate, 1 discard, 2 pending, 3 error">
       <Integer start="0" min="0" max="3"/>
     </ScalarVariable>
+    <ScalarVariable name="count" valueReference="1" causality="output" variability="discrete" initial="calculated" description="steps completed + base">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="base" valueReference="2" causality="input" variability="discrete" description="added to count">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="done" valueReference="0" causality="output" variability="discrete" initial="calculated" description="the FMU has asked to terminate (while armed)">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="armed" valueReference="1" causality="input" variability="discrete" description="done is reported only while armed">
+      <Boolean start="true"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
       <Unknown index="1"/>
+      <Unknown index="5"/>
+      <Unknown index="7"/>
     </Outputs>
+    <InitialUnknowns>
+      <Unknown index="5"/>
+      <Unknown index="7"/>
+    </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

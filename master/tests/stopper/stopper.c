@@ -6,6 +6,10 @@
  *     dx/dt = rate,  x(0) = 0          (exact: x = rate * t)
  *
  * x         output  Real, vr 0      [1]
+ * count     output  Integer, vr 1   steps completed + base
+ * base      input   Integer, vr 2   (held over the step)
+ * done      output  Boolean, vr 0   true once the FMU has asked to terminate
+ * armed     input   Boolean, vr 1   the output `done` is reported only while armed (default true)
  * rate      parameter Real, vr 1    [1/s]
  * stop_at   parameter Real, vr 2    [s]  time at which `behaviour` strikes
  * behaviour parameter Integer, vr 0:
@@ -58,6 +62,7 @@ typedef struct {
     double t, x, rate, stop_at;
     int behaviour;
     int terminated;
+    int steps, base, armed;
 } Instance;
 
 static void say(Instance *m, fmi2Status s, const char *msg) {
@@ -78,6 +83,7 @@ EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String 
     strncpy(m->name, name ? name : "", sizeof m->name - 1);
     m->rate = 1.0;
     m->stop_at = 9.05;
+    m->armed = 1;
     return m;
 }
 
@@ -101,7 +107,8 @@ EXPORT fmi2Status fmi2Terminate(fmi2Component c) { (void)c; return fmi2OK; }
 EXPORT fmi2Status fmi2Reset(fmi2Component c) {
     Instance *m = c;
     m->t = m->x = 0;
-    m->terminated = 0;
+    m->terminated = m->steps = m->base = 0;
+    m->armed = 1;
     return fmi2OK;
 }
 
@@ -131,8 +138,12 @@ EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], si
 EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Integer v[]) {
     Instance *m = c;
     for (size_t i = 0; i < n; i++) {
-        if (vr[i] != 0) { say(m, fmi2Error, "fmi2GetInteger: unknown value reference"); return fmi2Error; }
-        v[i] = m->behaviour;
+        switch (vr[i]) {
+        case 0: v[i] = m->behaviour; break;
+        case 1: v[i] = m->steps + m->base; break;
+        case 2: v[i] = m->base; break;
+        default: say(m, fmi2Error, "fmi2GetInteger: unknown value reference"); return fmi2Error;
+        }
     }
     return fmi2OK;
 }
@@ -140,6 +151,7 @@ EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[],
 EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer v[]) {
     Instance *m = c;
     for (size_t i = 0; i < n; i++) {
+        if (vr[i] == 2) { m->base = v[i]; continue; }
         if (vr[i] != 0 || v[i] < 0 || v[i] > 3) { say(m, fmi2Error, "fmi2SetInteger: bad behaviour"); return fmi2Error; }
         m->behaviour = v[i];
     }
@@ -152,12 +164,21 @@ static fmi2Status unsupported(fmi2Component c, const char *fn) {
 }
 
 EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Boolean v[]) {
-    (void)vr; (void)v;
-    return n ? unsupported(c, "fmi2GetBoolean: no Boolean variables") : fmi2OK;
+    Instance *m = c;
+    for (size_t i = 0; i < n; i++) {
+        if (vr[i] == 0) v[i] = m->terminated && m->armed;
+        else if (vr[i] == 1) v[i] = m->armed;
+        else return unsupported(c, "fmi2GetBoolean: unknown value reference");
+    }
+    return fmi2OK;
 }
 EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Boolean v[]) {
-    (void)vr; (void)v;
-    return n ? unsupported(c, "fmi2SetBoolean: no Boolean variables") : fmi2OK;
+    Instance *m = c;
+    for (size_t i = 0; i < n; i++) {
+        if (vr[i] != 1) return unsupported(c, "fmi2SetBoolean: not an input");
+        m->armed = v[i] != 0;
+    }
+    return fmi2OK;
 }
 EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2String v[]) {
     (void)vr; (void)v;
@@ -203,6 +224,7 @@ EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolea
     (void)no_prior;
     if (m->terminated) { say(m, fmi2Error, "fmi2DoStep: the FMU has asked to terminate"); return fmi2Error; }
     if (t + h <= m->stop_at + 1e-12) {
+        m->steps++;
         m->t = t + h;
         m->x = m->rate * m->t;
         return fmi2OK;
