@@ -126,6 +126,11 @@ impl Coupling {
         let mut group = Vec::new();
         let mut constraints = Vec::new();
         for c in e.constraints {
+            assert!(
+                c.factors.iter().all(Vec::is_empty) && c.constant_terms.is_empty(),
+                "{}: parameter factors must be evaluated first (Constraint::evaluated)",
+                c.label
+            );
             let terms = c
                 .terms
                 .iter()

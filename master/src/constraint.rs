@@ -135,9 +135,14 @@ fn converged(r: &[f64], tol: &[f64]) -> bool {
     r.iter().zip(tol).all(|(r, t)| r.abs() <= *t)
 }
 
-/// A linear expression Σ cᵢ·nameᵢ + constant, parsed from text like
-/// `"tool.x2 - tool.x1 - 0.001*tool.phi2 + 0.001 * tool.phi1 + 0.5"`.
-pub fn parse_linear(text: &str) -> Result<(Vec<(f64, String)>, f64), String> {
+/// A term: a number times the named factors (`instance.variable`s).
+pub type Term = (f64, Vec<String>);
+
+/// A sum of products Σ cᵢ·Πⱼ nameᵢⱼ + constant, parsed from text like
+/// `"tool.x2 - tool.x1 - 0.001*tool.phi2 + tool.d * tool.phi1 + 0.5"`: each term is numbers and
+/// names joined by `*` (the scenario decides which names are parameters, evaluated once, and
+/// which is the term's variable).
+pub fn parse_linear(text: &str) -> Result<(Vec<Term>, f64), String> {
     let mut terms = Vec::new();
     let mut constant = 0.0;
     let chars: Vec<char> = text.chars().collect();
@@ -186,33 +191,35 @@ pub fn parse_linear(text: &str) -> Result<(Vec<(f64, String)>, f64), String> {
             .collect::<String>()
             .trim()
             .to_string();
-        let (coef, name) = match term.split_once('*') {
-            Some((a, b)) => {
-                let c: f64 = a
-                    .trim()
-                    .parse()
-                    .map_err(|_| format!("bad coefficient {:?} in {text:?}", a.trim()))?;
-                (c, b.trim().to_string())
-            }
-            None => match term.parse::<f64>() {
-                Ok(c) => {
-                    constant += sign * c;
-                    expect_term = false;
-                    sign = 1.0;
-                    continue;
+        let mut coef = 1.0;
+        let mut names = Vec::new();
+        for factor in term.split('*').map(str::trim) {
+            match factor.parse::<f64>() {
+                Ok(c) => coef *= c,
+                Err(_) if factor.contains('.') && !factor.contains(char::is_whitespace) => {
+                    if factor.starts_with('.') || factor.ends_with('.') {
+                        return Err(format!("bad name {factor:?} in {text:?}"));
+                    }
+                    names.push(factor.to_string())
                 }
-                Err(_) => (1.0, term.clone()),
-            },
-        };
-        if name.is_empty() || !name.contains('.') || name.contains(char::is_whitespace) {
-            return Err(format!(
-                "term {term:?} in {text:?} must be [coefficient *] instance.variable"
-            ));
+                Err(_) => {
+                    return Err(format!(
+                        "term {term:?} in {text:?} must be numbers and instance.variable names \
+                         joined by *"
+                    ))
+                }
+            }
         }
         if !coef.is_finite() {
-            return Err(format!("coefficient of {name} in {text:?} is not finite"));
+            return Err(format!("coefficient of {term:?} in {text:?} is not finite"));
         }
-        terms.push((sign * coef, name));
+        expect_term = false;
+        if names.is_empty() {
+            constant += sign * coef;
+            sign = 1.0;
+            continue;
+        }
+        terms.push((sign * coef, names));
         expect_term = false;
         sign = 1.0;
     }
@@ -233,21 +240,28 @@ mod tests {
     fn linear_expressions_parse() {
         let (t, c) =
             parse_linear("tool.x2 - tool.x1 - 0.001*tool.phi2 + 1e-3 * tool.phi1 + 0.5").unwrap();
+        let one = |c: f64, n: &str| (c, vec![n.to_string()]);
         assert_eq!(
             t,
             vec![
-                (1.0, "tool.x2".into()),
-                (-1.0, "tool.x1".into()),
-                (-0.001, "tool.phi2".into()),
-                (0.001, "tool.phi1".into())
+                one(1.0, "tool.x2"),
+                one(-1.0, "tool.x1"),
+                one(-0.001, "tool.phi2"),
+                one(0.001, "tool.phi1")
             ]
         );
         assert_eq!(c, 0.5);
         let (t, _) = parse_linear("-2.5e-3*a.x - -b.y").unwrap();
-        assert_eq!(t, vec![(-2.5e-3, "a.x".into()), (1.0, "b.y".into())]);
+        assert_eq!(t, vec![one(-2.5e-3, "a.x"), one(1.0, "b.y")]);
+        // Products with parameters, and numeric products into the constant.
+        let (t, c) = parse_linear("- tool.d * 2 * tool.phi1 + 3 * 4 - 1e-3").unwrap();
+        assert_eq!(t, vec![(-2.0, vec!["tool.d".into(), "tool.phi1".into()])]);
+        assert_eq!(c, 12.0 - 1e-3);
         assert!(parse_linear("a.x +").is_err());
-        assert!(parse_linear("3 * 4").is_err());
+        assert!(parse_linear("3 * 4").is_err(), "no variable");
         assert!(parse_linear("a.x b.y").is_err());
+        assert!(parse_linear("a.x * ").is_err());
+        assert!(parse_linear("2 * .x").is_err());
     }
 
     #[test]

@@ -117,7 +117,22 @@ fn run_units<U: slave::Unit>(
         .map(|r| r.ty != model_description::Type::Real)
         .collect();
     let mut csv = CsvRecorder::create(out, &headers)?.integer_columns(integer);
-    let coupling = algorithm::Coupling::new(units.len(), &plan.elements());
+    // Parameters in constraint coefficients take their values from the FMUs, now that the
+    // start values and --set are applied (still in initialisation mode).
+    let constraints = plan
+        .constraints
+        .iter()
+        .map(|k| {
+            k.evaluated(&mut |u, vr| {
+                let mut x = [0.0];
+                units[u].get(&[vr], &mut x)?;
+                Ok(x[0])
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut elements = plan.elements();
+    elements.constraints = &constraints;
+    let coupling = algorithm::Coupling::new(units.len(), &elements);
     let names = |i: usize, vr: u32| plan.variable_name(i, vr);
     let result = algorithm::run(
         units, &coupling, &plan.sim, plan.every, &mut csv, progress, &names,

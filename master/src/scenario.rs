@@ -200,10 +200,46 @@ pub struct Constraint {
     /// (coefficient, unit, value reference, rate value reference).
     pub terms: Vec<(f64, usize, u32, Option<u32>)>,
     pub constant: f64,
+    /// Parameter factors (unit, value reference) of each term's coefficient, and parameter
+    /// products added to the constant: evaluated once the start values and `--set` are applied
+    /// ([`Constraint::evaluated`]).
+    pub factors: Vec<Vec<(usize, u32)>>,
+    pub constant_terms: Vec<(f64, Vec<(usize, u32)>)>,
     /// Multiplier inputs: (gain, unit, value reference); each receives gain · λ.
     pub multipliers: Vec<(f64, usize, u32)>,
     pub tolerance: f64,
     pub label: String,
+}
+
+impl Constraint {
+    /// The constraint with its parameter factors replaced by their values (`read` gives a Real
+    /// parameter's value in the initialised FMU).
+    pub fn evaluated(
+        &self,
+        read: &mut dyn FnMut(usize, u32) -> Result<f64, String>,
+    ) -> Result<Constraint, String> {
+        let mut product = |factors: &[(usize, u32)]| -> Result<f64, String> {
+            let mut p = 1.0;
+            for &(u, vr) in factors {
+                p *= read(u, vr)?;
+            }
+            if p.is_finite() {
+                Ok(p)
+            } else {
+                Err(format!("{}: a parameter factor is not finite", self.label))
+            }
+        };
+        let mut out = self.clone();
+        for (term, factors) in out.terms.iter_mut().zip(&self.factors) {
+            term.0 *= product(factors)?;
+        }
+        for (c, factors) in &self.constant_terms {
+            out.constant += c * product(factors)?;
+        }
+        out.factors = vec![Vec::new(); out.terms.len()];
+        out.constant_terms.clear();
+        Ok(out)
+    }
 }
 
 /// A start value set on top of the scenario's (a sweep's parameter point).
@@ -628,18 +664,54 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         let (terms, constant) =
             crate::constraint::parse_linear(&expr).map_err(|e| ctx.err(&expr_at, e))?;
         let mut resolved = Vec::new();
-        for (c, name) in terms {
-            let (i, v) = resolve(&ctx, &instances, &name, &expr_at)?;
-            let var = variable(&instances, i, v);
-            if var.ty() != Type::Real || !matches!(var.causality.as_str(), "output" | "local") {
-                return Err(ctx.err(&expr_at, format!("{label}: {name} must be a Real output")));
+        let mut factors = Vec::new();
+        let mut constant_terms = Vec::new();
+        for (c, names) in terms {
+            // In each product: Real parameters (values taken after --set) and at most one
+            // variable, a Real output (or local) the constraint is linear in.
+            let mut params = Vec::new();
+            let mut var_of_term = None;
+            for name in &names {
+                let (i, v) = resolve(&ctx, &instances, name, &expr_at)?;
+                let var = variable(&instances, i, v);
+                let parameter =
+                    matches!(var.causality.as_str(), "parameter" | "calculatedParameter")
+                        || var.variability == "constant";
+                if var.ty() != Type::Real {
+                    return Err(ctx.err(&expr_at, format!("{label}: {name} is not a Real")));
+                }
+                if parameter {
+                    params.push((i, var.value_reference));
+                } else if !matches!(var.causality.as_str(), "output" | "local") {
+                    return Err(ctx.err(
+                        &expr_at,
+                        format!("{label}: {name} must be a Real output or a parameter"),
+                    ));
+                } else if var_of_term.replace((i, v)).is_some() {
+                    return Err(ctx.err(
+                        &expr_at,
+                        format!("{label}: {} multiplies two variables (the constraint must be linear in them)", names.join(" * ")),
+                    ));
+                }
             }
-            resolved.push((c, i, var.value_reference, rate_of(&instances, i, v)));
+            match var_of_term {
+                Some((i, v)) => {
+                    let var = variable(&instances, i, v);
+                    resolved.push((c, i, var.value_reference, rate_of(&instances, i, v)));
+                    factors.push(params);
+                }
+                None => constant_terms.push((c, params)),
+            }
+        }
+        if resolved.is_empty() {
+            return Err(ctx.err(&expr_at, format!("{label}: no output variable")));
         }
         let mut multipliers = Vec::new();
         for (m, m_at) in mults.iter().zip(&mult_at) {
             let (gain, name) = match crate::constraint::parse_linear(m) {
-                Ok((t, c)) if t.len() == 1 && c == 0.0 => t[0].clone(),
+                Ok((t, c)) if t.len() == 1 && t[0].1.len() == 1 && c == 0.0 => {
+                    (t[0].0, t[0].1[0].clone())
+                }
                 _ => {
                     return Err(ctx.err(
                         m_at,
@@ -668,6 +740,8 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         constraints.push(Constraint {
             terms: resolved,
             constant,
+            factors,
+            constant_terms,
             multipliers,
             tolerance,
             label,

@@ -336,6 +336,8 @@ fn a_constraint_between_two_units_moves_them_as_one_body() {
     let constraints = [Constraint {
         terms: vec![(1.0, 0, 0, Some(1)), (-1.0, 1, 0, Some(1))],
         constant: 0.0,
+        factors: vec![Vec::new(); 2],
+        constant_terms: Vec::new(),
         multipliers: vec![(1.0, 0, 3), (-1.0, 1, 3)],
         tolerance: 1e-12,
         label: "xA - xB = 0".into(),

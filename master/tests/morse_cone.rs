@@ -193,3 +193,46 @@ fn a_rejected_and_redone_step_equals_one_never_rejected() {
         "a rejected and redone step changed the result"
     );
 }
+
+/// The constraint line names the FMU's own parameter (`tool.d`), so `--set tool.d=…` keeps the
+/// master's constraint and the FMU's model consistent; a hard-coded d does not.
+#[test]
+fn a_parameter_in_the_constraint_follows_set() {
+    let dir = tempfile::tempdir().unwrap();
+    let max_g = |constraint: &str| {
+        let text = format!(
+            "constraints = [\"{constraint} = 0 by tool.lambda_in\"]\n[simulation]\nstop = 0.5\nstep = 1e-3\nextrapolation = \"foh\"\n\
+             [fmus.tool]\npath = \"{}\"\n[fmus.tool.start]\nconstraint = 1\nF_bit = -5000.0\nT_bit = -20.0\n\
+             [output]\nvariables = [\"tool.g\", \"tool.phi1\", \"tool.phi2\"]\n",
+            fmu("TwoMassTool.fmu").display(),
+        );
+        let p = dir.path().join("d.toml");
+        std::fs::write(&p, text).unwrap();
+        let plan = scenario::load(&p).unwrap();
+        let set = plan.override_start("tool.d", 0.01).unwrap();
+        let out = dir.path().join("d.csv");
+        drillcosim::run_with(&plan, &[set], &out, &mut |_| {}).unwrap();
+        let text = std::fs::read_to_string(&out).unwrap();
+        let rows: Vec<Vec<f64>> = text
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+            .collect();
+        let twist = rows.iter().map(|r| (r[3] - r[2]).abs()).fold(0.0, f64::max);
+        (rows.iter().map(|r| r[1].abs()).fold(0.0, f64::max), twist)
+    };
+    let (g_param, twist) = max_g("tool.x1 - tool.x2 - tool.d * tool.phi1 + tool.d * tool.phi2");
+    let (g_fixed, twist_fixed) = max_g("tool.x1 - tool.x2 - 1e-3 * tool.phi1 + 1e-3 * tool.phi2");
+    eprintln!(
+        "d = 0.01 by --set: max |g| {g_param:e} m with tool.d (twist {twist:e} rad), \
+         {g_fixed:e} m with 1e-3 (twist {twist_fixed:e} rad)"
+    );
+    // The FMU's residual g = x1 − x2 + d (φ2 − φ1) with its own d: of the order of the
+    // constraint tolerance (1e-10) with tool.d; with the hard-coded 1e-3 the master enforces
+    // another cone and g = (0.01 − 1e-3)(φ2 − φ1), so max |g| = 9e-3 × max twist.
+    assert!(g_param < 1e-9, "{g_param:e}");
+    assert!(
+        (g_fixed - 9e-3 * twist_fixed).abs() < 1e-6 * g_fixed,
+        "{g_fixed:e} vs 9e-3 × {twist_fixed:e}"
+    );
+}
