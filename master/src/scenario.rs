@@ -808,7 +808,19 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         Some(f) => clean(&base.join(f)),
         None => PathBuf::from("results").join(format!("{stem}.csv")),
     };
-    let order = gauss_seidel_order(instances.len(), &connections);
+    // The constraint group (multiplier and term units) is stepped as one: one node in the order.
+    let mut group: Vec<usize> = constraints
+        .iter()
+        .flat_map(|k| {
+            k.multipliers
+                .iter()
+                .map(|m| m.1)
+                .chain(k.terms.iter().map(|t| t.1))
+        })
+        .collect();
+    group.sort_unstable();
+    group.dedup();
+    let order = gauss_seidel_order(instances.len(), &connections, &group);
     Ok(Plan {
         source: path.to_path_buf(),
         description: file.description,
@@ -986,17 +998,24 @@ fn start_value(v: &ScalarVariable, val: &toml::Value) -> Result<f64, String> {
 }
 
 /// Kahn's topological order of the instance graph; ties and cycles broken by declaration order.
-pub fn gauss_seidel_order(n: usize, connections: &[Connection]) -> Vec<usize> {
+/// The units of `group` (stepped together by the constraint solver) are contracted to one node,
+/// their first member, and come out together: the group steps after the sources of all members.
+pub fn gauss_seidel_order(n: usize, connections: &[Connection], group: &[usize]) -> Vec<usize> {
+    let node = |i: usize| match group.first() {
+        Some(&first) if group.contains(&i) => first,
+        _ => i,
+    };
     let mut indeg = vec![0usize; n];
     let edges: Vec<(usize, usize)> = connections
         .iter()
-        .map(|c| (c.from.0, c.to.0))
+        .map(|c| (node(c.from.0), node(c.to.0)))
         .filter(|(a, b)| a != b)
         .collect();
     for &(_, b) in &edges {
         indeg[b] += 1;
     }
-    let mut done = vec![false; n];
+    // Contracted members other than the first are not nodes of their own.
+    let mut done: Vec<bool> = (0..n).map(|i| node(i) != i).collect();
     let mut order = Vec::with_capacity(n);
     while order.len() < n {
         let next = (0..n)
@@ -1004,7 +1023,11 @@ pub fn gauss_seidel_order(n: usize, connections: &[Connection]) -> Vec<usize> {
             .or_else(|| (0..n).find(|&i| !done[i]))
             .unwrap_or(0);
         done[next] = true;
-        order.push(next);
+        if group.first() == Some(&next) {
+            order.extend_from_slice(group);
+        } else {
+            order.push(next);
+        }
         for &(a, b) in &edges {
             if a == next && !done[b] {
                 indeg[b] = indeg[b].saturating_sub(1);
@@ -1033,16 +1056,32 @@ mod tests {
     fn gauss_seidel_order_follows_the_graph() {
         // 2 → 0 → 1: order 2, 0, 1.
         assert_eq!(
-            gauss_seidel_order(3, &[conn(2, 0), conn(0, 1)]),
+            gauss_seidel_order(3, &[conn(2, 0), conn(0, 1)], &[]),
             vec![2, 0, 1]
         );
         // A cycle 0 ⇄ 1 with 2 → 0: 2 first (ready), then the cycle by declaration order.
         assert_eq!(
-            gauss_seidel_order(3, &[conn(0, 1), conn(1, 0), conn(2, 0)]),
+            gauss_seidel_order(3, &[conn(0, 1), conn(1, 0), conn(2, 0)], &[]),
             vec![2, 0, 1]
         );
         // A pure cycle: declaration order.
-        assert_eq!(gauss_seidel_order(2, &[conn(1, 0), conn(0, 1)]), vec![0, 1]);
+        assert_eq!(
+            gauss_seidel_order(2, &[conn(1, 0), conn(0, 1)], &[]),
+            vec![0, 1]
+        );
+    }
+
+    #[test]
+    fn a_constraint_group_is_one_node_of_the_order() {
+        // Group {0, 2}, 1 → 2: unit 0 alone would be ready first and step the group before its
+        // member 2 has 1's new output; contracted, the group waits for 1.
+        assert_eq!(gauss_seidel_order(3, &[conn(1, 2)], &[]), vec![0, 1, 2]);
+        assert_eq!(gauss_seidel_order(3, &[conn(1, 2)], &[0, 2]), vec![1, 0, 2]);
+        // A group fed by 3 and feeding 1: 3, the group, then 1; edges inside the group vanish.
+        assert_eq!(
+            gauss_seidel_order(4, &[conn(3, 2), conn(0, 1), conn(2, 0)], &[0, 2]),
+            vec![3, 0, 2, 1]
+        );
     }
 
     #[test]
