@@ -108,6 +108,7 @@ impl Coupling {
                     rate,
                     delta,
                     reach,
+                    rule,
                 } => {
                     let a = slot(var.0, var.1);
                     let da = rate.map(|vr| slot(var.0, vr));
@@ -115,6 +116,7 @@ impl Coupling {
                         delay::Kind::Angle {
                             delta: *delta,
                             reach: *reach,
+                            rule: *rule,
                         },
                         Some((a, da)),
                     )

@@ -12,6 +12,15 @@
 //! When the angle history is not monotonic (stick-slip, back-rotation) the latest crossing is
 //! used; a buffer keeps `reach` radians of angle below the furthest angle reached minus Δ, so
 //! back-rotation deeper than that is resolved against the oldest kept sample.
+//!
+//! The angle kind has a second rule, [`Rule::Extremum`]: the angle is a coordinate of period Δ
+//! and the delayed value is the largest (or smallest) y of **every earlier pass** at the
+//! present coordinate, y(t*) over all past t* with a(t*) = a(t) − kΔ for any integer k (k = 0
+//! only for passes before the present monotone run of a, so the present pass never counts),
+//! and never beyond the held first value. Samples trimmed from the exact history are folded
+//! into a fixed-size table over one period (`bins` cells, linear between cell centres) that
+//! keeps the extremum seen at each coordinate, so memory stays bounded and nothing once reached
+//! is forgotten.
 
 use std::collections::VecDeque;
 
@@ -28,7 +37,18 @@ pub struct Sample {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Kind {
     Fixed { tau: f64 },
-    Angle { delta: f64, reach: f64 },
+    Angle { delta: f64, reach: f64, rule: Rule },
+}
+
+/// Which past passes define the delayed value of an angle delay.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Rule {
+    /// y at the latest past time at which a was a(t) − Δ.
+    #[default]
+    Latest,
+    /// The extremum of y over every earlier pass at a(t) modulo Δ (module docs); `max` picks
+    /// the largest, else the smallest; `bins` cells per period hold the folded old history.
+    Extremum { max: bool, bins: usize },
 }
 
 #[derive(Clone, Debug)]
@@ -40,6 +60,12 @@ pub struct DelayBuffer {
     cap: usize,
     /// Samples dropped by the hard cap although a lookup might still have needed them.
     pub truncated: bool,
+    /// Extremum rule: time of the sample where the present monotone run of a began, and the
+    /// run's direction (−1, 0, +1).
+    run_start: f64,
+    run_dir: i8,
+    /// Extremum rule: the folded old history, one cell per Δ/bins of the coordinate.
+    folded: Vec<Option<f64>>,
 }
 
 /// Cubic Hermite on [0, 1] with end values p0, p1 and end slopes m0, m1 (already × h).
@@ -85,6 +111,15 @@ impl DelayBuffer {
             a_max: first.a,
             cap: Self::CAP,
             truncated: false,
+            run_start: first.t,
+            run_dir: 0,
+            folded: match kind {
+                Kind::Angle {
+                    rule: Rule::Extremum { bins, .. },
+                    ..
+                } => vec![None; bins.max(2)],
+                _ => Vec::new(),
+            },
         }
     }
 
@@ -109,6 +144,15 @@ impl DelayBuffer {
                 return;
             }
         }
+        if let Some(last) = self.samples.back() {
+            let dir = (s.a - last.a).partial_cmp(&0.0).map_or(0, |o| o as i8);
+            if dir != 0 {
+                if self.run_dir != 0 && dir != self.run_dir {
+                    self.run_start = last.t;
+                }
+                self.run_dir = dir;
+            }
+        }
         self.a_max = self.a_max.max(s.a);
         self.samples.push_back(s);
         match self.kind {
@@ -117,19 +161,82 @@ impl DelayBuffer {
                     self.samples.pop_front();
                 }
             }
-            Kind::Angle { delta, reach } => {
+            Kind::Angle { delta, reach, .. } => {
                 let floor = self.a_max - delta - reach;
                 while self.samples.len() > 2
                     && self.samples[0].a < floor
                     && self.samples[1].a < floor
                 {
-                    self.samples.pop_front();
+                    self.drop_front();
                 }
             }
         }
         if self.samples.len() > self.cap {
-            self.samples.pop_front();
+            self.drop_front();
             self.truncated = true;
+        }
+    }
+
+    /// Drops the oldest sample; with the extremum rule its segment is folded first.
+    fn drop_front(&mut self) {
+        if let (
+            Kind::Angle {
+                delta,
+                rule: Rule::Extremum { max, .. },
+                ..
+            },
+            Some(s0),
+            Some(s1),
+        ) = (self.kind, self.samples.front(), self.samples.get(1))
+        {
+            let (s0, s1) = (*s0, *s1);
+            self.fold(&s0, &s1, delta, max);
+        }
+        self.samples.pop_front();
+    }
+
+    /// Folds the segment s0 → s1 into the table: every cell centre (j + ½)·Δ/bins crossed by
+    /// a (the chord, linear in a) takes y interpolated linearly in a, if more extreme. At most
+    /// 4 periods of a jump are folded (a table over one period holds no more).
+    fn fold(&mut self, s0: &Sample, s1: &Sample, delta: f64, max: bool) {
+        let da = s1.a - s0.a;
+        if da == 0.0 || !da.is_finite() {
+            return;
+        }
+        let n = self.folded.len() as i64;
+        let w = delta / n as f64;
+        let (lo, hi) = (s0.a.min(s1.a), s0.a.max(s1.a));
+        let j_first = (lo / w - 0.5).ceil() as i64;
+        let j_last = (hi / w - 0.5).ceil() as i64 - 1;
+        let j_first = j_first.max(j_last - 4 * n + 1);
+        for j in j_first..=j_last {
+            let u = (j as f64 + 0.5) * w;
+            let y = s0.y + (u - s0.a) / da * (s1.y - s0.y);
+            let cell = &mut self.folded[j.rem_euclid(n) as usize];
+            *cell = Some(match *cell {
+                Some(c) if max => c.max(y),
+                Some(c) => c.min(y),
+                None => y,
+            });
+        }
+    }
+
+    /// The folded table at coordinate a (any unwrapped value), linear between cell centres.
+    fn folded_at(&self, a: f64, delta: f64) -> Option<f64> {
+        let n = self.folded.len() as i64;
+        if n == 0 {
+            return None;
+        }
+        let y = a / (delta / n as f64) - 0.5;
+        let j0 = y.floor();
+        let f = y - j0;
+        let j0 = j0 as i64;
+        let v0 = self.folded[j0.rem_euclid(n) as usize];
+        let v1 = self.folded[(j0 + 1).rem_euclid(n) as usize];
+        match (v0, v1) {
+            (Some(a), Some(b)) => Some(a + f * (b - a)),
+            (Some(a), None) | (None, Some(a)) => Some(a),
+            (None, None) => None,
         }
     }
 
@@ -138,8 +245,64 @@ impl DelayBuffer {
     pub fn value(&self, now: &Sample) -> (f64, f64) {
         match self.kind {
             Kind::Fixed { tau } => self.at_time(now.t - tau),
-            Kind::Angle { delta, .. } => self.at_angle(now.a - delta, now.da),
+            Kind::Angle {
+                delta,
+                rule: Rule::Latest,
+                ..
+            } => self.at_angle(now.a - delta, now.da),
+            Kind::Angle {
+                delta,
+                rule: Rule::Extremum { max, .. },
+                ..
+            } => self.extremum(now.a, now.da, delta, max),
         }
+    }
+
+    /// The extremum of y over every earlier pass at coordinate `a` modulo Δ (module docs),
+    /// with its slope: the winning crossing's dy·da_now/da, 0 for the held first value and the
+    /// folded table. Each segment is solved only for the images a − kΔ its Hermite angle can
+    /// reach (the end values widened by (4/27)(|m0| + |m1|), an exact bound).
+    fn extremum(&self, a: f64, da_now: f64, delta: f64, max: bool) -> (f64, f64) {
+        let better = |y: f64, best: f64| if max { y > best } else { y < best };
+        let mut best = (self.first.y, 0.0);
+        if let Some(y) = self.folded_at(a, delta) {
+            if better(y, best.0) {
+                best = (y, 0.0);
+            }
+        }
+        for i in 1..self.samples.len() {
+            let (s0, s1) = (&self.samples[i - 1], &self.samples[i]);
+            let spread = 4.0 / 27.0 * (s0.da.abs() + s1.da.abs()) * (s1.t - s0.t);
+            let eps = 1e-12 * (1.0 + a.abs());
+            let lo = s0.a.min(s1.a) - spread - eps;
+            let hi = s0.a.max(s1.a) + spread + eps;
+            let k_min = ((a - hi) / delta).ceil() as i64;
+            let k_max = ((a - lo) / delta).floor() as i64;
+            if k_min > k_max {
+                continue;
+            }
+            let present = s0.t >= self.run_start;
+            // A segment spanning more than 8 periods is a jump: its 8 nearest only.
+            for k in k_min.max(k_max - 8)..=k_max {
+                if k == 0 && present {
+                    continue;
+                }
+                let target = a - k as f64 * delta;
+                for t in roots(s0, s1, target) {
+                    let (y, dy) = interpolate(s0, s1, t, false);
+                    if better(y, best.0) {
+                        let (_, da) = interpolate(s0, s1, t, true);
+                        let slope = if da.abs() > 1e-12 {
+                            dy * da_now / da
+                        } else {
+                            0.0
+                        };
+                        best = (y, slope);
+                    }
+                }
+            }
+        }
+        best
     }
 
     fn at_time(&self, t: f64) -> (f64, f64) {
@@ -190,6 +353,77 @@ impl DelayBuffer {
         };
         (first.y, 0.0)
     }
+}
+
+/// Every time in [s0.t, s1.t] at which the Hermite angle equals `target`, ascending. The cubic
+/// is split at its stationary points into monotone pieces and each piece holding a sign change
+/// is bisected to machine precision, so no crossing is missed (two crossings close together
+/// included).
+fn roots(s0: &Sample, s1: &Sample, target: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    let h = s1.t - s0.t;
+    if h <= 0.0 {
+        return out;
+    }
+    // a(s) = c0 + c1 s + c2 s² + c3 s³ on s ∈ [0, 1].
+    let (p0, m0, p1, m1) = (s0.a, s0.da * h, s1.a, s1.da * h);
+    let c = [
+        p0 - target,
+        m0,
+        -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1,
+        2.0 * p0 + m0 - 2.0 * p1 + m1,
+    ];
+    let f = |s: f64| c[0] + s * (c[1] + s * (c[2] + s * c[3]));
+    // Stationary points: 3 c3 s² + 2 c2 s + c1 = 0.
+    let mut knots = vec![0.0];
+    let (qa, qb, qc) = (3.0 * c[3], 2.0 * c[2], c[1]);
+    let scale = qa.abs().max(qb.abs()).max(qc.abs());
+    let mut keep = |s: f64| {
+        if s > 0.0 && s < 1.0 {
+            knots.push(s);
+        }
+    };
+    if scale > 0.0 {
+        if qa.abs() <= 1e-14 * scale {
+            if qb != 0.0 {
+                keep(-qc / qb);
+            }
+        } else {
+            let disc = qb * qb - 4.0 * qa * qc;
+            if disc >= 0.0 {
+                let q = -0.5 * (qb + qb.signum() * disc.sqrt());
+                if q != 0.0 {
+                    keep(q / qa);
+                    keep(qc / q);
+                }
+            }
+        }
+    }
+    knots.push(1.0);
+    knots.sort_by(f64::total_cmp);
+    for w in knots.windows(2) {
+        let (mut a, mut b) = (w[0], w[1]);
+        let (fa, fb) = (f(a), f(b));
+        if fa == 0.0 && out.last().is_none_or(|&l: &f64| l < a) {
+            out.push(a);
+        }
+        if fa * fb < 0.0 {
+            let rising = fb > 0.0;
+            for _ in 0..60 {
+                let m = 0.5 * (a + b);
+                if (f(m) > 0.0) == rising {
+                    b = m;
+                } else {
+                    a = m;
+                }
+            }
+            out.push(0.5 * (a + b));
+        }
+    }
+    if f(1.0) == 0.0 && out.last().is_none_or(|&l| l < 1.0) {
+        out.push(1.0);
+    }
+    out.into_iter().map(|s| s0.t + s * h).collect()
 }
 
 /// The latest time in [s0.t, s1.t] at which the Hermite angle equals `target`, if any.
@@ -283,6 +517,8 @@ mod tests {
             Kind::Angle {
                 delta,
                 reach: delta,
+
+                rule: Rule::Latest,
             },
             sample(0.0, 0.0, v, 0.0, w),
         );
@@ -301,6 +537,8 @@ mod tests {
             Kind::Angle {
                 delta,
                 reach: delta,
+
+                rule: Rule::Latest,
             },
             sample(0.0, 0.3, v, 0.0, w),
         );
@@ -337,6 +575,8 @@ mod tests {
                 Kind::Angle {
                     delta: 0.5,
                     reach: 5.0,
+
+                    rule: Rule::Latest,
                 },
                 sample(0.0, 0.0, 1.0, 0.0, 1.0),
             );
@@ -364,6 +604,8 @@ mod tests {
             Kind::Angle {
                 delta: 1.0,
                 reach: 1.0,
+
+                rule: Rule::Latest,
             },
             sample(0.0, 0.0, 0.0, 0.0, 0.0),
         )
@@ -372,5 +614,160 @@ mod tests {
             b.push(sample(k as f64, 0.0, 0.0, 5.0, 0.0));
         }
         assert!(b.len() <= 1000 && b.truncated);
+    }
+
+    fn extremum(delta: f64, reach: f64) -> Kind {
+        Kind::Angle {
+            delta,
+            reach,
+            rule: Rule::Extremum {
+                max: true,
+                bins: 512,
+            },
+        }
+    }
+
+    #[test]
+    fn extremum_equals_latest_for_a_monotone_source_and_stays_bounded() {
+        // x = v t, φ = ω t: x increases, so the largest earlier pass is the latest one,
+        // x(t) − v Δ/ω, for 1e5 samples; memory stays at about Δ + reach of angle.
+        let (v, w, delta) = (1e-3, 10.0, std::f64::consts::TAU / 4.0);
+        let mut b = DelayBuffer::new(extremum(delta, delta), sample(0.0, 0.0, v, 0.0, w));
+        for k in 1..=100_000 {
+            let t = k as f64 * 1e-3;
+            b.push(sample(t, v * t, v, w * t, w));
+            assert!(b.len() < 400, "{}", b.len());
+        }
+        let t = 100.0;
+        let (x, slope) = b.value(&sample(t, v * t, v, w * t, w));
+        // Hermite is exact on the line; rounding of x ~ 0.1 m: 1e-15.
+        assert!((x - (v * t - v * delta / w)).abs() < 1e-15, "{x}");
+        assert!((slope - v).abs() < 1e-12, "{slope}");
+    }
+
+    #[test]
+    fn extremum_keeps_the_deepest_pass_through_a_bounce() {
+        // One period Δ takes tp = Δ/ω. y rises by 2 over the first period, falls to 0.2 within
+        // a quarter period, hovers, then rises at 1 per period from 2 tp.
+        let (w, delta) = (10.0, std::f64::consts::TAU / 4.0);
+        let tp = delta / w;
+        let y = move |t: f64| {
+            if t <= tp {
+                2.0 * t / tp
+            } else if t <= 1.25 * tp {
+                2.0 - 1.8 * (t - tp) / (0.25 * tp)
+            } else if t <= 2.0 * tp {
+                0.2
+            } else {
+                0.2 + (t - 2.0 * tp) / tp
+            }
+        };
+        let dy = move |t: f64| {
+            if t <= tp {
+                2.0 / tp
+            } else if t <= 1.25 * tp {
+                -1.8 / (0.25 * tp)
+            } else if t <= 2.0 * tp {
+                0.0
+            } else {
+                1.0 / tp
+            }
+        };
+        let dt = tp / 100.0; // the kinks fall on samples
+        let mut b = DelayBuffer::new(extremum(delta, delta), sample(0.0, 0.0, dy(0.0), 0.0, w));
+        let mut l = DelayBuffer::new(
+            Kind::Angle {
+                delta,
+                reach: delta,
+                rule: Rule::Latest,
+            },
+            sample(0.0, 0.0, dy(0.0), 0.0, w),
+        );
+        for k in 1..=250 {
+            let t = k as f64 * dt;
+            b.push(sample(t, y(t), dy(t), w * t, w));
+            l.push(sample(t, y(t), dy(t), w * t, w));
+        }
+        let t = 2.5 * tp;
+        let now = sample(t, y(t), dy(t), w * t, w);
+        // Latest: one period back the source hovered at 0.2. Extremum: two periods back it
+        // reached 1.0 at this coordinate (the crossings are ≥ 25 samples from the kinks, so
+        // Hermite is exact up to rounding: 1e-12).
+        assert!((l.value(&now).0 - 0.2).abs() < 1e-12);
+        let (x, _) = b.value(&now);
+        assert!((x - y(t - 2.0 * tp)).abs() < 1e-12, "{x}");
+    }
+
+    #[test]
+    fn extremum_counts_earlier_passes_of_the_same_angle_not_the_present_one() {
+        // φ rises to 3, falls back to 1, rises again; y = t (a time stamp), Δ = 10 (no other
+        // image in range): only the k = 0 passes matter.
+        let phi = |t: f64| {
+            if t < 3.0 {
+                t
+            } else if t < 5.0 {
+                6.0 - t
+            } else {
+                t - 4.0
+            }
+        };
+        let dphi = |t: f64| if (3.0..5.0).contains(&t) { -1.0 } else { 1.0 };
+        let run_to = |end: f64| {
+            let mut b = DelayBuffer::new(extremum(10.0, 10.0), sample(0.0, 0.0, 1.0, 0.0, 1.0));
+            let mut k = 0;
+            while (k as f64) * 0.01 < end - 1e-9 {
+                k += 1;
+                let t = k as f64 * 0.01;
+                b.push(sample(t, t, 1.0, phi(t), dphi(t)));
+            }
+            b
+        };
+        // Forward, first pass at t = 2.5: no earlier pass at φ = 2.5, the held first value.
+        assert_eq!(run_to(2.5).value(&sample(2.5, 2.5, 1.0, 2.5, 1.0)).0, 0.0);
+        // Back-rotating at t = 4.5 (φ = 1.5): the forward pass at t = 1.5 counts, the present
+        // backward pass does not.
+        let (x, _) = run_to(4.5).value(&sample(4.5, 4.5, 1.0, 1.5, -1.0));
+        assert!((x - 1.5).abs() < 1e-9, "{x}");
+        // Forward again at t = 6 (φ = 2): passes at t = 2 and 4; the largest y is 4.
+        let (x, _) = run_to(6.0).value(&sample(6.0, 6.0, 1.0, 2.0, 1.0));
+        assert!((x - 4.0).abs() < 1e-9, "{x}");
+    }
+
+    #[test]
+    fn roots_finds_two_close_crossings() {
+        // a(t) = (t − 0.5)² on [0, 1] from exact values and slopes: a = 0.01 at t = 0.4, 0.6,
+        // both inside one sixth of the segment (the latest-root scan sees no sign change).
+        let s0 = sample(0.0, 0.0, 0.0, 0.25, -1.0);
+        let s1 = sample(1.0, 0.0, 0.0, 0.25, 1.0);
+        let r = roots(&s0, &s1, 0.01);
+        assert_eq!(r.len(), 2, "{r:?}");
+        assert!(
+            (r[0] - 0.4).abs() < 1e-12 && (r[1] - 0.6).abs() < 1e-12,
+            "{r:?}"
+        );
+    }
+
+    #[test]
+    fn extremum_folds_old_history_and_the_cap_bounds_a_stall() {
+        // Turning at ω for 1 s, then stalled for 1e4 samples: the cap drops the exact history,
+        // the folded table still holds the passes (y = 2 + sin of the angle, linear in the
+        // angle between cell centres to 1e-4 at 512 cells of Δ/512).
+        let (w, delta) = (10.0, 1.0);
+        let yf = |a: f64| 2.0 + (std::f64::consts::TAU * a / delta).sin() * 1e-3;
+        let mut b = DelayBuffer::new(extremum(delta, delta), sample(0.0, yf(0.0), 0.0, 0.0, w))
+            .with_cap(100);
+        for k in 1..=1000 {
+            let t = k as f64 * 1e-3;
+            let a = w * t;
+            b.push(sample(t, yf(a), 0.0, a, w));
+        }
+        for k in 1..=10_000 {
+            let t = 1.0 + k as f64 * 1e-3;
+            b.push(sample(t, 0.0, 0.0, w, 0.0));
+            assert!(b.len() <= 100);
+        }
+        assert!(b.truncated);
+        let (x, _) = b.value(&sample(12.0, 0.0, 0.0, w + 0.3, 0.0));
+        assert!((x - yf(0.3)).abs() < 1e-6, "{x} vs {}", yf(0.3));
     }
 }

@@ -298,12 +298,19 @@ fn run(cli: Cli) -> Result<(), Failure> {
             for d in &plan.delays {
                 let how = match &d.kind {
                     scenario::DelayKind::Time(tau) => format!("fixed delay {tau} s"),
-                    scenario::DelayKind::Angle { var, delta, .. } => {
-                        format!(
+                    scenario::DelayKind::Angle {
+                        var, delta, rule, ..
+                    } => match rule {
+                        drillcosim::delay::Rule::Latest => format!(
                             "latest time {} was {delta} rad behind",
                             plan.variable_name(var.0, var.1)
-                        )
-                    }
+                        ),
+                        drillcosim::delay::Rule::Extremum { max, .. } => format!(
+                            "{} over every earlier pass of {} at the same angle modulo {delta} rad",
+                            if *max { "maximum" } else { "minimum" },
+                            plan.variable_name(var.0, var.1)
+                        ),
+                    },
                 };
                 println!("  {} ({how})", d.label);
             }

@@ -39,7 +39,8 @@ struct ConnectionTable {
 }
 
 /// `[[delay]]`: `to = gain · from(t*) + offset`, t* = t − time, or the latest past time at
-/// which `angle` was angle(t) − delta.
+/// which `angle` was angle(t) − delta (`rule = "latest"`), or the extremum of `from` over every
+/// earlier pass at angle(t) modulo delta (`rule = "extremum"`, `extremum = "max"|"min"`).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct DelayTable {
@@ -49,6 +50,12 @@ struct DelayTable {
     angle: Option<String>,
     delta: Option<f64>,
     reach: Option<f64>,
+    /// Angle delays: "latest" (default) or "extremum" (every earlier pass at a(t) mod delta).
+    rule: Option<String>,
+    /// With rule = "extremum": "max" (default) or "min".
+    extremum: Option<String>,
+    /// With rule = "extremum": cells per period of the folded old history (default 512).
+    bins: Option<usize>,
     #[serde(default = "unit_gain")]
     gain: f64,
     #[serde(default)]
@@ -189,6 +196,7 @@ pub enum DelayKind {
         rate: Option<u32>,
         delta: f64,
         reach: f64,
+        rule: crate::delay::Rule,
     },
 }
 
@@ -516,7 +524,26 @@ pub fn load(path: &Path) -> Result<Plan, String> {
                 if !(reach.is_finite() && reach >= 0.0) {
                     return Err(ctx.err(&d.to, format!("{label}: reach = {reach} must be ≥ 0")));
                 }
-                DelayKind::Angle { var: (ai, avar.value_reference), rate: rate_of(&instances, ai, av), delta, reach }
+                let rule = match (d.rule.as_deref(), d.extremum.as_deref(), d.bins) {
+                    (None | Some("latest"), None, None) => crate::delay::Rule::Latest,
+                    (Some("extremum"), ext, bins) => {
+                        let max = match ext {
+                            None | Some("max") => true,
+                            Some("min") => false,
+                            Some(other) => return Err(ctx.err(&d.to, format!("{label}: extremum = \"{other}\" must be \"max\" or \"min\""))),
+                        };
+                        let bins = bins.unwrap_or(512);
+                        if bins < 2 {
+                            return Err(ctx.err(&d.to, format!("{label}: bins = {bins} must be ≥ 2")));
+                        }
+                        crate::delay::Rule::Extremum { max, bins }
+                    }
+                    (Some(r), _, _) if r != "latest" && r != "extremum" => {
+                        return Err(ctx.err(&d.to, format!("{label}: rule = \"{r}\" must be \"latest\" or \"extremum\"")))
+                    }
+                    _ => return Err(ctx.err(&d.to, format!("{label}: extremum and bins need rule = \"extremum\""))),
+                };
+                DelayKind::Angle { var: (ai, avar.value_reference), rate: rate_of(&instances, ai, av), delta, reach, rule }
             }
             _ => {
                 return Err(ctx.err(

@@ -272,6 +272,7 @@ fn state_dependent_error(h: f64, reference: &dyn Fn(f64) -> f64) -> f64 {
             rate: Some(1),
             delta: 1.5,
             reach: 1.5,
+            rule: drillcosim::delay::Rule::Latest,
         },
         gain: -1.0,
         offset: 0.0,

@@ -14,8 +14,9 @@ const DELAY: &str = "Source of x1(t - t_n) in eq 6 (law 0): 0 = the FMU's own bo
 profile memory, state-dependent delay phi1(t) - phi1(t - t_n) = 2 pi/z; 1 = the FMU's history \
 at the fixed delay t_delay; 2 = the input x_delayed (the master's delay buffer)";
 const RULE: &str = "Surface ahead of the cutter (delay_source 0): 0 = latest, x1 at the latest \
-time phi1 had the value phi1 - 2 pi/z (as the master's delay buffer); 1 = deepest, the deepest \
-x1 of every earlier passage at this angle modulo 2 pi/z (bounce and back-rotation cut no air)";
+time phi1 had the value phi1 - 2 pi/z (the paper's eq 6 literally; the master's rule latest); \
+1 = deepest (default), the deepest x1 of every earlier passage at this angle modulo 2 pi/z, so \
+bounce and back-rotation cut no air (the master's rule extremum, max)";
 const KINEMATICS: &str = "Bit kinematics: 0 = from the inputs x1, v1, phi1, omega (coupled to \
 TwoMassTool); 1 = prescribed, for standalone use: x1 = x1(t0) + integral of v1 + x_amp \
 sin(2 pi x_freq t), phi1 = phi1(t0) + integral of omega (x1, phi1 inputs give only the start)";
@@ -24,7 +25,7 @@ variables! {
     pub enum V {
         law => Variable::integer(0, 0, 1, LAW),
         delay_source => Variable::integer(0, 0, 2, DELAY),
-        depth_rule => Variable::integer(0, 0, 1, RULE),
+        depth_rule => Variable::integer(1, 0, 1, RULE),
         kinematics => Variable::integer(1, 0, 1, KINEMATICS),
         z => Variable::integer(4, 1, 1000, "Number of cutters (blades) z (seed 000 eqs 1-4, 6; 4: a small PDC bit, chosen)"),
         r => Variable::parameter(0.05, "m", "Bit radius r (seed 000; 0.05 m: the ~3 7/8-in small-sized bit, chosen)").range(1e-3, 10.0),

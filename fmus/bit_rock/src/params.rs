@@ -27,12 +27,14 @@ pub enum DelaySource {
 /// Which past cutter passage defines the rock surface ahead of the cutter.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum DepthRule {
-    /// x1 at the latest time φ1 had the value φ1(t) − 2π/z (MODELS.md decision; matches the
-    /// master's delay buffer).
-    #[default]
+    /// x1 at the latest time φ1 had the value φ1(t) − 2π/z (the paper's eq 6 read literally;
+    /// the master's `[[delay]]` with `rule = "latest"`). Kept for comparison with the paper:
+    /// it takes the rock surface from the previous pass even when that pass was in the air.
     Latest,
     /// The deepest x1 of every earlier passage at this angle modulo 2π/z: rock removed once
-    /// stays removed, so bit bounce and back-rotation do not cut air.
+    /// stays removed, so bit bounce and back-rotation do not cut air (the default; the
+    /// master's `[[delay]]` with `rule = "extremum"`, `extremum = "max"`).
+    #[default]
     Deepest,
 }
 
@@ -124,7 +126,7 @@ impl Default for Params {
             omega_eps: 0.1,
             h_contact: 1e-5,
             delay_source: DelaySource::ProfileAngle,
-            depth_rule: DepthRule::Latest,
+            depth_rule: DepthRule::Deepest,
             t_delay: 2.0 * std::f64::consts::PI / (4.0 * 10.0),
             profile_bins: 512,
             back_reach: std::f64::consts::FRAC_PI_2,

@@ -75,6 +75,21 @@ struct Entry {
     seq: u64,
 }
 
+/// A maximal run of segments whose sample angles are monotone (non-strictly) in one direction.
+/// It indexes the history for lookups: inside a run the sample angles are sorted, so the
+/// segments that can hold an angle are found by bisection.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+struct Run {
+    /// Sequence number of the run's first sample (its first segment starts there).
+    start: u64,
+    /// −1, 0 (no angle change yet), +1.
+    dir: i8,
+    /// Largest Hermite spread (4/27)(|ω0| + |ω1|)·Δt of the run's segments, rad: a segment's
+    /// φ1 stays within its end values widened by its spread (see `may_reach`). Never lowered
+    /// when the run loses old segments, so it stays an upper bound.
+    spread: f64,
+}
+
 /// Bottom-hole profile memory. `Clone` + serde so FMU state get/set round-trips it exactly.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ProfileMemory {
@@ -83,9 +98,9 @@ pub struct ProfileMemory {
     /// Monotone queue (increasing φ) of (seq, φ): the minimum φ of the ring in O(1).
     min_phi: VecDeque<(u64, f64)>,
     next_seq: u64,
-    /// Direction of the current monotone run of φ (−1, 0, +1) and the sample it started at.
-    run_dir: i8,
-    run_start_seq: u64,
+    /// Monotone runs of φ covering the ring's segments, oldest first; the last is the
+    /// current passage.
+    runs: VecDeque<Run>,
     initial: Sample,
     phi_lo_ever: f64,
     phi_hi_ever: f64,
@@ -107,8 +122,7 @@ impl ProfileMemory {
             ring: VecDeque::new(),
             min_phi: VecDeque::new(),
             next_seq: 0,
-            run_dir: 0,
-            run_start_seq: 0,
+            runs: VecDeque::new(),
             initial,
             phi_lo_ever: initial.phi,
             phi_hi_ever: initial.phi,
@@ -167,20 +181,34 @@ impl ProfileMemory {
         self.trim();
     }
 
+    /// Hermite spread of the segment a → b, rad.
+    fn spread(a: &Sample, b: &Sample) -> f64 {
+        4.0 / 27.0 * (a.omega.abs() + b.omega.abs()) * (b.t - a.t)
+    }
+
+    /// Extend the runs by the segment from `back` (sequence `back_seq`) to `s`.
+    fn extend_runs(runs: &mut VecDeque<Run>, back: &Sample, back_seq: u64, s: &Sample) {
+        let dir = (s.phi - back.phi).partial_cmp(&0.0).map_or(0, |o| o as i8);
+        let spread = Self::spread(back, s);
+        match runs.back_mut() {
+            Some(r) if dir == 0 || r.dir == 0 || r.dir == dir => {
+                if r.dir == 0 {
+                    r.dir = dir;
+                }
+                r.spread = r.spread.max(spread);
+            }
+            _ => runs.push_back(Run {
+                start: back_seq,
+                dir,
+                spread,
+            }),
+        }
+    }
+
     fn push(&mut self, s: Sample) {
         if let Some(back) = self.ring.back() {
-            let dir = (s.phi - back.s.phi)
-                .partial_cmp(&0.0)
-                .map_or(0, |o| o as i8);
-            if dir != 0 {
-                if self.run_dir != 0 && dir != self.run_dir {
-                    self.run_start_seq = back.seq;
-                }
-                self.run_dir = dir;
-            }
-        } else {
-            self.run_dir = 0;
-            self.run_start_seq = self.next_seq;
+            let (b, seq) = (back.s, back.seq);
+            Self::extend_runs(&mut self.runs, &b, seq, &s);
         }
         let seq = self.next_seq;
         self.next_seq += 1;
@@ -193,7 +221,7 @@ impl ProfileMemory {
         self.phi_hi_ever = self.phi_hi_ever.max(s.phi);
     }
 
-    /// Recompute the min-queue and the run start after a rollback (rare, O(n)).
+    /// Recompute the min-queue and the runs after a rollback (rare, O(n)).
     fn rebuild_indices(&mut self) {
         self.min_phi.clear();
         for e in &self.ring {
@@ -202,21 +230,46 @@ impl ProfileMemory {
             }
             self.min_phi.push_back((e.seq, e.s.phi));
         }
-        self.run_dir = 0;
-        self.run_start_seq = self.ring.front().map_or(self.next_seq, |e| e.seq);
-        let mut prev: Option<&Entry> = None;
-        for e in &self.ring {
-            if let Some(p) = prev {
-                let dir = (e.s.phi - p.s.phi).partial_cmp(&0.0).map_or(0, |o| o as i8);
-                if dir != 0 {
-                    if self.run_dir != 0 && dir != self.run_dir {
-                        self.run_start_seq = p.seq;
-                    }
-                    self.run_dir = dir;
-                }
-            }
-            prev = Some(e);
+        self.runs.clear();
+        for w in 1..self.ring.len() {
+            let (a, b) = (self.ring[w - 1], self.ring[w]);
+            Self::extend_runs(&mut self.runs, &a.s, a.seq, &b.s);
         }
+    }
+
+    /// Segment range [first, end) of run `r` (index into `runs`) in the ring.
+    fn run_segments(&self, r: usize) -> (usize, usize) {
+        let front = self.ring[0].seq;
+        let first = self.runs[r].start.saturating_sub(front) as usize;
+        let end = self
+            .runs
+            .get(r + 1)
+            .map_or(self.ring.len() - 1, |n| (n.start - front) as usize);
+        (first, end.min(self.ring.len() - 1))
+    }
+
+    /// Segments of run `r` that may take the angle `angle`: [lo, hi) in the ring. Inside a run
+    /// the sample angles are sorted, and a segment reaches at most `spread` beyond its ends,
+    /// so only the segments whose end values come within the run's spread of `angle` qualify
+    /// (an exact bound: no crossing is skipped).
+    fn candidates(&self, r: usize, angle: f64) -> (usize, usize) {
+        let (first, end) = self.run_segments(r);
+        if first >= end {
+            return (first, first);
+        }
+        let run = &self.runs[r];
+        let sgn = if run.dir < 0 { -1.0 } else { 1.0 };
+        let eps = 1e-12 * (1.0 + angle.abs());
+        let key = |j: usize| sgn * self.ring[j].s.phi;
+        let (lo_v, hi_v) = (
+            sgn * angle - run.spread - eps,
+            sgn * angle + run.spread + eps,
+        );
+        // The first segment i whose right end key(i + 1) ≥ lo_v ...
+        let lo = first + partition(first + 1, end + 1, |j| key(j) < lo_v) - (first + 1);
+        // ... up to the last segment whose left end key(i) ≤ hi_v.
+        let hi = partition(first, end, |j| key(j) <= hi_v);
+        (lo, hi.max(lo))
     }
 
     /// Minimum φ over the ring without its oldest sample.
@@ -248,6 +301,10 @@ impl ProfileMemory {
             let gone = self.ring.pop_front().map(|e| e.seq);
             if self.min_phi.front().map(|m| m.0) == gone {
                 self.min_phi.pop_front();
+            }
+            let front = self.ring[0].seq;
+            while self.runs.len() > 1 && self.runs[1].start <= front {
+                self.runs.pop_front();
             }
         }
     }
@@ -337,14 +394,17 @@ impl ProfileMemory {
     /// Never reached: the initial surface x1(t0). Reached only in history dropped by the
     /// `max_samples` cap: the latest long-term surface at that angle.
     pub fn latest_x_at_angle(&self, angle: f64) -> f64 {
-        for i in (0..self.ring.len().saturating_sub(1)).rev() {
-            if !self.may_reach(i, angle) {
-                continue;
-            }
-            let (phi, x, _) = self.segment(i);
-            let roots = phi.solve(angle);
-            if let Some(&s) = roots.as_slice().last() {
-                return x.eval(s);
+        for r in (0..self.runs.len()).rev() {
+            let (lo, hi) = self.candidates(r, angle);
+            for i in (lo..hi).rev() {
+                if !self.may_reach(i, angle) {
+                    continue;
+                }
+                let (phi, x, _) = self.segment(i);
+                let roots = phi.solve(angle);
+                if let Some(&s) = roots.as_slice().last() {
+                    return x.eval(s);
+                }
             }
         }
         if angle < self.phi_lo_ever || angle > self.phi_hi_ever {
@@ -358,22 +418,39 @@ impl ProfileMemory {
     /// crossing of θ itself counts only if it happened before the current monotone run of φ1
     /// (i.e. before the last reversal), so a bit that back-rotates and comes forward again
     /// meets the rock it cut on the way forward.
+    ///
+    /// Cost: per monotone run of the history, a bisection for each image θ − k·2π/z the run
+    /// spans (one or two in forward drilling) and a cubic solve only on the segments that can
+    /// hold it, so a lookup is O(runs · log n), not O(n).
     pub fn deepest_surface(&self, theta: f64) -> f64 {
         let pitch = self.cfg.pitch;
         let mut best = self.initial.x;
-        for i in 0..self.ring.len().saturating_sub(1) {
-            let (phi, x, seq) = self.segment(i);
-            let (lo, hi) = phi.hull();
+        let last_run = self.runs.len().saturating_sub(1);
+        for r in 0..self.runs.len() {
+            let (first, end) = self.run_segments(r);
+            if first >= end {
+                continue;
+            }
+            let sp = self.runs[r].spread;
+            let (a, b) = (self.ring[first].s.phi, self.ring[end].s.phi);
+            let (lo, hi) = (a.min(b) - sp, a.max(b) + sp);
             let k_min = ((theta - hi) / pitch).ceil() as i64;
             let k_max = ((theta - lo) / pitch).floor() as i64;
-            // A segment spanning more than 8 pitches is a jump: look at its 8 nearest only.
-            for k in k_min.max(k_max - 8)..=k_max {
-                if k == 0 && seq >= self.run_start_seq {
+            // A run spanning more than 64 pitches holds a jump: look at its 64 nearest only.
+            for k in k_min.max(k_max - 64)..=k_max {
+                if k == 0 && r == last_run {
                     continue;
                 }
-                let a = theta - k as f64 * pitch;
-                for &s in phi.solve(a).as_slice() {
-                    best = best.max(x.eval(s));
+                let angle = theta - k as f64 * pitch;
+                let (i0, i1) = self.candidates(r, angle);
+                for i in i0..i1 {
+                    if !self.may_reach(i, angle) {
+                        continue;
+                    }
+                    let (phi, x, _) = self.segment(i);
+                    for &s in phi.solve(angle).as_slice() {
+                        best = best.max(x.eval(s));
+                    }
                 }
             }
         }
@@ -381,6 +458,50 @@ impl ProfileMemory {
             best = best.max(d);
         }
         best
+    }
+
+    /// `deepest_surface` and `latest_x_at_angle` by a plain scan of every segment, without
+    /// the run index: the tests' check that the index skips no crossing.
+    #[cfg(test)]
+    pub(crate) fn brute_force(&self, theta: f64) -> (f64, f64) {
+        let pitch = self.cfg.pitch;
+        let mut best = self.initial.x;
+        let n = self.ring.len().saturating_sub(1);
+        let current = self.runs.back().map_or(u64::MAX, |r| r.start);
+        for i in 0..n {
+            let (phi, x, seq) = self.segment(i);
+            let (lo, hi) = phi.hull();
+            let k_min = ((theta - hi) / pitch).ceil() as i64;
+            let k_max = ((theta - lo) / pitch).floor() as i64;
+            for k in k_min.max(k_max - 8)..=k_max {
+                if k == 0 && seq >= current {
+                    continue;
+                }
+                for &s in phi.solve(theta - k as f64 * pitch).as_slice() {
+                    best = best.max(x.eval(s));
+                }
+            }
+        }
+        if let Some(d) = Self::surface(&self.deep_bins, self.cell(), theta) {
+            best = best.max(d);
+        }
+        let angle = theta - pitch;
+        let mut latest = None;
+        for i in (0..n).rev() {
+            let (phi, x, _) = self.segment(i);
+            if let Some(&s) = phi.solve(angle).as_slice().last() {
+                latest = Some(x.eval(s));
+                break;
+            }
+        }
+        let latest = latest.unwrap_or_else(|| {
+            if angle < self.phi_lo_ever || angle > self.phi_hi_ever {
+                self.initial.x
+            } else {
+                Self::surface(&self.latest_bins, self.cell(), angle).unwrap_or(self.initial.x)
+            }
+        });
+        (best, latest)
     }
 
     /// The cubic Hermite segment (φ1, x1) from the newest sample to `current`, if time passed.
@@ -463,4 +584,18 @@ impl ProfileMemory {
             DelaySource::External => current.x,
         }
     }
+}
+
+/// The first j in [lo, hi) with `pred(j)` false, given that `pred` is true then false over the
+/// range (hi if it is true everywhere).
+fn partition(mut lo: usize, mut hi: usize, pred: impl Fn(usize) -> bool) -> usize {
+    while lo < hi {
+        let mid = lo + (hi - lo) / 2;
+        if pred(mid) {
+            lo = mid + 1;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
 }

@@ -427,3 +427,43 @@ fn crossing_in_the_unrecorded_present_segment() {
         assert!((h_old - h_exact).abs() > 3e-4, "{rule:?}: {h_old}");
     }
 }
+
+/// The run index of the profile memory skips no crossing: on a stick-slip motion with
+/// back-rotation, bounce and long stops, the indexed lookups equal a plain scan of every
+/// segment bit for bit (the same cubic solves on the segments that hold the angle).
+#[test]
+fn indexed_lookup_equals_a_full_scan() {
+    let p = Params::default();
+    // φ1: mean 6 rad/s with a 1.5 Hz oscillation of amplitude 9 rad/s (reversals) and a
+    // 0.37 Hz beat; x1: feed with a bounce of 0.3 mm at 19 Hz.
+    let m = |t: f64| {
+        let (a, b) = (std::f64::consts::TAU * 1.5, std::f64::consts::TAU * 0.37);
+        let phi = 6.0 * t + 9.0 / a * (a * t).sin() + 2.0 / b * (b * t).sin();
+        let om = 6.0 + 9.0 * (a * t).cos() + 2.0 * (b * t).cos();
+        let c = std::f64::consts::TAU * 19.0;
+        let x = 1e-3 * t + 3e-4 * (c * t).sin();
+        let v = 1e-3 + 3e-4 * c * (c * t).cos();
+        (phi, om, x, v)
+    };
+    let dt = 7e-4;
+    let mut mem = ProfileMemory::new(&p, sample_of(&m, 0.0));
+    let mut checked = 0;
+    for i in 1..=6000 {
+        let t = i as f64 * dt;
+        mem.record(sample_of(&m, t));
+        if i % 7 == 0 {
+            let theta = m(t + 0.3 * dt).0;
+            for probe in [theta, theta - 0.4, theta + 0.9, theta - 2.0] {
+                let (deep, latest) = mem.brute_force(probe);
+                assert_eq!(mem.deepest_surface(probe), deep, "t = {t}, θ = {probe}");
+                assert_eq!(
+                    mem.latest_x_at_angle(probe - std::f64::consts::FRAC_PI_2),
+                    latest,
+                    "t = {t}, θ = {probe}"
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 3000);
+}

@@ -114,39 +114,58 @@ fn regenerative_depth_with_kinematics_from_the_inputs() {
 }
 
 /// With the default axial vibration a·sin(2πft) on top of the feed, the latest-rule depth is
-/// h_raw = v t_n + a[sin 2πft − sin 2πf(t − t_n)], negative (off bottom) part of the time.
+/// h_raw = v t_n + a[sin 2πft − sin 2πf(t − t_n)], negative (off bottom) part of the time; the
+/// deepest rule (the default) compares with the deepest of all earlier passes,
+/// h_raw = x(t) − max(x(t0), max_k x(t − k t_n)), k ≥ 1.
 #[test]
 fn regenerative_depth_under_axial_vibration() {
-    let mut f = cosim::<BitRock, V>(1e-8, &[(V::kinematics, 1.0)]).unwrap();
-    let (v, a, fr, t_n) = (1e-3, 0.15e-3, 2.0, TAU / 40.0);
-    let (mut worst, mut off, mut lifted) = (0.0f64, 0, 0);
-    for _ in 0..2000 {
-        f.step(1e-3).unwrap();
-        let t = f.s.time;
-        if t < t_n + 1e-3 {
-            continue;
-        }
+    for rule in [0.0, 1.0] {
+        let mut f =
+            cosim::<BitRock, V>(1e-8, &[(V::kinematics, 1.0), (V::depth_rule, rule)]).unwrap();
+        let (v, a, fr, t_n) = (1e-3, 0.15e-3, 2.0, TAU / 40.0);
         let w = TAU * fr;
-        let exact = v * t_n + a * ((w * t).sin() - (w * (t - t_n)).sin());
-        worst = worst.max((f.value(V::h_raw) - exact).abs());
-        if exact < -1e-6 {
-            off += 1;
-            assert_eq!(f.value(V::h), 0.0);
-            assert_eq!(f.value(V::WOB), 0.0);
+        let x = |t: f64| v * t + a * (w * t).sin();
+        let (mut worst, mut off, mut lifted) = (0.0f64, 0, 0);
+        for _ in 0..2000 {
+            f.step(1e-3).unwrap();
+            let t = f.s.time;
+            if t < t_n + 1e-3 {
+                continue;
+            }
+            let exact = if rule == 0.0 {
+                x(t) - x(t - t_n)
+            } else {
+                let mut surface = x(0.0);
+                let mut k = 1.0;
+                while t - k * t_n >= 0.0 {
+                    surface = surface.max(x(t - k * t_n));
+                    k += 1.0;
+                }
+                x(t) - surface
+            };
+            worst = worst.max((f.value(V::h_raw) - exact).abs());
+            if exact < -1e-6 {
+                off += 1;
+                assert_eq!(f.value(V::h), 0.0);
+                assert_eq!(f.value(V::WOB), 0.0);
+            }
+            if f.value(V::v_bit) < -1e-4 {
+                lifted += 1;
+            }
         }
-        if f.value(V::v_bit) < -1e-4 {
-            lifted += 1;
-        }
+        // Samples every 1 ms (one internal step per communication step); the Hermite error of
+        // the sine is below a (2πf dt)⁴/384 ≈ 1e-14 m: measured worst 8.6e-16 m. A lookup one
+        // sample off in time would be off by up to a·2πf·1 ms ≈ 2e-6 m. The deepest rule's
+        // older passes come from the folded surface (linear in φ over cells of (π/2)/512 rad,
+        // i.e. 0.3 ms at 10 rad/s): its error is below a (2πf·0.3 ms)²/8 ≈ 2.7e-11 m.
+        eprintln!(
+            "rule {rule}: worst |h_raw − exact| = {worst:e} m, {off} steps off bottom, {lifted} lifting"
+        );
+        let tol = if rule == 0.0 { 1e-13 } else { 3e-11 };
+        assert!(worst < tol, "rule {rule}: worst {worst:e}");
+        // The default shows the off-bottom clamp and the upward motion (friction switched off).
+        assert!(off > 100 && lifted > 100, "off {off}, lifted {lifted}");
     }
-    // Samples every 1 ms (one internal step per communication step); the Hermite error of the
-    // sine is below a (2πf dt)⁴/384 ≈ 1e-14 m: measured worst 8.6e-16 m. A lookup one sample
-    // off in time would be off by up to a·2πf·1 ms ≈ 2e-6 m.
-    eprintln!(
-        "vibration: worst |h_raw − exact| = {worst:e} m, {off} steps off bottom, {lifted} lifting"
-    );
-    assert!(worst < 1e-13, "worst {worst:e}");
-    // The default shows the off-bottom clamp and the upward motion (friction switched off).
-    assert!(off > 100 && lifted > 100, "off {off}, lifted {lifted}");
 }
 
 /// Save at t1, run to t2, restore, rerun: bitwise the same outputs, through the in-memory FMU

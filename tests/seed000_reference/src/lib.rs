@@ -6,7 +6,7 @@
 //! internal mode) and the accelerations; `bit_rock::outputs` gives the bit loads, evaluated at
 //! every stage of an adaptive Dormand–Prince integrator (`fmu_runtime::integrator::Dopri5`),
 //! and the regenerative depth of cut comes from a `bit_rock::ProfileMemory` recorded at every
-//! accepted step (latest rule, state-dependent delay φ1(t) − φ1(t − t_n) = 2π/z).
+//! accepted step (the scenario's rule, deepest by default; state-dependent delay φ1(t) − φ1(t − t_n) = 2π/z).
 //!
 //! The parameters are read from a scenario's `[fmus.*.start]` values through the master's own
 //! scenario loader, on top of each FMU's variable-table start values, so the reference and the
@@ -107,6 +107,20 @@ impl Setup {
         // the same delay; the reference holds the history itself.
         if bit.delay_source == DelaySource::External {
             bit.delay_source = DelaySource::ProfileAngle;
+            // The master's rule decides which past pass is the surface.
+            for d in &plan.delays {
+                if let drillcosim::scenario::DelayKind::Angle { rule, .. } = d.kind {
+                    bit.depth_rule = match rule {
+                        drillcosim::delay::Rule::Latest => bit_rock::DepthRule::Latest,
+                        drillcosim::delay::Rule::Extremum { max: true, .. } => {
+                            bit_rock::DepthRule::Deepest
+                        }
+                        drillcosim::delay::Rule::Extremum { max: false, .. } => {
+                            return Err("the reference knows no minimum rule".into())
+                        }
+                    };
+                }
+            }
         }
         let mut initial = State {
             q: [tv[T::x1], tv[T::x2], tv[T::phi1], tv[T::phi2]],
