@@ -51,6 +51,18 @@ pub enum Rule {
     Extremum { max: bool, bins: usize },
 }
 
+/// A maximal run of segments whose sample angles are monotone (non-strictly) in one direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Run {
+    /// Absolute index of the run's first sample.
+    start: u64,
+    /// −1, 0 (no angle change yet), +1.
+    dir: i8,
+    /// Largest Hermite spread (4/27)(|a'0| + |a'1|)·Δt of its segments: a segment's angle stays
+    /// within its end values widened by its spread. Never lowered, so always an upper bound.
+    spread: f64,
+}
+
 #[derive(Clone, Debug)]
 pub struct DelayBuffer {
     kind: Kind,
@@ -60,10 +72,11 @@ pub struct DelayBuffer {
     cap: usize,
     /// Samples dropped by the hard cap although a lookup might still have needed them.
     pub truncated: bool,
-    /// Extremum rule: time of the sample where the present monotone run of a began, and the
-    /// run's direction (−1, 0, +1).
-    run_start: f64,
-    run_dir: i8,
+    /// Monotone runs of a over the kept segments, oldest first (the last is the present pass):
+    /// inside a run the sample angles are sorted, so lookups bisect instead of scanning.
+    runs: VecDeque<Run>,
+    /// Samples dropped from the front so far (absolute index of `samples[0]`).
+    popped: u64,
     /// Extremum rule: the folded old history, one cell per Δ/bins of the coordinate.
     folded: Vec<Option<f64>>,
 }
@@ -111,8 +124,8 @@ impl DelayBuffer {
             a_max: first.a,
             cap: Self::CAP,
             truncated: false,
-            run_start: first.t,
-            run_dir: 0,
+            runs: VecDeque::new(),
+            popped: 0,
             folded: match kind {
                 Kind::Angle {
                     rule: Rule::Extremum { bins, .. },
@@ -146,11 +159,16 @@ impl DelayBuffer {
         }
         if let Some(last) = self.samples.back() {
             let dir = (s.a - last.a).partial_cmp(&0.0).map_or(0, |o| o as i8);
-            if dir != 0 {
-                if self.run_dir != 0 && dir != self.run_dir {
-                    self.run_start = last.t;
+            let spread = 4.0 / 27.0 * (last.da.abs() + s.da.abs()) * (s.t - last.t);
+            let start = self.popped + self.samples.len() as u64 - 1;
+            match self.runs.back_mut() {
+                Some(r) if dir == 0 || r.dir == 0 || r.dir == dir => {
+                    if r.dir == 0 {
+                        r.dir = dir;
+                    }
+                    r.spread = r.spread.max(spread);
                 }
-                self.run_dir = dir;
+                _ => self.runs.push_back(Run { start, dir, spread }),
             }
         }
         self.a_max = self.a_max.max(s.a);
@@ -193,6 +211,39 @@ impl DelayBuffer {
             self.fold(&s0, &s1, delta, max);
         }
         self.samples.pop_front();
+        self.popped += 1;
+        while self.runs.len() > 1 && self.runs[1].start <= self.popped {
+            self.runs.pop_front();
+        }
+    }
+
+    /// Segment range [first, end) of run `r` among the kept samples.
+    fn run_segments(&self, r: usize) -> (usize, usize) {
+        let last = self.samples.len() - 1;
+        let first = self.runs[r].start.saturating_sub(self.popped) as usize;
+        let end = self
+            .runs
+            .get(r + 1)
+            .map_or(last, |n| (n.start - self.popped) as usize);
+        (first.min(last), end.min(last))
+    }
+
+    /// Segments [lo, hi) of run `r` whose Hermite angle may take `target`: those whose end
+    /// values come within the run's spread of it (sorted inside the run, so by bisection).
+    fn candidates(&self, r: usize, target: f64) -> (usize, usize) {
+        let (first, end) = self.run_segments(r);
+        if first >= end {
+            return (first, first);
+        }
+        let run = &self.runs[r];
+        let sgn = if run.dir < 0 { -1.0 } else { 1.0 };
+        let eps = 1e-12 * (1.0 + target.abs());
+        let key = |j: usize| sgn * self.samples[j].a;
+        let lo_v = sgn * target - run.spread - eps;
+        let hi_v = sgn * target + run.spread + eps;
+        let lo = partition(first + 1, end + 1, |j| key(j) < lo_v) - 1;
+        let hi = partition(first, end, |j| key(j) <= hi_v);
+        (lo, hi.max(lo))
     }
 
     /// Folds the segment s0 → s1 into the table: every cell centre (j + ½)·Δ/bins crossed by
@@ -270,34 +321,45 @@ impl DelayBuffer {
                 best = (y, 0.0);
             }
         }
-        for i in 1..self.samples.len() {
-            let (s0, s1) = (&self.samples[i - 1], &self.samples[i]);
-            let spread = 4.0 / 27.0 * (s0.da.abs() + s1.da.abs()) * (s1.t - s0.t);
-            let eps = 1e-12 * (1.0 + a.abs());
-            let lo = s0.a.min(s1.a) - spread - eps;
-            let hi = s0.a.max(s1.a) + spread + eps;
-            let k_min = ((a - hi) / delta).ceil() as i64;
-            let k_max = ((a - lo) / delta).floor() as i64;
-            if k_min > k_max {
+        let last_run = self.runs.len().saturating_sub(1);
+        for r in 0..self.runs.len() {
+            let (first, end) = self.run_segments(r);
+            if first >= end {
                 continue;
             }
-            let present = s0.t >= self.run_start;
-            // A segment spanning more than 8 periods is a jump: its 8 nearest only.
-            for k in k_min.max(k_max - 8)..=k_max {
-                if k == 0 && present {
+            let sp = self.runs[r].spread;
+            let (a0, a1) = (self.samples[first].a, self.samples[end].a);
+            let eps = 1e-12 * (1.0 + a.abs());
+            let lo = a0.min(a1) - sp - eps;
+            let hi = a0.max(a1) + sp + eps;
+            let k_min = ((a - hi) / delta).ceil() as i64;
+            let k_max = ((a - lo) / delta).floor() as i64;
+            // A run spanning more than 64 periods holds a jump: its 64 nearest only.
+            for k in k_min.max(k_max - 64)..=k_max {
+                if k == 0 && r == last_run {
                     continue;
                 }
                 let target = a - k as f64 * delta;
-                for t in roots(s0, s1, target) {
-                    let (y, dy) = interpolate(s0, s1, t, false);
-                    if better(y, best.0) {
-                        let (_, da) = interpolate(s0, s1, t, true);
-                        let slope = if da.abs() > 1e-12 {
-                            dy * da_now / da
-                        } else {
-                            0.0
-                        };
-                        best = (y, slope);
+                let (i0, i1) = self.candidates(r, target);
+                for i in i0..i1 {
+                    let (s0, s1) = (&self.samples[i], &self.samples[i + 1]);
+                    let spread = 4.0 / 27.0 * (s0.da.abs() + s1.da.abs()) * (s1.t - s0.t);
+                    if target < s0.a.min(s1.a) - spread - eps
+                        || target > s0.a.max(s1.a) + spread + eps
+                    {
+                        continue;
+                    }
+                    for t in roots(s0, s1, target) {
+                        let (y, dy) = interpolate(s0, s1, t, false);
+                        if better(y, best.0) {
+                            let (_, da) = interpolate(s0, s1, t, true);
+                            let slope = if da.abs() > 1e-12 {
+                                dy * da_now / da
+                            } else {
+                                0.0
+                            };
+                            best = (y, slope);
+                        }
                     }
                 }
             }
@@ -353,6 +415,57 @@ impl DelayBuffer {
         };
         (first.y, 0.0)
     }
+}
+
+#[cfg(test)]
+impl DelayBuffer {
+    /// `extremum` by a plain scan of every segment (no run index): the tests' check that the
+    /// index skips no crossing.
+    fn extremum_brute(&self, a: f64, da_now: f64, delta: f64, max: bool) -> (f64, f64) {
+        let better = |y: f64, best: f64| if max { y > best } else { y < best };
+        let mut best = (self.first.y, 0.0);
+        if let Some(y) = self.folded_at(a, delta) {
+            if better(y, best.0) {
+                best = (y, 0.0);
+            }
+        }
+        let present = self.runs.back().map_or(u64::MAX, |r| r.start);
+        for i in 1..self.samples.len() {
+            let (s0, s1) = (&self.samples[i - 1], &self.samples[i]);
+            let in_present = self.popped + (i as u64 - 1) >= present;
+            for k in -20i64..=20 {
+                if k == 0 && in_present {
+                    continue;
+                }
+                for t in roots(s0, s1, a - k as f64 * delta) {
+                    let (y, dy) = interpolate(s0, s1, t, false);
+                    if better(y, best.0) {
+                        let (_, da) = interpolate(s0, s1, t, true);
+                        let slope = if da.abs() > 1e-12 {
+                            dy * da_now / da
+                        } else {
+                            0.0
+                        };
+                        best = (y, slope);
+                    }
+                }
+            }
+        }
+        best
+    }
+}
+
+/// The first j in [lo, hi) with `pred(j)` false, given `pred` true then false over the range.
+fn partition(mut lo: usize, mut hi: usize, pred: impl Fn(usize) -> bool) -> usize {
+    while lo < hi {
+        let mid = lo + (hi - lo) / 2;
+        if pred(mid) {
+            lo = mid + 1;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
 }
 
 /// Every time in [s0.t, s1.t] at which the Hermite angle equals `target`, ascending. The cubic
@@ -769,5 +882,45 @@ mod tests {
         assert!(b.truncated);
         let (x, _) = b.value(&sample(12.0, 0.0, 0.0, w + 0.3, 0.0));
         assert!((x - yf(0.3)).abs() < 1e-6, "{x} vs {}", yf(0.3));
+    }
+
+    #[test]
+    fn run_index_equals_a_full_scan() {
+        // Stick-slip with reversals (speed 6 ± 9 rad/s at 1.5 Hz) and a bouncing source: the
+        // indexed extremum equals a scan of every segment bit for bit.
+        let delta = std::f64::consts::FRAC_PI_2;
+        let m = |t: f64| {
+            let w = std::f64::consts::TAU * 1.5;
+            let c = std::f64::consts::TAU * 19.0;
+            (
+                6.0 * t + 9.0 / w * (w * t).sin(),
+                6.0 + 9.0 * (w * t).cos(),
+                1e-3 * t + 3e-4 * (c * t).sin(),
+                1e-3 + 3e-4 * c * (c * t).cos(),
+            )
+        };
+        let at = |t: f64| {
+            let (a, da, y, dy) = m(t);
+            sample(t, y, dy, a, da)
+        };
+        let mut b = DelayBuffer::new(extremum(delta, delta), at(0.0));
+        let mut checked = 0;
+        for k in 1..=6000 {
+            let t = k as f64 * 7e-4;
+            b.push(at(t));
+            if k % 7 == 0 {
+                let now = at(t + 2e-4);
+                for da in [0.0, 0.4, -0.9] {
+                    let probe = now.a + da;
+                    assert_eq!(
+                        b.extremum(probe, now.da, delta, true),
+                        b.extremum_brute(probe, now.da, delta, true),
+                        "t = {t}"
+                    );
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 2000);
     }
 }

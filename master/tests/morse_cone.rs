@@ -31,6 +31,10 @@ impl Observer for Rows {
 }
 
 /// The tool alone under constant bit loads, constraint internal or external, step h.
+/// The tool alone under constant loads, the Morse cone internal or through the master. The
+/// paper's stiffness set (TwoMassTool `Params::paper`): the coupling's order is measured where
+/// h = 0.5…2 ms resolves the free bit's axial mode (√(k1/m1) = 1155 rad/s); with the default
+/// k1 = 1e9 (8165 rad/s) these steps are outside the asymptotic range (measured order 3.0).
 fn tool_scenario(dir: &Path, external: bool, h: f64) -> PathBuf {
     let constraint = if external {
         "constraints = [\"tool.x1 - tool.x2 - 1e-3 * tool.phi1 + 1e-3 * tool.phi2 = 0 by tool.lambda_in\"]\n"
@@ -40,6 +44,7 @@ fn tool_scenario(dir: &Path, external: bool, h: f64) -> PathBuf {
     let text = format!(
         "{constraint}[simulation]\nstop = 2.0\nstep = {h}\nextrapolation = \"foh\"\n\
          [fmus.tool]\npath = \"{}\"\n[fmus.tool.start]\nconstraint = {}\nF_bit = -5000.0\nT_bit = -20.0\n\
+         k1 = 2e7\nk2 = 5e5\nalpha1 = 5e3\nalpha2 = 2e3\nc_d = 0.0\n\
          [output]\nvariables = [\"tool.x1\", \"tool.w1\", \"tool.phi2\", \"tool.g\", \"tool.g_dot\"]\n",
         fmu("TwoMassTool.fmu").display(),
         external as i32

@@ -21,11 +21,12 @@ variables! {
         m2 => Variable::parameter(500.0, "kg", "Pipe mass m2 (seed 000 eq 8; chosen)").range(1e-3, 1e7),
         J1 => Variable::parameter(0.05, "kg.m2", "Bit moment of inertia J1 (eq 8; chosen)").range(1e-6, 1e4),
         J2 => Variable::parameter(2.0, "kg.m2", "Pipe moment of inertia J2 (eq 8; chosen)").range(1e-6, 1e6),
-        k1 => Variable::parameter(2.0e7, "N/m", "Axial stiffness of the bit-pipe thread k1 (eq 9)").range(0.0, 1e12),
-        k2 => Variable::parameter(5.0e5, "N/m", "Axial stiffness pipe-spindle k2 (eq 9)").range(0.0, 1e12),
+        k1 => Variable::parameter(1.0e9, "N/m", "Axial stiffness of the bit-pipe thread k1 (eq 9; EA/L of a threaded pin, README)").range(0.0, 1e12),
+        k2 => Variable::parameter(5.0e6, "N/m", "Axial stiffness pipe-spindle k2 (eq 9; WOB settles in ms, README)").range(0.0, 1e12),
         c1 => Variable::parameter(200.0, "N.m/rad", "Torsional stiffness pipe-spindle c1 (eq 9, acting on phi2 - phi3)").range(0.0, 1e10),
-        alpha1 => Variable::parameter(5.0e3, "N.s/m", "Relative axial damping bit-pipe alpha1 (eq 10)").range(0.0, 1e10),
-        alpha2 => Variable::parameter(2.0e3, "N.s/m", "Absolute axial damping of the pipe alpha2 (eq 10)").range(0.0, 1e10),
+        c_d => Variable::parameter(2.0, "N.m.s/rad", "Structural torsional damping c_d (dphi2/dt - w3) in parallel with c1 (not in seed 000: 0 = eq 10; 2: 5 % of critical for the 1.57 Hz mode, README)").range(0.0, 1e8),
+        alpha1 => Variable::parameter(5.0e6, "N.s/m", "Relative axial damping bit-pipe alpha1 (eq 10; damping ratio 0.35 of the joint mode, README)").range(0.0, 1e10),
+        alpha2 => Variable::parameter(2.0e5, "N.s/m", "Absolute axial damping of the pipe alpha2 (eq 10; mud and wall, README)").range(0.0, 1e10),
         d => Variable::parameter(1.0e-3, "m/rad", "Morse-cone parameter d: x2 - x1 = d (phi2 - phi1) (eq 5)").range(1e-8, 1.0),
         baumgarte => Variable::parameter(50.0, "rad/s", "Natural frequency of the critically damped Baumgarte drift control (internal constraint)").range(0.0, 1e5),
         constraint => Variable::integer(0, 0, 1, MODES),
@@ -62,10 +63,10 @@ variables! {
         g_dot => Variable::output("m/s", "Rate of the constraint residual"),
         g_ddot => Variable::output("m/s2", "Second derivative of the constraint residual"),
         F_top => Variable::output("N", "Axial force of the tool on the spindle, k2 (x2 - x3) (positive: tension pulling the spindle down)"),
-        T_top => Variable::output("N.m", "Torque of the tool on the spindle, c1 (phi2 - phi3)"),
+        T_top => Variable::output("N.m", "Torque of the tool on the spindle, c1 (phi2 - phi3) + c_d (dphi2/dt - w3)"),
         E_kin => Variable::output("J", "Kinetic energy (eq 8)"),
         E_pot => Variable::output("J", "Potential energy (eq 9)"),
-        P_diss => Variable::output("W", "Power dissipated by alpha1 and alpha2"),
+        P_diss => Variable::output("W", "Power dissipated by alpha1, alpha2 and c_d"),
     }
 }
 
@@ -110,6 +111,7 @@ pub fn params_from(v: &Values) -> Params {
         k1: v[V::k1],
         k2: v[V::k2],
         c1: v[V::c1],
+        c_d: v[V::c_d],
         alpha1: v[V::alpha1],
         alpha2: v[V::alpha2],
         d: v[V::d],
@@ -174,10 +176,10 @@ impl Model for TwoMassTool {
         v[V::g_dot] = rdot;
         v[V::g_ddot] = (0..4).map(|i| p.gradient()[i] * a[i]).sum();
         v[V::F_top] = p.k2 * (s.q[1] - top.x3);
-        v[V::T_top] = p.c1 * (s.q[3] - top.phi3);
+        v[V::T_top] = p.top_torque(&s, &top);
         v[V::E_kin] = kin;
         v[V::E_pot] = pot;
-        v[V::P_diss] = p.dissipation(&s);
+        v[V::P_diss] = p.dissipation(&s, &top);
         Ok(())
     }
 }

@@ -29,6 +29,9 @@ pub struct Params {
     pub k2: f64,
     /// Torsional stiffness between pipe and spindle c1, N·m/rad.
     pub c1: f64,
+    /// Structural torsional damping of the pipe c_d, N·m·s/rad: a torque c_d (φ̇2 − ω3) in
+    /// parallel with c1 (Kelvin–Voigt). Not in seed 000: 0 reproduces eq 10 exactly.
+    pub c_d: f64,
     /// Relative axial damping bit–pipe α1, N·s/m.
     pub alpha1: f64,
     /// Absolute axial damping of the pipe α2, N·s/m.
@@ -40,21 +43,40 @@ pub struct Params {
 }
 
 impl Default for Params {
-    /// A small PDC bit on a short tool, bench scale (the seed gives no numbers): chosen so the
-    /// constrained modes fall in the bands the seed reports (axial 1–10 Hz, torsional ≈ 1–5 Hz).
+    /// A small PDC bit on a short tool (the seed gives no numbers). Masses, inertias, c1 and d
+    /// put the constrained modes in the bands the seed reports (axial 1–10 Hz, torsional
+    /// ≈ 1–5 Hz); k1, k2, α1, α2 and c_d are physical values (README: a threaded pin's EA/L,
+    /// WOB settling in milliseconds, 5 % structural damping of the torsional mode).
+    /// [`Params::paper`] keeps the printed set of the first release.
     fn default() -> Self {
         Params {
             m1: 15.0,
             m2: 500.0,
             j1: 0.05,
             j2: 2.0,
-            k1: 2.0e7,
-            k2: 5.0e5,
+            k1: 1.0e9,
+            k2: 5.0e6,
             c1: 200.0,
-            alpha1: 5.0e3,
-            alpha2: 2.0e3,
+            c_d: 2.0,
+            alpha1: 5.0e6,
+            alpha2: 2.0e5,
             d: 1.0e-3,
             baumgarte: 50.0,
+        }
+    }
+}
+
+impl Params {
+    /// The first release's set (k1 = 2e7, k2 = 5e5, α1 = 5e3, α2 = 2e3, no structural damping),
+    /// kept for comparison (`scenarios/seed000_paper.toml`): no stable cutting exists with it.
+    pub fn paper() -> Self {
+        Params {
+            k1: 2.0e7,
+            k2: 5.0e5,
+            c_d: 0.0,
+            alpha1: 5.0e3,
+            alpha2: 2.0e3,
+            ..Params::default()
         }
     }
 }
@@ -102,13 +124,13 @@ impl Params {
     /// Generalised forces other than the constraint reaction.
     pub fn forces(&self, s: &State, top: &Spindle, load: &BitLoads) -> [f64; 4] {
         let [x1, x2, _, f2] = s.q;
-        let [v1, v2, _, _] = s.v;
+        let [v1, v2, _, w2] = s.v;
         let joint = self.alpha1 * (v2 - v1) + self.k1 * (x2 - x1);
         [
             joint + load.force,
             -self.alpha2 * v2 - joint - self.k2 * (x2 - top.x3),
             load.torque,
-            -self.c1 * (f2 - top.phi3),
+            -self.c1 * (f2 - top.phi3) - self.c_d * (w2 - top.w3),
         ]
     }
 
@@ -148,10 +170,15 @@ impl Params {
         (kinetic, potential)
     }
 
-    /// Power dissipated by the dampers, W.
-    pub fn dissipation(&self, s: &State) -> f64 {
-        let [v1, v2, _, _] = s.v;
-        self.alpha1 * (v2 - v1).powi(2) + self.alpha2 * v2 * v2
+    /// Power dissipated by the dampers, W (the structural damping on φ̇2 − ω3).
+    pub fn dissipation(&self, s: &State, top: &Spindle) -> f64 {
+        let [v1, v2, _, w2] = s.v;
+        self.alpha1 * (v2 - v1).powi(2) + self.alpha2 * v2 * v2 + self.c_d * (w2 - top.w3).powi(2)
+    }
+
+    /// Torque of the tool on the spindle along +φ, c1 (φ2 − φ3) + c_d (φ̇2 − ω3), N·m.
+    pub fn top_torque(&self, s: &State, top: &Spindle) -> f64 {
+        self.c1 * (s.q[3] - top.phi3) + self.c_d * (s.v[3] - top.w3)
     }
 
     /// Mass-weighted projection of q (and q̇) onto the constraint manifold: the smallest kinetic-
@@ -230,7 +257,7 @@ mod tests {
         let p = Params {
             alpha1: 0.0,
             alpha2: 0.0,
-            ..Params::default()
+            ..Params::paper()
         };
         let mut s = State {
             q: [1e-4, 0.0, 0.0, 0.0],

@@ -5,40 +5,58 @@ use fmu_runtime::testing::cosim;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use two_mass_tool::{physics::Params, TwoMassTool, V};
 
-/// Conservative setting: no damping, no bit loads, spindle held still.
+/// Conservative setting: no damping (axial nor structural torsional), no bit loads, spindle
+/// held still.
 fn conservative() -> Vec<(V, f64)> {
     vec![
         (V::alpha1, 0.0),
         (V::alpha2, 0.0),
+        (V::c_d, 0.0),
         (V::v3, 0.0),
         (V::w3, 0.0),
     ]
 }
 
+/// The first release's stiffnesses (Params::paper), as start values.
+fn paper_set() -> Vec<(V, f64)> {
+    let p = Params::paper();
+    vec![(V::k1, p.k1), (V::k2, p.k2)]
+}
+
 #[test]
 fn energy_is_conserved_over_100_s() {
-    let mut set = conservative();
-    set.extend([(V::x2, 1e-3), (V::phi2, 0.5), (V::w1, 2.0)]);
-    let mut fmu = cosim::<TwoMassTool, V>(1e-10, &set).unwrap();
-    let energy = |f: &mut fmu_runtime::instance::Instance<TwoMassTool>| {
-        f.value(V::E_kin) + f.value(V::E_pot)
-    };
-    let e0 = energy(&mut fmu);
-    let mut worst: f64 = 0.0;
-    for _ in 0..10_000 {
-        fmu.step(0.01).unwrap();
-        worst = worst.max((energy(&mut fmu) - e0).abs());
+    // The paper's set at tolerance 1e-10 (slowest mode 1.57 Hz, fastest 4.96 Hz), and the
+    // defaults (k1 = 1e9: modes 1.57, 15.7 and 22.8 Hz, ~2300 periods of the fastest in 100 s)
+    // at tolerance 1e-12, so both runs keep the integrator's error per period alike.
+    for (name, stiff, tol) in [("paper", paper_set(), 1e-10), ("default", vec![], 1e-12)] {
+        let mut set = conservative();
+        set.extend(stiff);
+        set.extend([(V::x2, 1e-3), (V::phi2, 0.5), (V::w1, 2.0)]);
+        let mut fmu = cosim::<TwoMassTool, V>(tol, &set).unwrap();
+        let energy = |f: &mut fmu_runtime::instance::Instance<TwoMassTool>| {
+            f.value(V::E_kin) + f.value(V::E_pot)
+        };
+        let e0 = energy(&mut fmu);
+        let mut worst: f64 = 0.0;
+        for _ in 0..10_000 {
+            fmu.step(0.01).unwrap();
+            worst = worst.max((energy(&mut fmu) - e0).abs());
+        }
+        // Dormand–Prince over ~500 periods of the slowest mode: local errors add up to a
+        // measured 1.1e-9 of E0 (paper set, 1e-10). 1e-7 leaves a margin of ~100 for other
+        // machines' rounding, while a non-conservative slip (a wrong sign in λ, a missing
+        // force) changes E by far more.
+        eprintln!(
+            "energy ({name}): E0 = {e0} J, worst relative drift {:e}",
+            worst / e0
+        );
+        assert!(e0 > 1.0, "the test must start with energy, E0 = {e0}");
+        assert!(
+            worst / e0 < 1e-7,
+            "{name}: energy drift {:e} of E0 = {e0} J",
+            worst / e0
+        );
     }
-    // Dormand–Prince at rtol 1e-10 over ~500 periods of the slowest mode: local errors add up to
-    // a measured 1.1e-9 of E0. 1e-7 leaves a margin of ~100 for other machines' rounding, while a
-    // non-conservative slip (a wrong sign in λ, a missing force) changes E by far more.
-    eprintln!("energy: E0 = {e0} J, worst relative drift {:e}", worst / e0);
-    assert!(e0 > 1.0, "the test must start with energy, E0 = {e0}");
-    assert!(
-        worst / e0 < 1e-7,
-        "energy drift {:e} of E0 = {e0} J",
-        worst / e0
-    );
 }
 
 #[test]

@@ -281,7 +281,7 @@ impl System<'_> {
             g,
             g_dot,
             p.k2 * (st.q[1] - top.x3),
-            p.c1 * (st.q[3] - top.phi3),
+            p.top_torque(&st, &top),
             out.wob,
             out.tob,
             out.h,

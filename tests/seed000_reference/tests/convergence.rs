@@ -4,7 +4,7 @@
 use seed000_reference::{convergence, solve, Options, Point, Setup};
 use std::path::{Path, PathBuf};
 
-const STOP: f64 = 0.5;
+const STOP: f64 = 2.0;
 const DT_OUT: f64 = 8e-4;
 const STEPS: [f64; 4] = [4e-4, 2e-4, 1e-4, 5e-5];
 
@@ -27,9 +27,9 @@ fn print(tag: &str, points: &[Point]) {
     }
 }
 
-/// Measured at STOP = 0.5 s, h = 4e-4, 2e-4, 1e-4, 5e-5 (errors 1.99e-1, 9.66e-2, 4.08e-2,
-/// 1.72e-2 internal; 1.81e-1, 5.00e-2, 2.85e-2, 1.71e-2 external): pairwise orders 1.04, 1.24,
-/// 1.24 internal and 1.85, 0.81, 0.74 external; overall (4e-4 to 5e-5) 1.18 and 1.13.
+/// Measured at STOP = 2 s with the physical defaults (issue #10), h = 4e-4, 2e-4, 1e-4, 5e-5:
+/// errors 9.96e-3, 4.98e-3, 2.49e-3, 1.25e-3 internal (pairwise orders 1.00, 1.00, 1.00) and
+/// 7.95e-3, 3.10e-3, 1.62e-3, 8.80e-4 external (1.36, 0.94, 0.88); overall 1.00 and 1.06.
 /// Asserted loosely: the error falls at every halving, each pairwise order is at least 0.7 of
 /// the smallest measured one (`pair`), the overall order at least 0.7 of the measured one
 /// (`overall`), and the finest error is below 3 % of the signal ranges.
@@ -65,13 +65,18 @@ fn cosimulation_converges_to_the_monolithic_reference() {
         ..Options::default()
     };
     let reference = solve(&setup, &opts, STOP).unwrap();
-    // The seed's phenomenon: the bit speed swings from below 1/3 to twice the spindle speed
-    // (2 pi rad/s) within 0.5 s (it sticks, w1 < 0.1 rad/s, in longer runs).
+    // The seed's phenomenon: a torsional vibration of the bit (ε = 50 MPa at 10 m/h and 60 rpm
+    // is beyond the stability boundary): the bit speed swings from below half to over 1.5 times
+    // the spindle speed (2π rad/s) once the tool has wound up.
     let w1 = reference.column("tool.w1 [rad/s]").unwrap();
     let (lo, hi) = w1[w1.len() / 4..]
         .iter()
         .fold((f64::INFINITY, 0.0f64), |(l, h), x| (l.min(*x), h.max(*x)));
-    assert!(lo < 2.0 && hi > 12.0, "no stick-slip: w1 in [{lo}, {hi}]");
+    println!("w1 in [{lo}, {hi}] rad/s after {} s", STOP / 4.0);
+    assert!(
+        lo < 3.0 && hi > 9.5,
+        "no torsional vibration: w1 in [{lo}, {hi}]"
+    );
 
     let dir = out_dir("internal");
     let pi = convergence(
@@ -95,6 +100,6 @@ fn cosimulation_converges_to_the_monolithic_reference() {
         "external",
     )
     .unwrap();
-    check("internal", &pi, 1.04, 1.18);
-    check("external", &pe, 0.74, 1.13);
+    check("internal", &pi, 1.0, 1.0);
+    check("external", &pe, 0.88, 1.06);
 }
