@@ -1,0 +1,366 @@
+//! Long seed-000 runs that stay physical (issue #10): `scenarios/seed000_internal.toml` and
+//! `seed000_external.toml` as shipped (physical defaults, deepest-cut rule, h = 2e-4 s) over 60 s,
+//! and the steady state of a stable-cutting configuration against its closed forms.
+//!
+//! Checked on every recorded point (every communication step is 2e-4 s, recorded each 1 ms):
+//! - the bit is never above the rock surface while it reports loads: WOB > 0 only with
+//!   h_raw = x1 − x_ref > 0, and the surface x_ref is never above (shallower than) the deepest
+//!   cut the recorded trajectory made at that angle on an earlier pass (rebuilt here from
+//!   (φ1, x1) alone, independently of both delay implementations);
+//! - WOB ≥ 0 and TOB ≥ 0;
+//! - the bit advances at the rate the cutters remove rock: (x1(T) − x1(T0))/(T − T0) equals the
+//!   mean of z h ω1/2π;
+//! - the twist of the Morse cone φ2 − φ1 stays small;
+//! - the energy balance of the tool closes, and its residual falls with the step (first order,
+//!   the explicit coupling's order);
+//! - internal and external coupling agree (means and extremes of the bit's motion and loads).
+//!
+//! Needs dist/fmi2 (scripts/build_fmus.sh). Runtime in release: ~15 s for the two 60-s runs.
+
+use seed000_reference::Table;
+use std::f64::consts::TAU;
+use std::path::{Path, PathBuf};
+
+const Z: f64 = 4.0;
+const PITCH: f64 = TAU / Z;
+const V3: f64 = 10.0 / 3600.0;
+const W3: f64 = TAU;
+
+const VARIABLES: &str = r#"variables = ["tool.x1", "tool.v1", "tool.phi1", "tool.w1", "tool.x2", "tool.phi2",
+  "tool.lambda", "tool.g_dot", "tool.der(w1)", "tool.F_bit", "tool.T_bit", "tool.F_top",
+  "tool.T_top", "tool.E_kin", "tool.E_pot", "tool.P_diss", "bit.WOB", "bit.TOB", "bit.h",
+  "bit.h_raw", "bit.x_ref", "bit.contact"]"#;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The shipped scenario `name` with `stop`, `step`, output every `every` steps to `dir`, the
+/// variables above, and extra start values appended to `[fmus.<inst>.start]` tables.
+fn run(
+    name: &str,
+    stop: f64,
+    step: f64,
+    every: usize,
+    extra: &[(&str, &str)],
+    dir: &Path,
+) -> Table {
+    let src = root().join("scenarios").join(name);
+    let mut text = std::fs::read_to_string(&src).unwrap();
+    let dist = root().join("dist/fmi2");
+    assert!(
+        dist.join("TwoMassTool.fmu").is_file(),
+        "dist/fmi2 missing: run scripts/build_fmus.sh"
+    );
+    text = text.replace("\"../dist/fmi2/", &format!("\"{}/", dist.display()));
+    let head = text.find("[simulation]").unwrap();
+    let sim_end = text[head..].find("\n[").unwrap() + head;
+    let sim = format!(
+        "[simulation]\nstop = {stop}\nstep = {step}\nalgorithm = \"gauss-seidel\"\nextrapolation = \"foh\"\n"
+    );
+    text.replace_range(head..sim_end, &sim);
+    let out = text.find("[output]").unwrap();
+    let csv = dir.join(format!("{}_{step}.csv", name.trim_end_matches(".toml")));
+    text.truncate(out);
+    text.push_str(&format!(
+        "[output]\nfile = \"{}\"\nevery = {every}\n{VARIABLES}\n",
+        csv.display()
+    ));
+    for (table, line) in extra {
+        let key = format!("[fmus.{table}.start]\n");
+        let at = text.find(&key).unwrap() + key.len();
+        text.insert_str(at, &format!("{line}\n"));
+    }
+    let scen = dir.join(format!("{}_{step}.toml", name.trim_end_matches(".toml")));
+    std::fs::write(&scen, text).unwrap();
+    let plan = drillcosim::scenario::load(&scen).unwrap();
+    drillcosim::run(&plan, &csv, &mut |_| {}).unwrap();
+    Table::read_csv(&csv).unwrap()
+}
+
+struct Cols<'a>(&'a Table);
+impl Cols<'_> {
+    fn c(&self, name: &str) -> Vec<f64> {
+        let h = self
+            .0
+            .headers
+            .iter()
+            .find(|h| h.split(' ').next() == Some(name))
+            .unwrap_or_else(|| panic!("no column {name}"));
+        self.0.column(h).unwrap()
+    }
+}
+
+fn mean_over(t: &[f64], y: &[f64], from: f64) -> f64 {
+    let (mut s, mut w) = (0.0, 0.0);
+    for i in 1..t.len() {
+        if t[i - 1] >= from - 1e-12 {
+            let dt = t[i] - t[i - 1];
+            s += 0.5 * (y[i] + y[i - 1]) * dt;
+            w += dt;
+        }
+    }
+    s / w
+}
+
+/// Energy residual of the tool over the whole table, relative to the energy throughput:
+/// E(T) − E(0) − ∫ (F_bit v1 + T_bit ω1 − F_top v3 − T_top ω3 − P_diss + λ ġ) dt (trapezoid).
+fn energy_residual(tb: &Table) -> (f64, f64) {
+    let c = Cols(tb);
+    let t = &tb.times;
+    let (v1, w1) = (c.c("tool.v1"), c.c("tool.w1"));
+    let (fb, tbit) = (c.c("tool.F_bit"), c.c("tool.T_bit"));
+    let (ft, tt) = (c.c("tool.F_top"), c.c("tool.T_top"));
+    let (pd, lam, gd) = (c.c("tool.P_diss"), c.c("tool.lambda"), c.c("tool.g_dot"));
+    let e: Vec<f64> = c
+        .c("tool.E_kin")
+        .iter()
+        .zip(c.c("tool.E_pot"))
+        .map(|(a, b)| a + b)
+        .collect();
+    let power = |i: usize| {
+        fb[i] * v1[i] + tbit[i] * w1[i] - ft[i] * V3 - tt[i] * W3 - pd[i] + lam[i] * gd[i]
+    };
+    let throughput = |i: usize| {
+        (fb[i] * v1[i]).abs()
+            + (tbit[i] * w1[i]).abs()
+            + (ft[i] * V3).abs()
+            + (tt[i] * W3).abs()
+            + pd[i]
+    };
+    let (mut work, mut flow) = (0.0, 0.0);
+    for i in 1..t.len() {
+        let dt = t[i] - t[i - 1];
+        work += 0.5 * (power(i) + power(i - 1)) * dt;
+        flow += 0.5 * (throughput(i) + throughput(i - 1)) * dt;
+    }
+    let n = t.len() - 1;
+    ((e[n] - e[0] - work).abs() / flow, flow)
+}
+
+/// The deepest cut of the recorded trajectory at angle θ modulo the pitch over the passes that
+/// ended at least `lag` rad of rotation before φ_now: rebuilt from (φ1, x1) alone, cells of
+/// `cells` per pitch, then checked against the reported surface x_ref.
+fn worst_surface_violation(tb: &Table, from: f64) -> (f64, usize) {
+    let c = Cols(tb);
+    let (t, phi, x, xref, wob) = (
+        &tb.times,
+        c.c("tool.phi1"),
+        c.c("tool.x1"),
+        c.c("bit.x_ref"),
+        c.c("bit.WOB"),
+    );
+    const CELLS: usize = 256;
+    const LAG: f64 = 0.1; // rad: a pass enters the surface once the bit has turned 0.1 rad on
+    let cell = |a: f64| ((a.rem_euclid(PITCH)) / PITCH * CELLS as f64) as usize % CELLS;
+    let mut deep = vec![f64::NEG_INFINITY; CELLS];
+    let mut pending = 0usize;
+    let (mut worst, mut checked) = (0.0f64, 0usize);
+    for i in 0..t.len() {
+        // The forward runs of these scenarios never turn back (ω1 > 0.7 rad/s), so "earlier
+        // pass" = a point at least LAG behind in angle.
+        while pending < i && phi[pending] <= phi[i] - LAG {
+            let k = cell(phi[pending]);
+            deep[k] = deep[k].max(x[pending]);
+            pending += 1;
+        }
+        if t[i] < from {
+            continue;
+        }
+        let k = cell(phi[i]);
+        if deep[k].is_finite() && wob[i] > 0.0 {
+            // Within a cell the trajectory's depth varies by at most x1' Δt over a cell's
+            // rotation: the bound below allows 2 cells at the slowest speed.
+            worst = worst.max(deep[k] - xref[i]);
+            checked += 1;
+        }
+    }
+    (worst, checked)
+}
+
+#[test]
+fn sixty_seconds_stay_physical_and_both_couplings_agree() {
+    let dir = tempfile_dir("long");
+    let mut stats = Vec::new();
+    for name in ["seed000_internal.toml", "seed000_external.toml"] {
+        let tb = run(name, 60.0, 2e-4, 5, &[], &dir);
+        let c = Cols(&tb);
+        let t = &tb.times;
+        let (wob, tob, h, h_raw) = (
+            c.c("bit.WOB"),
+            c.c("bit.TOB"),
+            c.c("bit.h"),
+            c.c("bit.h_raw"),
+        );
+        let (x1, w1, phi1, phi2) = (
+            c.c("tool.x1"),
+            c.c("tool.w1"),
+            c.c("tool.phi1"),
+            c.c("tool.phi2"),
+        );
+        // Loads only in contact, never negative, never with the bit above the surface.
+        for i in 0..t.len() {
+            assert!(
+                wob[i] >= 0.0 && tob[i] >= 0.0,
+                "{name} t = {}: WOB {} TOB {}",
+                t[i],
+                wob[i],
+                tob[i]
+            );
+            if wob[i] > 0.0 {
+                assert!(
+                    h_raw[i] > 0.0,
+                    "{name} t = {}: WOB {} with h_raw {}",
+                    t[i],
+                    wob[i],
+                    h_raw[i]
+                );
+            }
+        }
+        let (viol, checked) = worst_surface_violation(&tb, 1.0);
+        // x1 changes by at most 1e-2 m/s × (cell of π/512 rad at the slowest 0.7 rad/s)
+        // ≈ 9e-5 m inside one cell: 1e-4 m is two orders below the 0.7-mm depth of cut, while
+        // a surface taken from a pass in the air (the latest rule's defect) is off by mm.
+        eprintln!("{name}: surface ≥ the deepest earlier cut, worst shortfall {viol:e} m over {checked} points");
+        assert!(
+            checked > 40_000 && viol < 1e-4,
+            "{name}: surface above an earlier cut by {viol} m"
+        );
+        // Advance rate against the cutters' removal rate z h ω/2π, over 10-60 s.
+        let i0 = t.iter().position(|&s| s >= 10.0).unwrap();
+        let n = t.len() - 1;
+        let advance = (x1[n] - x1[i0]) / (t[n] - t[i0]);
+        let removal: Vec<f64> = (0..t.len()).map(|i| Z * h[i] * w1[i] / TAU).collect();
+        let removal = mean_over(t, &removal, 10.0);
+        eprintln!("{name}: advance {advance:e} m/s, mean z h ω/2π {removal:e} m/s, feed {V3:e}");
+        // Both are the mean feed; they differ by the change of the layer h over the window and
+        // by the cubic Hermite/trapezoid error: measured below 0.2 %; bound 1 %.
+        assert!(
+            (advance / removal - 1.0).abs() < 0.01,
+            "{name}: {advance} vs {removal}"
+        );
+        assert!(
+            (advance / V3 - 1.0).abs() < 0.01,
+            "{name}: advance {advance} vs feed {V3}"
+        );
+        // Twist: the steady (P + M/d)/(k1 d) ≈ 0.2 rad; it must stay below 0.5 rad (the paper
+        // set wound up ~10 rad before letting go).
+        let twist = (0..t.len())
+            .map(|i| (phi2[i] - phi1[i]).abs())
+            .fold(0.0, f64::max);
+        eprintln!("{name}: max twist {twist} rad");
+        assert!(twist < 0.5, "{name}: twist {twist} rad");
+        let (res, flow) = energy_residual(&tb);
+        eprintln!("{name}: energy residual {res:e} of the throughput {flow} J");
+        // The tool's loads are held/extrapolated over a step while the balance integrates the
+        // 1-ms samples by the trapezoid rule: measured 1.1e-5 (internal) and 1.9e-5 (external)
+        // of the throughput; bound 1e-4. `energy_balance_closes_at_the_coupling_order` shows
+        // that the residual falls with the step.
+        assert!(res < 1e-4, "{name}: energy residual {res}");
+        let w_lo = w1[i0..].iter().copied().fold(f64::INFINITY, f64::min);
+        let w_hi = w1[i0..].iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        stats.push([
+            mean_over(t, &h, 10.0),
+            mean_over(t, &wob, 10.0),
+            mean_over(t, &tob, 10.0),
+            mean_over(t, &w1, 10.0),
+            w_lo,
+            w_hi,
+        ]);
+    }
+    let names = [
+        "mean h", "mean WOB", "mean TOB", "mean ω1", "min ω1", "max ω1",
+    ];
+    for (k, name) in names.iter().enumerate() {
+        let (a, b) = (stats[0][k], stats[1][k]);
+        let rel = (a - b).abs() / a.abs();
+        eprintln!("internal vs external, 10-60 s: {name} {a:.6e} vs {b:.6e} (rel {rel:.2e})");
+        // The two couplings are two first-order discretisations of one problem (convergence
+        // test: 5e-3 and 3e-3 of the ranges at 2e-4 s); the statistics of the 60-s runs
+        // agree to a measured ≤ 1 %; bound 2 %.
+        assert!(rel < 0.02, "{name}: internal {a} vs external {b}");
+    }
+}
+
+/// The energy residual over 5 s at h = 4e-4, 2e-4, 1e-4 s, every communication point recorded.
+/// Internal coupling: measured 8.9e-8, 2.2e-8, 5.5e-9 of the throughput, second order (the
+/// trapezoid over the points; the Gauss–Seidel + foh loads are exact at them); asserted: each
+/// halving cuts it by 2^1.5 at least. External: measured 1.2e-6, 1.1e-6, 5.7e-7 — a floor from
+/// the master's constraint iteration (|g| ≤ 1e-10 m, so λ works on ġ ≠ 0 between points),
+/// halving only from 2e-4 to 1e-4 s; asserted: below 3e-6 everywhere and falling overall.
+#[test]
+fn energy_balance_closes_at_the_coupling_order() {
+    let dir = tempfile_dir("energy");
+    for name in ["seed000_internal.toml", "seed000_external.toml"] {
+        let res: Vec<f64> = [4e-4, 2e-4, 1e-4]
+            .iter()
+            .map(|&h| energy_residual(&run(name, 5.0, h, 1, &[], &dir)).0)
+            .collect();
+        let orders: Vec<f64> = res.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+        eprintln!("{name}: energy residual at h = 4e-4, 2e-4, 1e-4 s: {res:?}, orders {orders:?}");
+        if name.contains("internal") {
+            for o in orders {
+                assert!(o > 1.5, "{name}: residuals {res:?}");
+            }
+        } else {
+            assert!(
+                res.iter().all(|&r| r < 3e-6) && res[2] < res[0],
+                "{name}: residuals {res:?}"
+            );
+        }
+    }
+}
+
+/// Stable cutting (the stability map's verdict for a soft formation, ε = 0.5 MPa, at 10 m/h and
+/// 60 rpm: all roots in the left half-plane): over 30-40 s the means of h, WOB, TOB and λ meet
+/// the closed forms h = 2π v3/(z ω3), WOB = z r ζ ε h + z r l σ, TOB = ½ z r² ε h + ½ z r² ξ μ l σ
+/// and λ = −M/d, in both couplings; and λ = −(M + J1 φ̈1)/d holds at every point (eq 13 row 3).
+#[test]
+fn steady_state_of_stable_cutting_meets_the_closed_forms() {
+    let dir = tempfile_dir("steady");
+    // BitRock's defaults (bit_rock::Params) and the scenarios' values.
+    let (r, zeta, l, sigma, mu, xi) = (0.05, 0.6, 1e-4, 50e6, 0.6, 1.0);
+    let eps = 0.5e6;
+    let h = TAU * V3 / (Z * W3);
+    let wob = Z * r * zeta * eps * h + Z * r * l * sigma;
+    let tob = 0.5 * Z * r * r * eps * h + 0.5 * Z * r * r * xi * mu * l * sigma;
+    let lambda = -tob / 1e-3;
+    for name in ["seed000_internal.toml", "seed000_external.toml"] {
+        let tb = run(name, 40.0, 2e-4, 5, &[("bit", "epsilon = 0.5e6")], &dir);
+        let c = Cols(&tb);
+        let t = &tb.times;
+        let got = [
+            ("h", mean_over(t, &c.c("bit.h"), 30.0), h),
+            ("WOB", mean_over(t, &c.c("bit.WOB"), 30.0), wob),
+            ("TOB", mean_over(t, &c.c("bit.TOB"), 30.0), tob),
+            ("lambda", mean_over(t, &c.c("tool.lambda"), 30.0), lambda),
+        ];
+        for (what, mean, exact) in got {
+            let ratio = mean / exact;
+            eprintln!("{name}: mean {what} {mean:.6e}, closed form {exact:.6e}, ratio {ratio:.6}");
+            // The sign functions of eqs 3-4 are smooth: at ẋ1 = v3 = v_eps_axial and
+            // ω1 = 2π ≫ ω_eps they are 1 to 1e-16; what is left is the decaying torsional
+            // oscillation (±0.04 rad/s at 30 s) and the step. Measured: internal 1.000000 for
+            // all four; external h 1.00080, WOB 1.00003, TOB and λ 1.00008 — the master looks
+            // x1(t − t_n) up at t_k, one step behind: v3 h_step / h = 8e-4. Bound 1 %.
+            assert!(
+                (ratio - 1.0).abs() < 0.01,
+                "{name}: {what} {mean} vs {exact}"
+            );
+        }
+        // Eq 13 row 3 at every recorded point: J1 φ̈1 = T_bit − d λ with T_bit = −M, the input
+        // the tool applied. Rounding of a few terms of size |λ| d ~ 20 N m: 1e-9 relative.
+        let (lam, acc, tbit) = (c.c("tool.lambda"), c.c("tool.der(w1)"), c.c("tool.T_bit"));
+        let worst = (0..t.len())
+            .map(|i| (lam[i] - (tbit[i] - 0.05 * acc[i]) / 1e-3).abs() / lam[i].abs().max(1.0))
+            .fold(0.0, f64::max);
+        eprintln!("{name}: λ = −(M + J1 φ̈1)/d, worst relative residual {worst:e}");
+        assert!(worst < 1e-9, "{name}: λ identity off by {worst}");
+    }
+}
+
+fn tempfile_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("seed000_{tag}_{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
