@@ -14,6 +14,8 @@
 //! scenarios describe the same continuous problem (the Morse cone as a constraint, x1(t − t_n)
 //! by angle), so both are compared with the same reference.
 
+pub mod stability;
+
 use bit_rock::{DelaySource, Inputs, ProfileMemory, Sample};
 use drillcosim::scenario::Plan;
 use fmu_runtime::integrator::{Dopri5, OdeSystem};
