@@ -191,7 +191,6 @@ impl Linear {
                 );
         let y: DVector<Complex<f64>> = v_t.row(j).transpose().map(|c| c.conj());
         let q = self.n.map(|v| Complex::new(v, 0.0)) * y;
-        let _ = s;
         let [k1, k2, c1] = self.springs;
         let axial = k1 * (q[1] - q[0]).norm_sqr() + k2 * q[1].norm_sqr();
         let torsional = c1 * q[3].norm_sqr();
@@ -200,9 +199,68 @@ impl Linear {
 
     /// Rightmost characteristic roots (pseudospectral, `n_cheb` intervals), largest real part
     /// first, upper half-plane only (roots come in conjugate pairs).
+    ///
+    /// The pseudospectral discretisation resolves |Im s| < N/(2τ) only; at low spindle speed
+    /// (τ up to 1.6 s) that leaves out the axial modes (100-150 rad/s). Those roots are found
+    /// by Newton's method on det Δ(s) = 0 ([`Linear::newton`]) from starts along each mode of
+    /// the delay-free system (with and without the regenerative stiffness, the two limits of
+    /// 1 − e^{−sτ}), spaced a quarter of the delay's frequency 2π/τ apart over ± one 2π/τ:
+    /// the regenerative roots of a mode form a chain spaced ~2π/τ in frequency around it,
+    /// and the rightmost link lies within one spacing of the mode. Roots above the resolved
+    /// limit come only from Newton, those below only from the pseudospectral method.
     pub fn roots(&self, n_cheb: usize) -> Vec<Complex<f64>> {
         let (a0, a1) = self.first_order();
-        rightmost_roots(&a0, &a1, self.tau, n_cheb)
+        let mut roots = rightmost_roots(&a0, &a1, self.tau, n_cheb);
+        let limit = 0.5 * n_cheb as f64 / self.tau;
+        let spacing = std::f64::consts::TAU / self.tau;
+        let mut anchors: Vec<Complex<f64>> = Vec::new();
+        for a in [a0.clone(), &a0 + &a1] {
+            anchors.extend(a.complex_eigenvalues().iter().filter(|s| s.im > 0.0));
+        }
+        for m in anchors {
+            if m.im + spacing < 0.5 * limit {
+                continue;
+            }
+            for j in -4..=4 {
+                let start = Complex::new(m.re.max(-50.0), m.im + 0.25 * j as f64 * spacing);
+                if let Some(r) = self.newton(start) {
+                    let new = r.im >= limit
+                        && roots
+                            .iter()
+                            .all(|q| (q - r).norm() > 1e-6 * r.norm().max(1.0));
+                    if new {
+                        roots.push(r);
+                    }
+                }
+            }
+        }
+        roots.sort_by(|a, b| b.re.total_cmp(&a.re));
+        roots
+    }
+
+    /// A root of det Δ(s) near `start` by Newton's method (derivative by a central difference:
+    /// Δ is analytic), or None if it does not converge to |Δs| < 1e-10 |s| within 60 steps or
+    /// leaves the upper half-plane.
+    pub fn newton(&self, start: Complex<f64>) -> Option<Complex<f64>> {
+        let det = |s: Complex<f64>| self.characteristic(s).determinant();
+        let mut s = start;
+        for _ in 0..60 {
+            let e = 1e-6 * s.norm().max(1.0);
+            let f = det(s);
+            let df = (det(s + e) - det(s - e)) / (2.0 * e);
+            if !df.norm().is_finite() || df.norm() == 0.0 {
+                return None;
+            }
+            let step = f / df;
+            s -= step;
+            if !(s.re.is_finite() && s.im.is_finite()) || s.im <= 0.0 {
+                return None;
+            }
+            if step.norm() < 1e-10 * s.norm().max(1.0) {
+                return Some(s);
+            }
+        }
+        None
     }
 
     /// The verdict: stable, or the kind of the rightmost root's mode.
@@ -227,7 +285,7 @@ pub fn chebyshev(n: usize) -> (Vec<f64>, DMatrix<f64>) {
         .collect();
     let c = |j: usize| {
         let e = if j == 0 || j == n { 2.0 } else { 1.0 };
-        if j % 2 == 0 {
+        if j.is_multiple_of(2) {
             e
         } else {
             -e
@@ -312,7 +370,7 @@ pub fn lambert_w0(z: Complex<f64>) -> Complex<f64> {
     w
 }
 
-/// What a co-simulation at one operating point shows, over its last 10 s.
+/// What a co-simulation at one operating point shows, over its last seconds.
 #[derive(Clone, Copy, Debug)]
 pub struct Measured {
     /// std(ω1)/ω3.
@@ -321,17 +379,74 @@ pub struct Measured {
     pub v_osc: f64,
     /// min ω1, rad/s.
     pub w_min: f64,
+    /// Frequency of the largest line of ω1's spectrum (mean removed), Hz.
+    pub w_freq: f64,
+    /// Share of the fluctuating strain energy (linear trends removed) held by c1, as
+    /// [`Linear::torsional_share`] for a root's mode: ½c1 var(φ2 − φ3) against
+    /// ½k1 var(x2 − x1) + ½k2 var(x2 − x3).
+    pub torsional_share: f64,
+}
+
+/// Below this std(ω1)/ω3 over the measuring window the co-simulation counts as steady
+/// cutting: the bit starts at rest under a turning spindle (an oscillation of size ~0.5 ω3),
+/// which at a stable point decays as e^{Re s · t}: below 1e-3 after 20 s for Re s < −0.35/s;
+/// a growing mode saturates in a limit cycle of order 0.1-1 (stick-slip), or grows past it.
+pub const STEADY_W_OSC: f64 = 1e-3;
+/// And below this std(ẋ1)/v3 (the axial chatter shows first in the feed).
+pub const STEADY_V_OSC: f64 = 1e-2;
+impl Measured {
+    /// The regime the co-simulation shows.
+    pub fn regime(&self) -> Regime {
+        if self.w_osc < STEADY_W_OSC && self.v_osc < STEADY_V_OSC {
+            Regime::Stable
+        } else if self.torsional_share > 0.5 {
+            Regime::Torsional
+        } else {
+            Regime::Axial
+        }
+    }
+}
+
+/// The frequency (Hz) of the largest line of `y` (uniform samples `dt` apart, mean removed,
+/// Hann window), scanned from 0.1 Hz to 50 Hz in steps of a tenth of the resolution.
+pub fn dominant_frequency(y: &[f64], dt: f64) -> f64 {
+    let n = y.len();
+    let mean = y.iter().sum::<f64>() / n as f64;
+    let w: Vec<f64> = (0..n)
+        .map(|i| {
+            let hann = 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / (n - 1) as f64).cos();
+            (y[i] - mean) * hann
+        })
+        .collect();
+    let df = 0.1 / (n as f64 * dt);
+    let (mut best, mut f_best) = (0.0, 0.0);
+    let mut f = 0.1;
+    while f <= 50.0 {
+        let (mut re, mut im) = (0.0, 0.0);
+        let arg = std::f64::consts::TAU * f * dt;
+        for (i, x) in w.iter().enumerate() {
+            let (s, c) = (arg * i as f64).sin_cos();
+            re += x * c;
+            im += x * s;
+        }
+        let p = re * re + im * im;
+        if p > best {
+            best = p;
+            f_best = f;
+        }
+        f += df;
+    }
+    f_best
 }
 
 /// Co-simulates `scenario` (with `sets` start values) at spindle speed `w3` (rad/s) and feed
 /// `v3` (m/s) to `stop` at the scenario's step, and measures the bit's oscillation over the
-/// last 10 s. The CSV goes to `dir`.
+/// last `window` seconds (rows every 2 ms). The CSV goes to `dir`.
 pub fn measure(
     scenario: &std::path::Path,
     sets: &[(String, f64)],
-    w3: f64,
-    v3: f64,
-    stop: f64,
+    (w3, v3): (f64, f64),
+    (stop, window): (f64, f64),
     dir: &std::path::Path,
 ) -> Result<Measured, String> {
     let mut p = drillcosim::scenario::load(scenario)?;
@@ -342,19 +457,49 @@ pub fn measure(
     crate::set_start(&mut p, "tool.v3", v3)?;
     let step = p.sim.step;
     let csv = dir.join(format!("point_{w3:.4}_{:.4}.csv", v3 * 3600.0));
-    let tb = crate::cosimulate(&mut p, step, stop, 1e-3, &csv)?;
+    let dt = 2e-3;
+    let tb = crate::cosimulate(&mut p, step, stop, dt, &csv)?;
     let col = |name: &str| tb.column(name).ok_or(format!("no column {name}"));
     let (w1, v1) = (col("tool.w1 [rad/s]")?, col("tool.v1 [m/s]")?);
     let sel: Vec<usize> = (0..tb.times.len())
-        .filter(|&i| tb.times[i] >= stop - 10.0)
+        .filter(|&i| tb.times[i] >= stop - window)
         .collect();
     let std = |y: &[f64]| {
         let m = sel.iter().map(|&i| y[i]).sum::<f64>() / sel.len() as f64;
         (sel.iter().map(|&i| (y[i] - m).powi(2)).sum::<f64>() / sel.len() as f64).sqrt()
     };
+    let w_tail: Vec<f64> = sel.iter().map(|&i| w1[i]).collect();
+    let setup = crate::Setup::from_plan(&p)?;
+    let (x1, x2) = (col("tool.x1 [m]")?, col("tool.x2 [m]")?);
+    let (phi2, f_top) = (col("tool.phi2 [rad]")?, col("tool.F_top [N]")?);
+    let tail = |f: &dyn Fn(usize) -> f64| -> Vec<f64> { sel.iter().map(|&i| f(i)).collect() };
+    let t0 = setup.start;
+    let twist_top = tail(&|i| phi2[i] - (setup.phi3_0 + w3 * (tb.times[i] - t0)));
+    let thread = tail(&|i| x2[i] - x1[i]);
+    let feed_spring = tail(&|i| -f_top[i] / setup.tool.k2);
+    let times = tail(&|i| tb.times[i]);
+    let torsional = setup.tool.c1 * detrended_variance(&times, &twist_top);
+    let axial = setup.tool.k1 * detrended_variance(&times, &thread)
+        + setup.tool.k2 * detrended_variance(&times, &feed_spring);
     Ok(Measured {
         w_osc: std(&w1) / w3,
         v_osc: std(&v1) / v3,
-        w_min: sel.iter().map(|&i| w1[i]).fold(f64::INFINITY, f64::min),
+        w_min: w_tail.iter().copied().fold(f64::INFINITY, f64::min),
+        w_freq: dominant_frequency(&w_tail, dt),
+        torsional_share: torsional / (torsional + axial),
     })
+}
+
+/// Variance of `y` about its least-squares line in `t`.
+pub fn detrended_variance(t: &[f64], y: &[f64]) -> f64 {
+    let n = t.len() as f64;
+    let (mt, my) = (t.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let stt: f64 = t.iter().map(|a| (a - mt).powi(2)).sum();
+    let sty: f64 = t.iter().zip(y).map(|(a, b)| (a - mt) * (b - my)).sum();
+    let slope = sty / stt;
+    t.iter()
+        .zip(y)
+        .map(|(a, b)| (b - my - slope * (a - mt)).powi(2))
+        .sum::<f64>()
+        / n
 }
