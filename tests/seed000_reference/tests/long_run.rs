@@ -45,6 +45,19 @@ fn run(
     extra: &[(&str, &str)],
     dir: &Path,
 ) -> Table {
+    run_with(name, stop, step, every, extra, dir, VARIABLES)
+}
+
+/// As [`run`] with the recorded `variables = [...]` line given.
+fn run_with(
+    name: &str,
+    stop: f64,
+    step: f64,
+    every: usize,
+    extra: &[(&str, &str)],
+    dir: &Path,
+    variables: &str,
+) -> Table {
     let src = root().join("scenarios").join(name);
     let mut text = std::fs::read_to_string(&src).unwrap();
     let dist = root().join("dist/fmi2");
@@ -63,7 +76,7 @@ fn run(
     let csv = dir.join(format!("{}_{step}.csv", name.trim_end_matches(".toml")));
     text.truncate(out);
     text.push_str(&format!(
-        "[output]\nfile = \"{}\"\nevery = {every}\n{VARIABLES}\n",
+        "[output]\nfile = \"{}\"\nevery = {every}\n{variables}\n",
         csv.display()
     ));
     for (table, line) in extra {
@@ -363,4 +376,119 @@ fn tempfile_dir(tag: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("seed000_{tag}_{}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
     d
+}
+
+/// The full string (`scenarios/full_string.toml` as shipped: chain + RSS + tool + bit, delay
+/// buffer with the deepest-cut rule, Morse cone in the master) over 60 s at its step 2e-4 s:
+/// loads only in contact and never negative, the bit's advance at the feed, the cone's twist
+/// small, and the regime the README names (torsional stick-slip of the string: most of the
+/// BHA speed's energy below 1 Hz, the BHA nearly stopping).
+#[test]
+fn full_string_sixty_seconds_stay_physical() {
+    let dir = tempfile_dir("full_string");
+    let vars = r#"variables = ["chain.omega", "chain.phi_b", "tool.x1", "tool.v1", "tool.phi1",
+  "tool.w1", "tool.phi2", "tool.lambda", "bit.WOB", "bit.TOB", "bit.h", "bit.h_raw", "bit.x_ref"]"#;
+    let tb = run_with("full_string.toml", 60.0, 2e-4, 5, &[], &dir, vars);
+    let c = Cols(&tb);
+    let t = &tb.times;
+    let (wob, tob, h_raw) = (c.c("bit.WOB"), c.c("bit.TOB"), c.c("bit.h_raw"));
+    let (x1, phi1, phi2, bha) = (
+        c.c("tool.x1"),
+        c.c("tool.phi1"),
+        c.c("tool.phi2"),
+        c.c("chain.omega"),
+    );
+    for i in 0..t.len() {
+        assert!(
+            wob[i] >= 0.0 && tob[i] >= 0.0,
+            "t = {}: WOB {} TOB {}",
+            t[i],
+            wob[i],
+            tob[i]
+        );
+        // The bit is never above the rock surface while it reports loads.
+        assert!(
+            wob[i] == 0.0 || h_raw[i] > 0.0,
+            "t = {}: WOB {} with h_raw {}",
+            t[i],
+            wob[i],
+            h_raw[i]
+        );
+    }
+    // Advance over 10-60 s against the spindle's feed v3 = 10 m/h: the feed spring k2 holds
+    // x2 - x3 to WOB/k2 (a few mm, bounded), so the mean advance is the feed up to the change
+    // of WOB/k2 + twist d over 50 s: measured 0.7 %, bound 1 %.
+    let i0 = t.iter().position(|&s| s >= 10.0).unwrap();
+    let n = t.len() - 1;
+    let advance = (x1[n] - x1[i0]) / (t[n] - t[i0]);
+    eprintln!("full string: advance {advance:e} m/s, feed {V3:e} m/s");
+    assert!((advance / V3 - 1.0).abs() < 0.01, "advance {advance}");
+    // Twist of the cone: quasi-static (P + M/d)/(k1 d) at the largest loads is below 1 rad
+    // (the paper set wound up ~10 rad); measured max 0.55 rad.
+    let twist = (0..t.len())
+        .map(|i| (phi2[i] - phi1[i]).abs())
+        .fold(0.0, f64::max);
+    eprintln!("full string: max twist {twist} rad");
+    assert!(twist < 1.0, "twist {twist} rad");
+    // The regime: string stick-slip. Share of the BHA speed's power below 1 Hz over 10-60 s
+    // (mean removed, plain periodogram by direct DFT on 0.02-Hz bins up to 5 Hz) and its
+    // slowest speed. Measured 63 % below 1 Hz, line 0.20 Hz, min 0.06 rad/s (mean 2.5).
+    let sel: Vec<usize> = (i0..t.len()).collect();
+    let mean = sel.iter().map(|&i| bha[i]).sum::<f64>() / sel.len() as f64;
+    let (mut low, mut all, mut best, mut f_best) = (0.0, 0.0, 0.0, 0.0);
+    for k in 1..=250 {
+        let f = 0.02 * k as f64;
+        let (mut re, mut im) = (0.0, 0.0);
+        for &i in &sel {
+            let (s, co) = (TAU * f * t[i]).sin_cos();
+            re += (bha[i] - mean) * co;
+            im += (bha[i] - mean) * s;
+        }
+        let p = re * re + im * im;
+        all += p;
+        if f < 1.0 {
+            low += p;
+        }
+        if p > best {
+            best = p;
+            f_best = f;
+        }
+    }
+    let min_bha = sel.iter().map(|&i| bha[i]).fold(f64::INFINITY, f64::min);
+    eprintln!(
+        "full string: BHA speed mean {mean:.3} rad/s, min {min_bha:.3}, {:.1} % of its power (to 5 Hz) below 1 Hz, line {f_best:.2} Hz",
+        100.0 * low / all
+    );
+    assert!(
+        low / all > 0.5 && min_bha < 0.5 && f_best < 0.5,
+        "not stick-slip"
+    );
+}
+
+/// Known problem (issue #10, open): at h = 1e-4 s the full string's tool loses kinematic
+/// consistency after ~3 s: the recorded bit speed w1 exceeds the rate of the recorded bit
+/// angle phi1 by ~0.4 rad/s on average (integral of w1 − Δphi1 = 39 rad over 60 s; the
+/// spindle's 1.94 rad/s is matched by phi1, not by w1), with g ≈ 1e-16 from then on. The
+/// seed-000 scenarios at 2e-4 s do not show it. Ignored until the master's constraint step
+/// (or the FMU-state restore it relies on) is fixed; run with `--ignored` to reproduce.
+#[test]
+#[ignore = "known bug: full string at 1e-4 s, w1 inconsistent with phi1 after ~3 s"]
+fn full_string_bit_speed_is_the_rate_of_its_angle() {
+    let dir = tempfile_dir("full_string_kin");
+    let vars = r#"variables = ["tool.phi1", "tool.w1"]"#;
+    let tb = run_with("full_string.toml", 10.0, 1e-4, 1, &[], &dir, vars);
+    let c = Cols(&tb);
+    let (t, phi1, w1) = (&tb.times, c.c("tool.phi1"), c.c("tool.w1"));
+    let mut integral = 0.0;
+    let mut worst = 0.0f64;
+    for i in 1..t.len() {
+        integral += 0.5 * (w1[i] + w1[i - 1]) * (t[i] - t[i - 1]);
+        worst = worst.max((integral - (phi1[i] - phi1[0])).abs());
+    }
+    // Trapezoid over every 1e-4-s point of a speed with |w1'| < 1e3 rad/s2: error below
+    // 1e-3 rad over 10 s.
+    assert!(
+        worst < 1e-3,
+        "integral of w1 departs from phi1 by {worst} rad"
+    );
 }
