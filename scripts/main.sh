@@ -19,12 +19,13 @@ scenario=scenarios/seed002_rss_chain.toml
 .venv/bin/python scripts/plot_csv.py results/full_string.csv \
     --columns chain.Omega chain.omega chain.twist tool.w1 tool.x1 tool.lambda bit.WOB bit.TOB rss.T_Y \
     --title "Full string: chain + RSS + two-mass tool + bit (drillcosim master)"
-# 60 s of torsional stick-slip of the string (README): spectra and bands after the 10-s start.
-./target/release/drillcosim analyze spectrum results/full_string.csv -c chain.omega --from 10 --fmax 5
+# 60 s of stable cutting at 115 rpm (README): spectra and bands after the 10-s start transient
+# (the BHA ripple of the three RSS pads at 5.8 Hz).
+./target/release/drillcosim analyze spectrum results/full_string.csv -c chain.omega --from 10 --fmax 20
 ./target/release/drillcosim analyze spectrum results/full_string.csv -c tool.w1 --from 10 --fmax 20
 ./target/release/drillcosim analyze bands results/full_string.csv -c chain.omega --from 10
 ./target/release/drillcosim analyze bands results/full_string.csv -c tool.w1 --from 10
-./target/release/drillcosim analyze spectrogram results/full_string.csv -c chain.omega --segment 10 --fmax 5
+./target/release/drillcosim analyze spectrogram results/full_string.csv -c tool.w1 --segment 2 --fmax 10
 # Seed 000, both coupling paths: the master's Morse-cone constraint and delay buffer, and the
 # same couplings inside the FMUs.
 for variant in external internal; do

@@ -11,7 +11,7 @@ use std::path::PathBuf;
 const STEP: f64 = 2e-4;
 const STOP: f64 = 2.0;
 // Chain parameters of the scenario (read back from its text below, checked here).
-const T_DRIVE: f64 = 380.0;
+const T_DRIVE: f64 = 634.0;
 const C_BHA: f64 = 40.0;
 const J_S: f64 = 30.0;
 const J: f64 = 1.6771;
@@ -167,8 +167,8 @@ fn full_string_balances_and_couplings() {
     // 3. The chain's angular momentum (links are internal): ΔL = ∫ (T_drive − c_bha ω + T_Y +
     //    T_bit) dt (c_top = 0). With the torques the chain received (its inputs) this is the
     //    chain's own integration: measured 1.4e-7 relative. With the torques the RSS and the tool
-    //    output (the coupling's other side) it differs by the coupling lag, first order in h:
-    //    measured 2.3e-4 of ΔL at h = 2e-4 s (1.1e-4 at 1e-4 s). Bounds 1e-5 and 1e-3.
+    //    output (the coupling's other side) it differs by the coupling lag, first order in h
+    //    (at 66 rpm: 2.3e-4 of ΔL at h = 2e-4 s, 1.1e-4 at 1e-4 s).
     let l = |i: usize| {
         J_S * c("chain.Omega")[i]
             + J * (1..=4)
@@ -190,10 +190,17 @@ fn full_string_balances_and_couplings() {
         (dl - received).abs() <= 1e-5 * dl.abs(),
         "{dl} vs {received}"
     );
-    assert!((dl - sent).abs() <= 1e-3 * dl.abs(), "{dl} vs {sent}");
+    // The lag error is h times the change of the exchanged torques, not a share of ΔL (the
+    // string starts near its steady speed, so ΔL is small): bounded by 1e-4 of the drive's
+    // impulse T_drive T (measured 1.6e-5 at h = 2e-4 s, 115 rpm).
+    let impulse = T_DRIVE * (t[n - 1] - t[0]);
+    assert!(
+        (dl - sent).abs() <= 1e-4 * impulse,
+        "{dl} vs {sent} (drive impulse {impulse})"
+    );
     // The steady mean BHA speed: the drive torque balances the resisting torques (ground drag,
     // pads, tool) plus the spin-up, T_drive = mean(c_bha ω − T_Y − T_bit) + ΔL/T; near the
-    // tool's 60 rpm.
+    // 12 rad/s the drive was set for (scenario header).
     let mean = |v: &[f64]| integral(t, |i| v[i]) / (t[n - 1] - t[0]);
     let resist = C_BHA * mean(omega) - mean(c("chain.T_Y")) - mean(c("chain.T_bit"));
     let spin_up = dl / (t[n - 1] - t[0]);
@@ -203,7 +210,7 @@ fn full_string_balances_and_couplings() {
     );
     let w_mean = mean(omega);
     assert!(
-        (5.0..8.0).contains(&w_mean),
+        (11.0..13.0).contains(&w_mean),
         "mean BHA speed {w_mean} rad/s"
     );
 

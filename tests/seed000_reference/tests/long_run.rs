@@ -379,10 +379,12 @@ fn tempfile_dir(tag: &str) -> PathBuf {
 }
 
 /// The full string (`scenarios/full_string.toml` as shipped: chain + RSS + tool + bit, delay
-/// buffer with the deepest-cut rule, Morse cone in the master) over 60 s at its step 2e-4 s:
-/// loads only in contact and never negative, the bit's advance at the feed, the cone's twist
-/// small, and the regime the README names (torsional stick-slip of the string: most of the
-/// BHA speed's energy below 1 Hz, the BHA nearly stopping).
+/// buffer with the deepest-cut rule, Morse cone in the master, 115 rpm, 10 m/h) over 60 s at
+/// its step 2e-4 s: loads only in contact, never negative, never with the bit above the
+/// deepest earlier cut; the bit advances at the feed and at the cutters' removal rate
+/// z h ω/2π; its speed is the rate of its angle; the cone's twist small; and the regime the
+/// README names: stable cutting (the bit's torsional start transient decays, as the stability
+/// map says at 12 rad/s and 10 m/h), the BHA speed modulated by the RSS pads at 3× rotation.
 #[test]
 fn full_string_sixty_seconds_stay_physical() {
     let dir = tempfile_dir("full_string");
@@ -391,9 +393,15 @@ fn full_string_sixty_seconds_stay_physical() {
     let tb = run_with("full_string.toml", 60.0, 2e-4, 5, &[], &dir, vars);
     let c = Cols(&tb);
     let t = &tb.times;
-    let (wob, tob, h_raw) = (c.c("bit.WOB"), c.c("bit.TOB"), c.c("bit.h_raw"));
-    let (x1, phi1, phi2, bha) = (
+    let (wob, tob, h, h_raw) = (
+        c.c("bit.WOB"),
+        c.c("bit.TOB"),
+        c.c("bit.h"),
+        c.c("bit.h_raw"),
+    );
+    let (x1, w1, phi1, phi2, bha) = (
         c.c("tool.x1"),
+        c.c("tool.w1"),
         c.c("tool.phi1"),
         c.c("tool.phi2"),
         c.c("chain.omega"),
@@ -406,7 +414,6 @@ fn full_string_sixty_seconds_stay_physical() {
             wob[i],
             tob[i]
         );
-        // The bit is never above the rock surface while it reports loads.
         assert!(
             wob[i] == 0.0 || h_raw[i] > 0.0,
             "t = {}: WOB {} with h_raw {}",
@@ -414,81 +421,115 @@ fn full_string_sixty_seconds_stay_physical() {
             wob[i],
             h_raw[i]
         );
+        // worst_surface_violation assumes forward rotation.
+        assert!(
+            w1[i] >= 0.0,
+            "t = {}: the bit turns back, w1 = {}",
+            t[i],
+            w1[i]
+        );
     }
-    // Advance over 10-60 s against the spindle's feed v3 = 10 m/h: the feed spring k2 holds
-    // x2 - x3 to WOB/k2 (a few mm, bounded), so the mean advance is the feed up to the change
-    // of WOB/k2 + twist d over 50 s: measured 0.7 %, bound 1 %.
+    let (viol, checked) = worst_surface_violation(&tb, 1.0);
+    eprintln!("full string: surface >= the deepest earlier cut, worst shortfall {viol:e} m over {checked} points");
+    // As for the seed-000 runs (x1 moves < 1e-5 m inside a cell at >= 11 rad/s): 1e-5 m, 3 %
+    // of the 0.36-mm depth of cut.
+    assert!(
+        checked > 40_000 && viol < 1e-5,
+        "surface above an earlier cut by {viol} m"
+    );
+    // Advance over 10-60 s against the feed and against z h ω/2π (measured 0.01 % and 0.16 %
+    // apart; bound 1 %, as for the seed-000 runs).
     let i0 = t.iter().position(|&s| s >= 10.0).unwrap();
     let n = t.len() - 1;
     let advance = (x1[n] - x1[i0]) / (t[n] - t[i0]);
-    eprintln!("full string: advance {advance:e} m/s, feed {V3:e} m/s");
+    let removal: Vec<f64> = (0..t.len()).map(|i| Z * h[i] * w1[i] / TAU).collect();
+    let removal = mean_over(t, &removal, 10.0);
+    eprintln!(
+        "full string: advance {advance:e} m/s, mean z h ω/2π {removal:e} m/s, feed {V3:e} m/s"
+    );
     assert!((advance / V3 - 1.0).abs() < 0.01, "advance {advance}");
-    // Twist of the cone: quasi-static (P + M/d)/(k1 d) at the largest loads is below 1 rad
-    // (the paper set wound up ~10 rad); measured max 0.55 rad.
+    assert!(
+        (advance / removal - 1.0).abs() < 0.01,
+        "advance {advance} vs {removal}"
+    );
+    // The recorded speed is the rate of the recorded angle (the coupling resolves the bit):
+    // trapezoid over 1-ms rows, |ẅ1| ≲ 1e3 rad/s³ after the start, error ≲ 60 s × 1e3 × 1e-6/12
+    // = 5e-3 rad; measured 2e-5 rad.
+    let mut integral = 0.0;
+    let mut drift = 0.0f64;
+    for i in 1..t.len() {
+        integral += 0.5 * (w1[i] + w1[i - 1]) * (t[i] - t[i - 1]);
+        drift = drift.max((integral - (phi1[i] - phi1[0])).abs());
+    }
+    eprintln!("full string: |∫w1 dt − Δφ1| ≤ {drift:e} rad");
+    assert!(drift < 5e-3, "w1 is not the rate of phi1: {drift} rad");
+    // Twist: steady (P + M/d)/(k1 d) = (3.2 kN + 105 N m/1e-3 m)/1e6 N/rad = 0.11 rad;
+    // measured max 0.118 rad (start transient); bound 0.2 rad.
     let twist = (0..t.len())
         .map(|i| (phi2[i] - phi1[i]).abs())
         .fold(0.0, f64::max);
     eprintln!("full string: max twist {twist} rad");
-    assert!(twist < 1.0, "twist {twist} rad");
-    // The regime: string stick-slip. Share of the BHA speed's power below 1 Hz over 10-60 s
-    // (mean removed, plain periodogram by direct DFT on 0.02-Hz bins up to 5 Hz) and its
-    // slowest speed. Measured 63 % below 1 Hz, line 0.20 Hz, min 0.06 rad/s (mean 2.5).
+    assert!(twist < 0.2, "twist {twist} rad");
+    // Regime: stable cutting, the bit speed steady to < 1 % of its mean over 10-60 s (measured
+    // 0.3 %), and the BHA speed's largest line at three times the rotation (three RSS pads;
+    // plain periodogram on 0.02-Hz bins, bound one bin + the speed's spread).
     let sel: Vec<usize> = (i0..t.len()).collect();
-    let mean = sel.iter().map(|&i| bha[i]).sum::<f64>() / sel.len() as f64;
-    let (mut low, mut all, mut best, mut f_best) = (0.0, 0.0, 0.0, 0.0);
-    for k in 1..=250 {
+    let stats = |y: &[f64]| {
+        let m = sel.iter().map(|&i| y[i]).sum::<f64>() / sel.len() as f64;
+        let v = sel.iter().map(|&i| (y[i] - m).powi(2)).sum::<f64>() / sel.len() as f64;
+        (m, v.sqrt())
+    };
+    let (w_mean, w_std) = stats(&w1);
+    let (b_mean, _) = stats(&bha);
+    let (mut best, mut f_best) = (0.0, 0.0);
+    for k in 1..=500 {
         let f = 0.02 * k as f64;
         let (mut re, mut im) = (0.0, 0.0);
         for &i in &sel {
             let (s, co) = (TAU * f * t[i]).sin_cos();
-            re += (bha[i] - mean) * co;
-            im += (bha[i] - mean) * s;
+            re += (bha[i] - b_mean) * co;
+            im += (bha[i] - b_mean) * s;
         }
         let p = re * re + im * im;
-        all += p;
-        if f < 1.0 {
-            low += p;
-        }
         if p > best {
             best = p;
             f_best = f;
         }
     }
-    let min_bha = sel.iter().map(|&i| bha[i]).fold(f64::INFINITY, f64::min);
+    let pads = 3.0 * b_mean / TAU;
     eprintln!(
-        "full string: BHA speed mean {mean:.3} rad/s, min {min_bha:.3}, {:.1} % of its power (to 5 Hz) below 1 Hz, line {f_best:.2} Hz",
-        100.0 * low / all
+        "full string: bit speed {w_mean:.4} ± {w_std:.4} rad/s, BHA mean {b_mean:.4} rad/s, BHA line {f_best:.2} Hz (3 × rotation {pads:.3} Hz)"
     );
     assert!(
-        low / all > 0.5 && min_bha < 0.5 && f_best < 0.5,
-        "not stick-slip"
+        w_std / w_mean < 0.01,
+        "bit speed {w_mean} ± {w_std}: not steady"
+    );
+    assert!(
+        (f_best - pads).abs() < 0.05,
+        "BHA line {f_best} Hz vs pads {pads} Hz"
     );
 }
 
-/// Known problem (issue #10, open): at h = 1e-4 s the full string's tool loses kinematic
-/// consistency after ~3 s: the recorded bit speed w1 exceeds the rate of the recorded bit
-/// angle phi1 by ~0.4 rad/s on average (integral of w1 − Δphi1 = 39 rad over 60 s; the
-/// spindle's 1.94 rad/s is matched by phi1, not by w1), with g ≈ 1e-16 from then on. The
-/// seed-000 scenarios at 2e-4 s do not show it. Ignored until the master's constraint step
-/// (or the FMU-state restore it relies on) is fixed; run with `--ignored` to reproduce.
+/// Known problem (issue #10, open): the 66-rpm variant `scenarios/full_string_stick_slip.toml`
+/// falls into stick-slip at a few rad/s where the fixed feed forces TOB of 400-900 N m on the
+/// bit, and the explicit coupling does not resolve the bit: with foh a period-2 (Nyquist)
+/// oscillation of w1 grows from ~3 s at h = 1e-4 s (recorded every 10th step it aliases into
+/// a w1 that is not the rate of phi1). Ignored until the coupling resolves it (an implicit
+/// coupling of bit + constraint, or a far smaller step); `cargo test --release -p
+/// seed000_reference --test long_run -- --ignored` reproduces it.
 #[test]
-#[ignore = "known bug: full string at 1e-4 s, w1 inconsistent with phi1 after ~3 s"]
-fn full_string_bit_speed_is_the_rate_of_its_angle() {
+#[ignore = "known open problem: full_string_stick_slip.toml, period-2 oscillation of w1 from ~3 s"]
+fn full_string_stick_slip_has_no_step_to_step_oscillation() {
     let dir = tempfile_dir("full_string_kin");
-    let vars = r#"variables = ["tool.phi1", "tool.w1"]"#;
-    let tb = run_with("full_string.toml", 10.0, 1e-4, 1, &[], &dir, vars);
-    let c = Cols(&tb);
-    let (t, phi1, w1) = (&tb.times, c.c("tool.phi1"), c.c("tool.w1"));
-    let mut integral = 0.0;
-    let mut worst = 0.0f64;
-    for i in 1..t.len() {
-        integral += 0.5 * (w1[i] + w1[i - 1]) * (t[i] - t[i - 1]);
-        worst = worst.max((integral - (phi1[i] - phi1[0])).abs());
-    }
-    // Trapezoid over every 1e-4-s point of a speed with |w1'| < 1e3 rad/s2: error below
-    // 1e-3 rad over 10 s.
-    assert!(
-        worst < 1e-3,
-        "integral of w1 departs from phi1 by {worst} rad"
-    );
+    let vars = r#"variables = ["tool.w1"]"#;
+    let tb = run_with("full_string_stick_slip.toml", 4.0, 1e-4, 1, &[], &dir, vars);
+    let w1 = Cols(&tb).c("tool.w1");
+    // Second difference over consecutive steps, ẅ1 h²: the tool's fastest mode (the thread,
+    // 141 rad/s) at an amplitude of 1 rad/s gives 3e6 rad/s³ × 1e-8 s² = 0.03 rad/s; a
+    // period-2 oscillation of amplitude a gives 4a. Measured 0.60 rad/s by 3.1 s, 2.75 by 4 s.
+    let worst = w1
+        .windows(3)
+        .map(|w| (w[2] - 2.0 * w[1] + w[0]).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 0.03, "second difference of w1 up to {worst} rad/s");
 }
