@@ -66,8 +66,8 @@ def main():
              "Rightmost characteristic root s of the linearised tool + bit with the "
              "state-dependent regenerative delay (`seed000_reference::stability`), on a grid "
              "of spindle speed x feed; the regime is the rightmost root's sign and mode shape. "
-             "Co-simulated points: the scenario at that spindle speed and feed, over its last "
-             "10 s. ![map](map.png)\n"]
+             "Co-simulated points: the scenario at that spindle speed and feed, from rest, "
+             "judged over its last seconds (scripts/seed000_stability.sh). ![map](map.png)\n"]
     counts = {n: int((reg == i).sum()) for i, n in enumerate(REGIMES)}
     lines.append("Grid: " + ", ".join(f"{n}: {c} points" for n, c in counts.items()) + "\n")
     if pts:

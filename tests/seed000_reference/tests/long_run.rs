@@ -338,6 +338,20 @@ fn steady_state_of_stable_cutting_meets_the_closed_forms() {
     let wob = Z * r * zeta * eps * h + Z * r * l * sigma;
     let tob = 0.5 * Z * r * r * eps * h + 0.5 * Z * r * r * xi * mu * l * sigma;
     let lambda = -tob / 1e-3;
+    // The configuration is taken from the stability map: every root in the left half-plane.
+    {
+        use seed000_reference::stability::{Linear, Regime};
+        let mut plan =
+            drillcosim::scenario::load(&root().join("scenarios/seed000_external.toml")).unwrap();
+        seed000_reference::set_start(&mut plan, "bit.epsilon", eps).unwrap();
+        let setup = seed000_reference::Setup::from_plan(&plan).unwrap();
+        let (regime, s) = Linear::new(&setup.tool, &setup.bit, V3, W3).regime(24);
+        eprintln!(
+            "stability map at ε = {eps:e} Pa, 10 m/h, 60 rpm: {} (s = {s})",
+            regime.name()
+        );
+        assert_eq!(regime, Regime::Stable, "rightmost root {s}");
+    }
     for name in ["seed000_internal.toml", "seed000_external.toml"] {
         let tb = run(name, 40.0, 2e-4, 5, &[("bit", "epsilon = 0.5e6")], &dir);
         let c = Cols(&tb);

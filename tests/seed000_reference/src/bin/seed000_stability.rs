@@ -56,6 +56,7 @@ fn run() -> Result<(), String> {
                 let (w, v) = a.split_once(':').ok_or("--point needs w3:v3 (rad/s:m/h)")?;
                 let num = |x: &str| x.parse::<f64>().map_err(|e| format!("--point {a}: {e}"));
                 chosen.push((num(w)?, num(v)?));
+                points = true;
             }
             "--stop" => {
                 stop = args
