@@ -103,6 +103,7 @@ impl Coupling {
                     rate,
                     delta,
                     reach,
+                    rule,
                 } => {
                     let a = slot(var.0, var.1);
                     let da = rate.map(|vr| slot(var.0, vr));
@@ -110,6 +111,7 @@ impl Coupling {
                         delay::Kind::Angle {
                             delta: *delta,
                             reach: *reach,
+                            rule: *rule,
                         },
                         Some((a, da)),
                     )
