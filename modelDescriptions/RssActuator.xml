@@ -1,14 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RssActuator" guid="{5f72e8dc-1463-422f-401a-582edb0ff91e}" description="Push-the-bit RSS: hydraulic master/slave actuator and pad friction torque (seed 002, eqs 13-18)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RssActuator" guid="{d232e63f-3bdf-9848-8739-c04f11f18ad1}" description="Push-the-bit RSS: hydraulic master/slave actuator and pad friction torque (seed 002, eqs 13-18)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RssActuator" completedIntegratorStepNotNeeded="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RssActuator" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
     <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
+    <Unit name="W"><BaseUnit kg="1" m="2" s="-3"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
@@ -38,7 +40,7 @@
     <!-- index 10 --><ScalarVariable name="steering_offset" valueReference="9" description="Eq 18 intercept (0.1057 kN)" causality="parameter" variability="fixed"><Real start="105.7" unit="N" min="-1000000000.0" max="1000000000.0"/></ScalarVariable>
     <!-- index 11 --><ScalarVariable name="R" valueReference="10" description="Pad radius, lever arm of the pad friction (text of eq 13)" causality="parameter" variability="fixed"><Real start="0.0841" unit="m" min="1e-6" max="10.0"/></ScalarVariable>
     <!-- index 12 --><ScalarVariable name="n_pads" valueReference="11" description="Number of pads (Fig. 4c: 3); phase = n_pads phi_b in rotation mode" causality="parameter" variability="fixed"><Integer start="3" min="1" max="12"/></ScalarVariable>
-    <!-- index 13 --><ScalarVariable name="phase_mode" valueReference="12" description="Pad phase in N = F_steering max(0, sin(phase)): 0 = rotation, n_pads phi_b (default, MODELS.md); 1 = eq 13 literal, t/(2 pi f_F) with eq 17 as printed; 2 = eq 13 consistent, 2 pi f_F t with the two-mass f_F" causality="parameter" variability="fixed"><Integer start="0" min="0" max="2"/></ScalarVariable>
+    <!-- index 13 --><ScalarVariable name="phase_mode" valueReference="12" description="Pad phase in N = F_steering max(0, sin(phase)): 0 = rotation, n_pads phi_b (default, MODELS.md); 1 = eq 13 literal, t/(2 pi f_F) with eq 17 as printed; 2 = eq 13 consistent, 2 pi f_F t with the two-mass f_F; 3 = eq 13 forcing at a parameter, Omega_F t" causality="parameter" variability="fixed"><Integer start="0" min="0" max="3"/></ScalarVariable>
     <!-- index 14 --><ScalarVariable name="kinematics" valueReference="13" description="BHA angle for the pad phase: 0 = integrate the input omega internally (standalone; phi_b is ignored), 1 = take the input phi_b (coupled to TorsionChain)" causality="parameter" variability="fixed"><Integer start="0" min="0" max="1"/></ScalarVariable>
     <!-- index 15 --><ScalarVariable name="mu_s" valueReference="14" description="Static pad friction coefficient (Table 2)" causality="parameter" variability="fixed"><Real start="0.35" min="0.0" max="10.0"/></ScalarVariable>
     <!-- index 16 --><ScalarVariable name="mu_d" valueReference="15" description="Dynamic pad friction coefficient (Table 2)" causality="parameter" variability="fixed"><Real start="0.3" min="0.0" max="10.0"/></ScalarVariable>
@@ -63,6 +65,13 @@
     <!-- index 35 --><ScalarVariable name="phase" valueReference="34" description="Pad phase" causality="output" variability="continuous" initial="calculated"><Real unit="rad"/></ScalarVariable>
     <!-- index 36 --><ScalarVariable name="F_w" valueReference="35" description="Pad-wall contact force k_w X_p + c_w V_p" causality="output" variability="continuous" initial="calculated"><Real unit="N"/></ScalarVariable>
     <!-- index 37 --><ScalarVariable name="f_F" valueReference="36" description="Two-mass frequency of eq 17 (consistent form)" causality="output" variability="continuous" initial="calculated"><Real unit="Hz"/></ScalarVariable>
+    <!-- index 38 --><ScalarVariable name="Omega_F" valueReference="37" description="Pad forcing frequency Omega_F of phase_mode 3 (eq 13 time forcing; default 1 Hz)" causality="parameter" variability="fixed"><Real start="6.283185307179586" unit="rad/s" min="1e-6" max="100000.0"/></ScalarVariable>
+    <!-- index 39 --><ScalarVariable name="pad_drive" valueReference="38" description="Pad normal force: 0 = static, F_steering max(0, sin(phase)) from eq 18 (the actuator runs beside it with F_a = A_p dp); 1 = actuator, the valve gives F_a = F_steering(dp) max(0, sin(phase)) on the master and N = max(0, k_w X_p + c_w V_p), the pad-wall force out of the actuator's states" causality="parameter" variability="fixed"><Integer start="0" min="0" max="1"/></ScalarVariable>
+    <!-- index 40 --><ScalarVariable name="friction_law" valueReference="39" description="Pad friction curve below v_s: 0 = cubic onset (zero slope at 0, a loaded BHA creeps); 1 = stick step s(v, -v_s, mu_s, v_s, -mu_s), slope 1.5 mu_s/v_s at 0 (a stop), as BitRock's friction_law" causality="parameter" variability="fixed"><Integer start="0" min="0" max="1"/></ScalarVariable>
+    <!-- index 41 --><ScalarVariable name="F_a" valueReference="40" description="Hydraulic force on the master (A_p dp, or the valve-modulated eq-18 force)" causality="output" variability="continuous" initial="calculated"><Real unit="N"/></ScalarVariable>
+    <!-- index 42 --><ScalarVariable name="E_act" valueReference="41" description="Actuator energy: kinetic + fluid spring + wall spring" causality="output" variability="continuous" initial="calculated"><Real unit="J"/></ScalarVariable>
+    <!-- index 43 --><ScalarVariable name="P_hyd" valueReference="42" description="Hydraulic input power F_a V_a" causality="output" variability="continuous" initial="calculated"><Real unit="W"/></ScalarVariable>
+    <!-- index 44 --><ScalarVariable name="P_loss" valueReference="43" description="Actuator dissipation c_v V_a^2 + c_w V_p^2 (dE_act/dt = P_hyd - P_loss)" causality="output" variability="continuous" initial="calculated"><Real unit="W"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -76,6 +85,10 @@
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
     </Outputs>
     <Derivatives>
       <Unknown index="27"/>
@@ -96,6 +109,10 @@
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

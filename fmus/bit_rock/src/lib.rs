@@ -23,9 +23,9 @@ mod smooth;
 mod spanos;
 
 pub use model::{params_from, BitRock, Kinematics, V};
-pub use params::{DelaySource, DepthRule, Law, Params};
+pub use params::{DelaySource, DepthRule, FrictionLaw, Law, Params};
 pub use profile_memory::{MemoryConfig, ProfileMemory, Sample};
-pub use smooth::{friction_magnitude, smooth_sign, step};
+pub use smooth::{friction_magnitude, smooth_sign, step, stick_friction_magnitude};
 pub use spanos::{cut_depth, mu, rate_of_penetration};
 
 /// Seed-000 loads for a given raw depth of cut (exposed for the master's own delay path).

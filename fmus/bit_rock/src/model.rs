@@ -3,7 +3,7 @@
 //! own concerns: mode switches, the prescribed kinematics of a standalone run, and recording
 //! the profile memory at accepted steps.
 
-use crate::{outputs, DelaySource, DepthRule, Inputs, Law, Params, ProfileMemory};
+use crate::{outputs, DelaySource, DepthRule, FrictionLaw, Inputs, Law, Params, ProfileMemory};
 use fmu_runtime::{variables, Experiment, Model, ModelInfo, Values, Variable};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, TAU};
@@ -16,6 +16,10 @@ at the fixed delay t_delay; 2 = the input x_delayed (the master's delay buffer)"
 const RULE: &str = "Surface ahead of the cutter (delay_source 0): 0 = latest, x1 at the latest \
 time phi1 had the value phi1 - 2 pi/z (as the master's delay buffer); 1 = deepest, the deepest \
 x1 of every earlier passage at this angle modulo 2 pi/z (bounce and back-rotation cut no air)";
+const FRICTION: &str =
+    "Spanos friction curve below v_s (law 1): 0 = cubic onset s(|v|, 0, 0, v_s, \
+mu_s), zero slope at 0 (a loaded bit creeps); 1 = stick step s(v, -v_s, mu_s, v_s, -mu_s) through \
+the points of eq 24, slope 1.5 mu_s/v_s at 0 (a stop: static friction up to mu_s)";
 const KINEMATICS: &str = "Bit kinematics: 0 = from the inputs x1, v1, phi1, omega (coupled to \
 TwoMassTool); 1 = prescribed, for standalone use: x1 = x1(t0) + integral of v1 + x_amp \
 sin(2 pi x_freq t), phi1 = phi1(t0) + integral of omega (x1, phi1 inputs give only the start)";
@@ -80,6 +84,7 @@ variables! {
         x_bit => Variable::output("m", "Bit axial position used (the input x1, or the prescribed one)"),
         v_bit => Variable::output("m/s", "Bit axial speed used (the input v1, or the prescribed one)"),
         phi_bit => Variable::output("rad", "Bit angle used (the input phi1, or the prescribed one)"),
+        friction_law => Variable::integer(0, 0, 1, FRICTION),
     }
 }
 
@@ -150,6 +155,11 @@ pub fn params_from(v: &Values) -> Result<Params, String> {
         v_s: v[V::v_s],
         v_d: v[V::v_d],
         omega_min: v[V::omega_min],
+        friction_law: choice(
+            v,
+            V::friction_law,
+            &[FrictionLaw::CubicOnset, FrictionLaw::StickStep],
+        )?,
     })
 }
 

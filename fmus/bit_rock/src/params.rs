@@ -36,6 +36,20 @@ pub enum DepthRule {
     Deepest,
 }
 
+/// Shape of the Spanos friction curve μ(v) below the stiction speed v_s (eqs 22–25).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FrictionLaw {
+    /// MODELS.md's first reading: m(x) = s(x, 0, 0, v_s, μ_s) below v_s. Zero slope at v = 0,
+    /// so a loaded BHA creeps (at up to ~0.8 v_s) instead of stopping.
+    #[default]
+    CubicOnset,
+    /// One cubic step of eq 25 across zero, μ(v) = s(v, −v_s, μ_s, v_s, −μ_s) for |v| < v_s,
+    /// through every point eq 24 fixes (μ(0) = 0, μ(∓v_s) = ±μ_s). Its slope at 0 is
+    /// −1.5 μ_s/v_s: a stiff viscous stop that holds any torque below the static limit at a
+    /// speed below (2/3) v_s·(torque/static limit), i.e. a stick phase, not a creep.
+    StickStep,
+}
+
 /// All parameters, SI units.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Params {
@@ -106,6 +120,9 @@ pub struct Params {
     pub v_d: f64,
     /// Below this top speed Ω the cut depth δ_c of eq 20 is taken as 0, rad/s. Default 1e-3.
     pub omega_min: f64,
+    /// Shape of μ(v) below v_s. Default `CubicOnset` (the earlier law; seed-002 scenarios
+    /// select `StickStep`).
+    pub friction_law: FrictionLaw,
 }
 
 impl Default for Params {
@@ -138,6 +155,7 @@ impl Default for Params {
             v_s: 0.1,
             v_d: 1.0,
             omega_min: 1e-3,
+            friction_law: FrictionLaw::CubicOnset,
         }
     }
 }

@@ -54,6 +54,19 @@ pub fn friction_magnitude(x: f64, mu_s: f64, mu_d: f64, v_s: f64, v_d: f64) -> f
     }
 }
 
+/// Magnitude `m(x)`, `x ≥ 0`, of the stick-step curve ([`crate::FrictionLaw::StickStep`]):
+/// `μ_s·smooth_sign(x, v_s)` below `v_s` — the single cubic step s(v, −v_s, μ_s, v_s, −μ_s) of
+/// eq 25 across zero, linear at 0 with slope 1.5 μ_s/v_s — then the same Stribeck fall to `mu_d`
+/// at `v_d` as [`friction_magnitude`]. C¹ everywhere (zero slope at v_s and v_d).
+pub fn stick_friction_magnitude(x: f64, mu_s: f64, mu_d: f64, v_s: f64, v_d: f64) -> f64 {
+    let x = x.abs();
+    if x < v_s {
+        mu_s * smooth_sign(x, v_s)
+    } else {
+        step(x, v_s, mu_s, v_d, mu_d)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

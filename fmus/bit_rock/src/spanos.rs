@@ -4,16 +4,23 @@
 //! ω (eq 19 writes μ(ω)); the rate of penetration (eq 21) and the cut depth (eq 20) use the
 //! **top** (rotary-table) speed Ω, as printed.
 
+use crate::params::FrictionLaw;
 use crate::params::Params;
-use crate::smooth::{friction_magnitude, smooth_sign};
+use crate::smooth::{friction_magnitude, smooth_sign, stick_friction_magnitude};
 use crate::{Inputs, Outputs};
 
 /// Smoothed Coulomb–Stribeck friction coefficient (eqs 22–25 as settled):
 /// μ(v) = −sign(v)·m(|v|), m(x) = s(x, 0, 0, v_s, μ_s) below v_s, s(x, v_s, μ_s, v_d, μ_d) up to
 /// v_d, μ_d beyond. μ(0) = 0, μ(±v_s) = ∓μ_s, μ(±v_d) = ∓μ_d, and C¹ everywhere (m(0) = 0 and
 /// m'(0) = 0, so the sign flip at 0 is smooth).
+///
+/// With [`FrictionLaw::StickStep`] the branch below v_s is instead the single step
+/// s(v, −v_s, μ_s, v_s, −μ_s) through μ(0) = 0 and μ(∓v_s) = ±μ_s, linear at 0 (a stop).
 pub fn mu(v: f64, p: &Params) -> f64 {
-    let m = friction_magnitude(v, p.mu_s, p.mu_d, p.v_s, p.v_d);
+    let m = match p.friction_law {
+        FrictionLaw::CubicOnset => friction_magnitude(v, p.mu_s, p.mu_d, p.v_s, p.v_d),
+        FrictionLaw::StickStep => stick_friction_magnitude(v, p.mu_s, p.mu_d, p.v_s, p.v_d),
+    };
     if v > 0.0 {
         -m
     } else if v < 0.0 {
@@ -140,6 +147,91 @@ mod tests {
             assert!((d - prev).abs() < 0.07, "slope jump at {x}");
             prev = d;
         }
+    }
+
+    fn stick() -> Params {
+        Params {
+            friction_law: FrictionLaw::StickStep,
+            v_s: 0.02,
+            v_d: 6.0,
+            ..Params::spanos()
+        }
+    }
+
+    #[test]
+    fn stick_step_meets_the_seed_points_and_is_linear_at_zero() {
+        let p = stick();
+        assert_eq!(mu(0.0, &p), 0.0);
+        assert_eq!(mu(p.v_s, &p), -p.mu_s);
+        assert_eq!(mu(-p.v_s, &p), p.mu_s);
+        assert_eq!(mu(p.v_d, &p), -p.mu_d);
+        assert_eq!(mu(-p.v_d, &p), p.mu_d);
+        // The branch below v_s is eq 25's single step s(v, −v_s, μ_s, v_s, −μ_s).
+        for v in [-0.015, -0.004, 0.001, 0.01, 0.019] {
+            let s = crate::step(v, -p.v_s, p.mu_s, p.v_s, -p.mu_s);
+            assert!((mu(v, &p) - s).abs() < 1e-15, "{v}");
+        }
+        // Slope at 0: −1.5 μ_s/v_s = −26.25; the cubic term changes the central quotient by
+        // 1.5 μ_s dx²/v_s³ = 6.6e-9 at dx = 1e-6, far below the 1e-6 tolerance.
+        let dx = 1e-6;
+        let slope = (mu(dx, &p) - mu(-dx, &p)) / (2.0 * dx);
+        assert!((slope + 1.5 * p.mu_s / p.v_s).abs() < 1e-6, "{slope}");
+        // C¹ at ±v_s and ±v_d: one-sided quotients over dx = 1e-7 differ by O(μ''·dx)
+        // (μ'' ≤ 3 μ_s/v_s² = 2625 below v_s → 2.6e-4); a kink would be O(μ_s/v_s) = O(10).
+        let f = |v| mu(v, &p);
+        let dx = 1e-7;
+        for knot in [-p.v_d, -p.v_s, p.v_s, p.v_d] {
+            let left = (f(knot) - f(knot - dx)) / dx;
+            let right = (f(knot + dx) - f(knot)) / dx;
+            assert!(
+                (left - right).abs() < 5e-4,
+                "knot {knot}: {left} vs {right}"
+            );
+        }
+    }
+
+    /// The stop: one body J ω̇ = T + T_bit(ω) under a constant torque T below the static limit
+    /// T_s = F_w (2/3) r_h μ_s settles at ω* with m(ω*) = T/(F_w (2/3) r_h). With the stick
+    /// step, y(3 − y²)/2 ≥ y on [0, 1] gives ω* ≤ v_s·T/T_s (a stop to within that bound);
+    /// with the cubic onset 3y² − 2y³ ≤ 3y² gives ω* ≥ v_s·√(T/(3 T_s)): at T = T_s/4,
+    /// 0.29 v_s, against ≤ 0.25 v_s (and ≈ (2/3)·0.25 v_s = 0.17 v_s in fact).
+    #[test]
+    fn a_loaded_bit_stops_with_the_stick_step_and_creeps_with_the_cubic_onset() {
+        let f_w = 10.0;
+        let settle = |p: &Params, t_drive: f64| {
+            let (j, h) = (0.0318, 1e-5);
+            let mut w: f64 = 0.0;
+            for _ in 0..200_000 {
+                let tb = loads(p, &inputs(f_w, w, 0.0)).torque_bit;
+                w += h * (t_drive + tb) / j;
+            }
+            w
+        };
+        let p = stick();
+        let t_s = f_w * (2.0 / 3.0) * p.r_h * p.mu_s;
+        let w_stick = settle(&p, 0.25 * t_s);
+        // Exact creep speed: y(3 − y²)/2 = 1/4 → y = 0.16744 (Newton on the cubic).
+        let mut y: f64 = 0.25;
+        for _ in 0..50 {
+            y -= (0.5 * y * (3.0 - y * y) - 0.25) / (1.5 * (1.0 - y * y));
+        }
+        // Explicit Euler at h = 1e-5 s against a time constant J/(1.5 T_s/v_s) = 2.3e-3 s:
+        // 2 s are ~870 time constants, so ω has reached ω* to rounding.
+        assert!(
+            (w_stick - y * p.v_s).abs() < 1e-9 * p.v_s,
+            "{w_stick} vs {}",
+            y * p.v_s
+        );
+        assert!(w_stick <= 0.25 * p.v_s);
+        let q = Params {
+            friction_law: FrictionLaw::CubicOnset,
+            ..stick()
+        };
+        let w_creep = settle(&q, 0.25 * t_s);
+        assert!(w_creep >= p.v_s * (0.25f64 / 3.0).sqrt(), "{w_creep}");
+        assert!(w_creep > 1.7 * w_stick, "{w_creep} vs {w_stick}");
+        // Above the static limit no equilibrium below v_s exists: the bit breaks away.
+        assert!(settle(&p, 1.01 * t_s) > p.v_s);
     }
 
     #[test]

@@ -35,9 +35,10 @@ pub fn initial_state(_p: &Params) -> Vec<f64> {
     vec![0.0; 4]
 }
 
-/// ẋ = f(x, u). Pure; does not depend on t, ω or φ_b.
-pub fn derivatives(p: &Params, _t: f64, x: &[f64], u: &Inputs, dx: &mut [f64]) {
-    let f_a = p.a_p * u.dp;
+/// ẋ = f(t, x, u). Pure. With `PadDrive::Static` it does not depend on t, ω or φ_b; with
+/// `PadDrive::Actuator` F_a follows the pad valve (phase from t or φ_b).
+pub fn derivatives(p: &Params, t: f64, x: &[f64], u: &Inputs, dx: &mut [f64]) {
+    let f_a = crate::pads::hydraulic_force(p, t, u);
     let f_v = p.c_v * x[V_A];
     let f_s = p.k_s * (x[X_A] - x[X_P]);
     let f_w = p.k_w * x[X_P] + p.c_w * x[V_P];
@@ -45,6 +46,25 @@ pub fn derivatives(p: &Params, _t: f64, x: &[f64], u: &Inputs, dx: &mut [f64]) {
     dx[V_A] = (f_a - f_v - f_s) / p.m_a;
     dx[X_P] = x[V_P];
     dx[V_P] = (f_s - f_w) / p.m_p;
+}
+
+/// Mechanical energy of the actuator, J: ½M_a Ẋ_a² + ½M_p Ẋ_p² + ½K_s(X_a − X_p)² + ½k_w X_p².
+pub fn energy(p: &Params, x: &[f64]) -> f64 {
+    let d = x[X_A] - x[X_P];
+    0.5 * (p.m_a * x[V_A] * x[V_A]
+        + p.m_p * x[V_P] * x[V_P]
+        + p.k_s * d * d
+        + p.k_w * x[X_P] * x[X_P])
+}
+
+/// Power balance terms, W: (hydraulic input F_a Ẋ_a, dissipation c_v Ẋ_a² + c_w Ẋ_p²).
+/// dE/dt = input − dissipation exactly.
+pub fn power(p: &Params, t: f64, x: &[f64], u: &Inputs) -> (f64, f64) {
+    let f_a = crate::pads::hydraulic_force(p, t, u);
+    (
+        f_a * x[V_A],
+        p.c_v * x[V_A] * x[V_A] + p.c_w * x[V_P] * x[V_P],
+    )
 }
 
 /// Eq 17 made consistent: f_F = (1/2π)√(K_s(M_a+M_p)/(M_a M_p)), Hz — the free two-mass

@@ -15,11 +15,14 @@ pub mod pads;
 mod params;
 
 pub use actuator::{
-    derivatives, f_f_consistent, f_f_literal, initial_state, n_states, state_names,
+    derivatives, energy, f_f_consistent, f_f_literal, initial_state, n_states, power, state_names,
 };
 pub use model::{RssActuator, V};
-pub use pads::{pad_friction, pad_phase, pad_torque, steering_force};
-pub use params::{PadPhase, Params};
+pub use pads::{
+    hydraulic_force, pad_friction, pad_load, pad_phase, pad_torque, steering_force, valve_opening,
+    wall_force,
+};
+pub use params::{FrictionLaw, PadDrive, PadPhase, Params};
 
 /// Inputs, SI.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -63,7 +66,7 @@ pub struct Outputs {
 
 /// Outputs at state `x` (pure).
 pub fn outputs(p: &Params, t: f64, x: &[f64], u: &Inputs) -> Outputs {
-    let pad = pad_torque(p, t, u);
+    let pad = pad_load(p, t, x, u);
     Outputs {
         t_y: pad.t_y,
         f_steering: pad.f_steering,

@@ -1,13 +1,22 @@
 //! The FMU model: the variable table and the [`Model`] impl mapping FMI values to the physics.
 
-use crate::actuator::{V_P, X_P};
-use crate::{derivatives, f_f_consistent, outputs, Inputs, PadPhase, Params};
+use crate::{
+    derivatives, energy, f_f_consistent, hydraulic_force, outputs, power, wall_force, FrictionLaw,
+    Inputs, PadDrive, PadPhase, Params,
+};
 use fmu_runtime::{variables, Experiment, Model, ModelInfo, Values, Variable};
 use serde::{Deserialize, Serialize};
 
 const PHASE: &str = "Pad phase in N = F_steering max(0, sin(phase)): 0 = rotation, n_pads phi_b \
 (default, MODELS.md); 1 = eq 13 literal, t/(2 pi f_F) with eq 17 as printed; 2 = eq 13 \
-consistent, 2 pi f_F t with the two-mass f_F";
+consistent, 2 pi f_F t with the two-mass f_F; 3 = eq 13 forcing at a parameter, Omega_F t";
+const DRIVE: &str = "Pad normal force: 0 = static, F_steering max(0, sin(phase)) from eq 18 (the \
+actuator runs beside it with F_a = A_p dp); 1 = actuator, the valve gives F_a = F_steering(dp) \
+max(0, sin(phase)) on the master and N = max(0, k_w X_p + c_w V_p), the pad-wall force out of \
+the actuator's states";
+const FRICTION: &str = "Pad friction curve below v_s: 0 = cubic onset (zero slope at 0, a loaded \
+BHA creeps); 1 = stick step s(v, -v_s, mu_s, v_s, -mu_s), slope 1.5 mu_s/v_s at 0 (a stop), as \
+BitRock's friction_law";
 const KINEMATICS: &str = "BHA angle for the pad phase: 0 = integrate the input omega internally \
 (standalone; phi_b is ignored), 1 = take the input phi_b (coupled to TorsionChain)";
 
@@ -24,7 +33,7 @@ variables! {
         steering_offset => Variable::parameter(105.7, "N", "Eq 18 intercept (0.1057 kN)").range(-1e9, 1e9),
         R => Variable::parameter(0.0841, "m", "Pad radius, lever arm of the pad friction (text of eq 13)").range(1e-6, 10.0),
         n_pads => Variable::integer(3, 1, 12, "Number of pads (Fig. 4c: 3); phase = n_pads phi_b in rotation mode"),
-        phase_mode => Variable::integer(0, 0, 2, PHASE),
+        phase_mode => Variable::integer(0, 0, 3, PHASE),
         kinematics => Variable::integer(0, 0, 1, KINEMATICS),
         mu_s => Variable::parameter(0.35, "", "Static pad friction coefficient (Table 2)").range(0.0, 10.0),
         mu_d => Variable::parameter(0.3, "", "Dynamic pad friction coefficient (Table 2)").range(0.0, 10.0),
@@ -49,6 +58,13 @@ variables! {
         phase => Variable::output("rad", "Pad phase"),
         F_w => Variable::output("N", "Pad-wall contact force k_w X_p + c_w V_p"),
         f_F => Variable::output("Hz", "Two-mass frequency of eq 17 (consistent form)"),
+        Omega_F => Variable::parameter(std::f64::consts::TAU, "rad/s", "Pad forcing frequency Omega_F of phase_mode 3 (eq 13 time forcing; default 1 Hz)").range(1e-6, 1e5),
+        pad_drive => Variable::integer(0, 0, 1, DRIVE),
+        friction_law => Variable::integer(0, 0, 1, FRICTION),
+        F_a => Variable::output("N", "Hydraulic force on the master (A_p dp, or the valve-modulated eq-18 force)"),
+        E_act => Variable::output("J", "Actuator energy: kinetic + fluid spring + wall spring"),
+        P_hyd => Variable::output("W", "Hydraulic input power F_a V_a"),
+        P_loss => Variable::output("W", "Actuator dissipation c_v V_a^2 + c_w V_p^2 (dE_act/dt = P_hyd - P_loss)"),
     }
 }
 
@@ -75,12 +91,24 @@ pub fn params_from(v: &Values) -> Params {
         phase: match v.int(V::phase_mode) {
             1 => PadPhase::Eq13Literal,
             2 => PadPhase::Eq13Consistent,
+            3 => PadPhase::Forcing,
             _ => PadPhase::Rotation,
         },
         mu_s: v[V::mu_s],
         mu_d: v[V::mu_d],
         v_s: v[V::v_s],
         v_d: v[V::v_d],
+        omega_f: v[V::Omega_F],
+        drive: if v.int(V::pad_drive) == 1 {
+            PadDrive::Actuator
+        } else {
+            PadDrive::Static
+        },
+        friction_law: if v.int(V::friction_law) == 1 {
+            FrictionLaw::StickStep
+        } else {
+            FrictionLaw::CubicOnset
+        },
     }
 }
 
@@ -129,8 +157,13 @@ impl Model for RssActuator {
         v[V::F_steering] = y.f_steering;
         v[V::N] = y.normal_force;
         v[V::phase] = y.phase;
-        v[V::F_w] = self.p.k_w * x[X_P] + self.p.c_w * x[V_P];
+        v[V::F_w] = wall_force(&self.p, &x);
         v[V::f_F] = f_f_consistent(&self.p);
+        v[V::F_a] = hydraulic_force(&self.p, t, &u);
+        v[V::E_act] = energy(&self.p, &x);
+        let (p_hyd, p_loss) = power(&self.p, t, &x, &u);
+        v[V::P_hyd] = p_hyd;
+        v[V::P_loss] = p_loss;
         Ok(())
     }
 }

@@ -11,6 +11,31 @@ pub enum PadPhase {
     Eq13Literal,
     /// phase = 2π f_F t with the two-mass frequency f_F = (1/2π)√(K_s(M_a+M_p)/(M_a M_p)).
     Eq13Consistent,
+    /// phase = Ω_F t with Ω_F a parameter: eq 13's explicit time forcing at a chosen frequency
+    /// (eq 17 with Table 2's K_s gives no usable one; MODELS.md).
+    Forcing,
+}
+
+/// Where the pad normal force N comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PadDrive {
+    /// N = F_steering·max(0, sin(phase)) from eq 18 directly; the actuator runs beside it
+    /// (F_a = A_p Δp) and does not feed back. The earlier model.
+    Static,
+    /// The pad valve opens with the phase: the hydraulic force on the master is
+    /// F_a = F_steering(Δp)·max(0, sin(phase)) (eq 18 the force the open valve delivers), the
+    /// actuator (eqs 15–16) carries it through the fluid spring to the pad, and N is the
+    /// pad–wall contact force max(0, k_w X_p + c_w Ẋ_p) — out of the actuator's states.
+    Actuator,
+}
+
+/// Shape of the pad friction curve below v_s (the same two laws as BitRock's Spanos curve).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FrictionLaw {
+    /// m(x) = s(x, 0, 0, v_s, μ_s): zero slope at 0, a loaded BHA creeps.
+    CubicOnset,
+    /// μ(v) = s(v, −v_s, μ_s, v_s, −μ_s) below v_s: linear at 0, slope 1.5 μ_s/v_s (a stop).
+    StickStep,
 }
 
 /// All parameters, SI units.
@@ -54,6 +79,12 @@ pub struct Params {
     pub v_s: f64,
     /// v_d, friction transition speed, rad/s (> v_s). Not given; 1 rad/s ≈ 10 rpm.
     pub v_d: f64,
+    /// Ω_F, pad forcing frequency of `PadPhase::Forcing`, rad/s. Default 2π (1 Hz).
+    pub omega_f: f64,
+    /// Source of the pad normal force. Default `Static`.
+    pub drive: PadDrive,
+    /// Friction curve below v_s. Default `CubicOnset`.
+    pub friction_law: FrictionLaw,
 }
 
 impl Default for Params {
@@ -75,6 +106,9 @@ impl Default for Params {
             mu_d: 0.3,
             v_s: 0.1,
             v_d: 1.0,
+            omega_f: std::f64::consts::TAU,
+            drive: PadDrive::Static,
+            friction_law: FrictionLaw::CubicOnset,
         }
     }
 }
@@ -88,6 +122,7 @@ impl Params {
             ("K_s", self.k_s),
             ("pad_radius", self.pad_radius),
             ("v_s", self.v_s),
+            ("Omega_F", self.omega_f),
         ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(format!("{name} = {v} must be finite and > 0"));
