@@ -98,3 +98,58 @@ fn seed002_baseline_is_a_stick_slip_limit_cycle() {
     let wmax = w[k0..].iter().cloned().fold(f64::MIN, f64::max);
     assert!(wmax > 100.0 * v_s, "largest speed {wmax}");
 }
+
+/// The chaotic point (Fig. 10b): `seed002_lab.toml` (dp = 0.5 MPa, F_steering = 2.82 N), the
+/// top-drive speed Ω — the surface signal, which never sticks, so the stuck phases do not
+/// collapse the embedded cloud onto a point as the BHA speed's do — over 100–1100 s thinned to
+/// 10 Hz (10,000 points), with the embedding the toolkit chooses on it (mutual information
+/// τ = 53 samples = 5.3 s, Cao m = 4; `drillcosim analyze chaos … -c chain.Omega --every 10`).
+/// Reference (scripts/reproduce_seed002.sh): λ = 0.0435 /s, D2 = 1.706 (scaling region
+/// r = 0.023…0.074). Bands: λ within 0.01…0.1 /s — the estimates of the same attractor by
+/// other routes scatter that much (the twist at its own embedding 0.028 /s, two nearby
+/// trajectories of an independent C transcription 0.015–0.018 /s), while a limit cycle gives 0;
+/// D2 within 1.4…1.95, i.e. non-integer and low-dimensional as the paper's 1.8 ± 0.2, and away
+/// from a torus (2) and a cycle (1). Cost: one 1100-s run (~15 s CPU in release).
+#[test]
+fn seed002_chaotic_point_has_a_positive_lle_and_a_fractional_d2() {
+    use drillcosim_analysis::chaos as c;
+    let dir = tempfile::tempdir().unwrap();
+    let s = run("seed002_lab.toml", 1100.0, &[], dir.path());
+    let k0 = s.time.partition_point(|&x| x < 100.0 - 1e-9);
+    let x: Vec<f64> = s.values("chain.Omega").unwrap()[k0..]
+        .iter()
+        .step_by(10)
+        .copied()
+        .collect();
+    assert_eq!(x.len(), 10_001);
+    let (tau, m) = (53, 4);
+    let l = c::largest_lyapunov(
+        &x,
+        Some(0.1),
+        &c::LyapParams {
+            m,
+            tau,
+            theiler: tau * m,
+            traj_len: 10 * tau,
+            ..Default::default()
+        },
+    );
+    let d2 = c::correlation_dimension(
+        &x,
+        &c::D2Params {
+            m,
+            tau,
+            theiler: tau * m,
+            ..Default::default()
+        },
+    );
+    let lam = l.per_second.unwrap();
+    let dim = d2.scaling.as_ref().map(|f| f.slope);
+    println!(
+        "λ = {lam:.5} /s (fit {}–{}), D2 = {dim:?}",
+        l.fit.lo, l.fit.hi
+    );
+    assert!((0.01..=0.1).contains(&lam), "LLE {lam} /s");
+    let dim = dim.expect("no D2 scaling region");
+    assert!((1.4..=1.95).contains(&dim), "D2 {dim}");
+}
