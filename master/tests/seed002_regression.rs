@@ -109,12 +109,12 @@ fn seed002_baseline_is_a_stick_slip_limit_cycle() {
 /// other routes scatter that much (the twist at its own embedding 0.028 /s, two nearby
 /// trajectories of an independent C transcription 0.015–0.018 /s), while a limit cycle gives 0;
 /// D2 within 1.4…1.95, i.e. non-integer and low-dimensional as the paper's 1.8 ± 0.2, and away
-/// from a torus (2) and a cycle (1). Cost: one 1100-s run (~15 s CPU in release).
-#[test]
-fn seed002_chaotic_point_has_a_positive_lle_and_a_fractional_d2() {
+/// from a torus (2) and a cycle (1). Cost: two 1100-s runs (~20 s CPU in release).
+/// λ (per second) and D2 of the top-drive speed over 100–1100 s of `scenario`, thinned to
+/// 10 Hz, at τ = 53, m = 4 (the CLI's Theiler window τ·m and horizon 10 τ).
+fn omega_metrics(scenario: &str, dir: &Path) -> (f64, Option<f64>) {
     use drillcosim_analysis::chaos as c;
-    let dir = tempfile::tempdir().unwrap();
-    let s = run("seed002_lab.toml", 1100.0, &[], dir.path());
+    let s = run(scenario, 1100.0, &[], dir);
     let k0 = s.time.partition_point(|&x| x < 100.0 - 1e-9);
     let x: Vec<f64> = s.values("chain.Omega").unwrap()[k0..]
         .iter()
@@ -146,10 +146,24 @@ fn seed002_chaotic_point_has_a_positive_lle_and_a_fractional_d2() {
     let lam = l.per_second.unwrap();
     let dim = d2.scaling.as_ref().map(|f| f.slope);
     println!(
-        "λ = {lam:.5} /s (fit {}–{}), D2 = {dim:?}",
+        "{scenario}: λ = {lam:.5} /s (fit {}–{}), D2 = {dim:?}",
         l.fit.lo, l.fit.hi
     );
+    (lam, dim)
+}
+
+#[test]
+fn seed002_chaotic_point_has_a_positive_lle_and_a_fractional_d2() {
+    let dir = tempfile::tempdir().unwrap();
+    let (lam, dim) = omega_metrics("seed002_lab.toml", dir.path());
     assert!((0.01..=0.1).contains(&lam), "LLE {lam} /s");
     let dim = dim.expect("no D2 scaling region");
     assert!((1.4..=1.95).contains(&dim), "D2 {dim}");
+    // The same estimators on the baseline limit cycle (reference −0.0040 /s, D2 1.132): λ ≤ 0
+    // within the estimator's spread and D2 ≈ 1, so the bands above do separate chaos from the
+    // cycle it came from.
+    let (lam0, dim0) = omega_metrics("seed002_baseline.toml", dir.path());
+    assert!(lam0 < 0.01, "baseline LLE {lam0} /s");
+    let dim0 = dim0.expect("no D2 scaling region on the baseline");
+    assert!((0.9..1.3).contains(&dim0), "baseline D2 {dim0}");
 }
