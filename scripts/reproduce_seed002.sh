@@ -40,6 +40,13 @@ $dc sweep scenarios/seed002_ty_sweep.toml --parameter rss.dp --from 0 --to 0.8e6
     --out "$out/ty_sweep" --jobs "$jobs" | tail -3
 $dc analyze bifurcation "$out/ty_sweep" -c chain.omega --transient 100 --out "$out" \
     | tee "$out/logs/bifurcation.txt"
+# The same sweep from a start 1e-6 rad/s faster: how fast nearby states separate, point by point.
+sed -e 's/^initial_speed = 3.0$/initial_speed = 3.000001/' -e 's#"\.\./dist/#"../../dist/#' \
+    scenarios/seed002_ty_sweep.toml > "$out/seed002_ty_sweep_twin.toml"
+grep -q '^initial_speed = 3.000001$' "$out/seed002_ty_sweep_twin.toml"
+rm -rf "$out/ty_sweep_twin"
+$dc sweep "$out/seed002_ty_sweep_twin.toml" --parameter rss.dp --from 0 --to 0.8e6 --count 17 \
+    --out "$out/ty_sweep_twin" --jobs "$jobs" | tail -3
 
 # 3. Phase portraits and Poincaré sections (plane omega = 1 rad/s, rising: once per slip) at
 #    named points: 0 (limit cycle), 0.15 MPa (quasi-periodic), 0.5 MPa (chaos), 0.7 MPa (intermittency).
@@ -51,6 +58,10 @@ for k in 0000 0003 0010 0014; do
 done
 $dc analyze poincare "$out/seed002_lab.csv" -c chain.Omega --rate chain.twist \
     --plane chain.omega=1 --from 100 --out "$out/poincare" | tee "$out/logs/poincare_lab.txt"
+
+# 4a. The model's own LLE: a twin run of the chaotic point, started 1e-6 rad/s faster.
+$dc run scenarios/seed002_lab.toml --set chain.initial_speed=3.000001 --out "$out/seed002_lab_twin.csv" \
+    | tee "$out/logs/run_lab_twin.txt"
 
 # 4. Chaos metrics on the chaotic point, 100..1100 s: the paper's embedding on 100,000 points at
 #    100 Hz, then the toolkit's own choice (mutual information, Cao): at 100 Hz (100,000

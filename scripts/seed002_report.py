@@ -84,8 +84,21 @@ lines += ["## Baseline without pads (Fig. 10a): `scenarios/seed002_baseline.toml
 
 # --- route ----------------------------------------------------------------------------------
 rows = sweep_rows()
-table = ["| dp [MPa] | F_steering [N] | stick fraction | ω max [rad/s] | cycles | period mean [s] | period spread (sd) [s] | longest stick-to-stick [s] |",
-         "|---|---|---|---|---|---|---|---|"]
+table = ["| dp [MPa] | F_steering [N] | stick fraction | ω max [rad/s] | cycles | period mean [s] | period spread (sd) [s] | longest stick-to-stick [s] | twin separation 100–200 s → 300–400 s |",
+         "|---|---|---|---|---|---|---|---|---|"]
+
+
+def twin_sep(r):
+    """Largest (Ω, ω, twist) separation from the twin sweep's point over 100–200 s and 300–400 s."""
+    p = os.path.join(out, "ty_sweep_twin", r["file"])
+    if not os.path.exists(p):
+        return "–"
+    a, b2 = load(os.path.join(out, "ty_sweep", r["file"])), load(p)
+    dist = np.sqrt(sum((a[k] - b2[k]) ** 2 for k in ["chain.Omega", "chain.omega", "chain.twist"]))
+    t = a["time"]
+    return f"{dist[(t >= 100) & (t < 200)].max():.1e} → {dist[t >= 300].max():.1e}"
+
+
 sec_x, sec_y = [], []
 for r in rows:
     d = load(os.path.join(out, "ty_sweep", r["file"]))
@@ -95,7 +108,7 @@ for r in rows:
     m = d["time"] > TRANSIENT
     table.append(f"| {dp / 1e6:.2f} | {f:.2f} | {frac:.3f} | {d['chain.omega'][m].max():.2f} | "
                  f"{len(per)} | {per.mean() if len(per) else float('nan'):.2f} | "
-                 f"{per.std() if len(per) else float('nan'):.3f} | {per.max() if len(per) else float('nan'):.1f} |")
+                 f"{per.std() if len(per) else float('nan'):.3f} | {per.max() if len(per) else float('nan'):.1f} | {twin_sep(r)} |")
     # Section: top-drive speed at every rising crossing of ω = 1 rad/s (once per slip phase).
     t, w, W = d["time"], d["chain.omega"], d["chain.Omega"]
     k = np.where((w[:-1] < 1.0) & (w[1:] >= 1.0) & (t[1:] > TRANSIENT))[0]
@@ -141,6 +154,35 @@ for k, name in named:
     lines.append(f"- {name}: {text(f'poincare_{k}.txt').splitlines()[0] if text(f'poincare_{k}.txt') else '–'}")
 lines.append(f"- chaotic point, 1000 s: {text('poincare_lab.txt').splitlines()[0] if text('poincare_lab.txt') else '–'}")
 lines.append("")
+
+# --- twin trajectories: the model's own largest Lyapunov exponent --------------------------
+tw = os.path.join(out, "seed002_lab_twin.csv")
+if os.path.exists(tw):
+    a, b2 = load(os.path.join(out, "seed002_lab.csv")), load(tw)
+    keys = ["chain.Omega", "chain.omega", "chain.twist"]
+    dist = np.sqrt(sum((a[k] - b2[k]) ** 2 for k in keys))
+    t = a["time"]
+    # Envelope: the largest separation in each 10-s window; fit ln(envelope) between its first
+    # passage above 1e-3 and its first passage above 0.3 (saturation is ~1-10).
+    edges = np.arange(0.0, t[-1], 10.0)
+    env = np.array([dist[(t >= e) & (t < e + 10.0)].max() for e in edges])
+    i0 = int(np.argmax(env > 1e-3))
+    i1 = int(np.argmax(env > 0.3))
+    twin = np.polyfit(edges[i0:i1 + 1] + 5.0, np.log(env[i0:i1 + 1]), 1)[0] if i1 > i0 + 2 else float("nan")
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.semilogy(edges + 5.0, env, ".-")
+    ax.axvspan(edges[i0], edges[i1] + 10.0, alpha=0.15)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("max separation in 10 s (Ω, ω, twist)")
+    ax.set_title(f"Twin runs, Δω(0) = 1e-6 rad/s: growth rate {twin:.4f} /s")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "twin_divergence.png"), dpi=110)
+    plt.close(fig)
+    lines += ["## The model's own largest Lyapunov exponent (twin runs, `twin_divergence.png`)", "",
+              f"Two runs of the chaotic point, the second started 1e-6 rad/s faster: the separation "
+              f"grows exponentially from {env[i0]:.1e} ({edges[i0]:.0f} s) to {env[i1]:.2f} "
+              f"({edges[i1]:.0f} s) at **{twin:.4f} /s** ({twin / 100:.6f} per 100-Hz sample), "
+              "then saturates at the attractor's size.", ""]
 
 # --- chaos metrics --------------------------------------------------------------------------
 lines += ["## Chaos metrics at dp = 0.5 MPa (`scenarios/seed002_lab.toml`, 100–1100 s)", "",

@@ -106,8 +106,8 @@ fn seed002_baseline_is_a_stick_slip_limit_cycle() {
 /// τ = 53 samples = 5.3 s, Cao m = 4; `drillcosim analyze chaos … -c chain.Omega --every 10`).
 /// Reference (scripts/reproduce_seed002.sh): λ = 0.0435 /s, D2 = 1.706 (scaling region
 /// r = 0.023…0.074). Bands: λ within 0.01…0.1 /s — the estimates of the same attractor by
-/// other routes scatter that much (the twist at its own embedding 0.028 /s, two nearby
-/// trajectories of an independent C transcription 0.015–0.018 /s), while a limit cycle gives 0;
+/// other routes scatter that much (the twist at its own embedding 0.028 /s; the model's own
+/// exponent from twin runs started 1e-6 rad/s apart, 0.031 /s), while the cycle gives ≤ 0;
 /// D2 within 1.4…1.95, i.e. non-integer and low-dimensional as the paper's 1.8 ± 0.2, and away
 /// from a torus (2) and a cycle (1). Cost: two 1100-s runs (~20 s CPU in release).
 /// λ (per second) and D2 of the top-drive speed over 100–1100 s of `scenario`, thinned to
