@@ -8,16 +8,27 @@
 # The top drive is a torque source with speed droop (stall 0.375 N·m, c_top = 0.01), so a
 # stopped string is not an equilibrium.
 #
-# Findings (see the report for the numbers the run measures):
+# Findings (2 cores shared, ~20 min; the report has every number):
 # - Baseline, no pads (scenarios/seed002_baseline.toml, Fig. 10a): stick-slip limit cycle,
 #   period 12.60 s, stick fraction 0.223 (|omega| < v_s = 0.02 rad/s), speeds up to 10.3 rad/s.
-# - Route as F_steering grows (sweep rss.dp 0..0.8 MPa, F_steering 0.11..4.45 N): the cycle is
-#   modulated by the pad phase (quasi-periodic, cycle-to-cycle period spread < 0.1 s) up to
-#   ~1.2 N; irregular stick-slip (chaos) from ~1.5 N to ~3 N (period spread up to 1.2 s); above
-#   ~3.1 N intermittency: long stick episodes (up to 80 s) broken by bursts of slip.
-# - Chaos metrics at dp = 0.5 MPa (F_steering 2.82 N), 100,000 points at 100 Hz: see report.
-# - Pads forced in time at a fixed Omega_F (phase_mode = 3) do not lead to chaos here (torus,
-#   frequency locking, then collapse onto a small forced chatter); not part of this script.
+# - Route as F_steering grows (sweep rss.dp 0..0.8 MPa = F_steering 0.11..4.45 N; twin runs
+#   started 1e-6 rad/s apart tell regular from chaotic): up to 1.46 N (0.25 MPa) the pads'
+#   3-per-revolution push modulates the cycle, nearby starts stay close (quasi-periodic, a
+#   torus; cycle-to-cycle period spread 0.01-0.10 s, mean period 12.62 -> 12.83 s); at
+#   1.73-2.01 N nearby starts drift apart slowly (the torus breaks up); from 2.28 N (0.40 MPa)
+#   to 3.09 N irregular stick-slip with exponential divergence (chaos; period spread up to 0.34 s);
+#   3.36-3.90 N chaotic intermittency (stick episodes of up to 70 s, stick fraction 0.50-0.77);
+#   4.18-4.45 N the string is mostly stuck (stick fraction 0.79-0.87).
+# - Chaos metrics at dp = 0.5 MPa (F_steering 2.82 N), 100..1100 s: the model's own LLE (twin
+#   runs) 0.031 /s = 0.00031 per 100-Hz sample; toolkit on the top-drive speed at 10 Hz (its
+#   choice tau = 53, m = 4): LLE 0.044 /s, D2 = 1.71 (paper: 0.013, D2 = 1.8); with the paper's
+#   tau = 10, m = 6 at 100 Hz: LLE 0.037 /sample (3.7 /s) on omega — short-time divergence of the
+#   pad chatter, the same embedding gives ~2 /s on the limit cycle — and D2 1.04 on Omega.
+# - Risk (§5): with the paper's embedding the LLE of consecutive 300-s sets rises from ~2 /s
+#   (regular) to ~3.5 /s (chaotic sets), but I_c falls as the pads slow the string, so F_r (eq
+#   27) does not rise: the severity weighting dominates.
+# - Pads forced in time at a fixed Omega_F (phase_mode = 3) stayed regular in our runs (see
+#   scenarios/seed002_ty_sweep.toml); not part of this script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${JOBS:-2}"

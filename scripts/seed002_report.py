@@ -84,19 +84,29 @@ lines += ["## Baseline without pads (Fig. 10a): `scenarios/seed002_baseline.toml
 
 # --- route ----------------------------------------------------------------------------------
 rows = sweep_rows()
-table = ["| dp [MPa] | F_steering [N] | stick fraction | ω max [rad/s] | cycles | period mean [s] | period spread (sd) [s] | longest stick-to-stick [s] | twin separation 100–200 s → 300–400 s |",
-         "|---|---|---|---|---|---|---|---|---|"]
+table = ["| dp [MPa] | F_steering [N] | stick fraction | ω max [rad/s] | cycles | period mean [s] | period spread (sd) [s] | longest stick-to-stick [s] | twin separation 100–200 s → 300–400 s | twin runs |",
+         "|---|---|---|---|---|---|---|---|---|---|"]
 
 
 def twin_sep(r):
-    """Largest (Ω, ω, twist) separation from the twin sweep's point over 100–200 s and 300–400 s."""
+    """Largest (Ω, ω, twist) separation from the twin sweep's point over 100–200 s and
+    300–400 s, and what it says: a cycle or torus keeps nearby starts close (no exponential
+    growth: the phase drift grows at most linearly), chaos separates them to the attractor's
+    size (~1 rad/s)."""
     p = os.path.join(out, "ty_sweep_twin", r["file"])
     if not os.path.exists(p):
-        return "–"
+        return "–", "–"
     a, b2 = load(os.path.join(out, "ty_sweep", r["file"])), load(p)
     dist = np.sqrt(sum((a[k] - b2[k]) ** 2 for k in ["chain.Omega", "chain.omega", "chain.twist"]))
     t = a["time"]
-    return f"{dist[(t >= 100) & (t < 200)].max():.1e} → {dist[t >= 300].max():.1e}"
+    early, late = dist[(t >= 100) & (t < 200)].max(), dist[t >= 300].max()
+    if late > 0.1:
+        kind = "divergent (chaotic)"
+    elif late > 3e-3 or late > 5.0 * early:
+        kind = "slowly divergent"
+    else:
+        kind = "bounded (regular)"
+    return f"{early:.1e} → {late:.1e}", kind
 
 
 sec_x, sec_y = [], []
@@ -108,7 +118,7 @@ for r in rows:
     m = d["time"] > TRANSIENT
     table.append(f"| {dp / 1e6:.2f} | {f:.2f} | {frac:.3f} | {d['chain.omega'][m].max():.2f} | "
                  f"{len(per)} | {per.mean() if len(per) else float('nan'):.2f} | "
-                 f"{per.std() if len(per) else float('nan'):.3f} | {per.max() if len(per) else float('nan'):.1f} | {twin_sep(r)} |")
+                 f"{per.std() if len(per) else float('nan'):.3f} | {per.max() if len(per) else float('nan'):.1f} | {' | '.join(twin_sep(r))} |")
     # Section: top-drive speed at every rising crossing of ω = 1 rad/s (once per slip phase).
     t, w, W = d["time"], d["chain.omega"], d["chain.Omega"]
     k = np.where((w[:-1] < 1.0) & (w[1:] >= 1.0) & (t[1:] > TRANSIENT))[0]
@@ -194,6 +204,29 @@ for name, title in [("chaos_tau10_m6.txt", "ω, paper's τ = 10, m = 6, 100 Hz (
                     ("chaos_auto_omega.txt", "ω, toolkit's own choice, thinned to 10 Hz (10,000 points)"),
                     ("chaos_auto_Omega.txt", "Ω, toolkit's own choice, thinned to 10 Hz (10,000 points)")]:
     lines += [f"### {title}", "", "```", text(name).strip() or "(not run)", "```", ""]
+
+def num(name, pat):
+    return grab(text(name), pat)
+
+
+lle_pat, d2_pat = r"Rosenstein\): ([-\d.]+) per sample, ([-\d.]+) per s", r"D2 = ([\d.]+)"
+tau_pat, m_pat = r"delay τ = (\d+) samples", r"embedding m = (\d+)"
+tw_line = next((ln for ln in lines if "per 100-Hz sample" in ln), "")
+tw_val = grab(tw_line, r"\*\*([-\d.]+) /s\*\*")
+cmp = ["### Beside the paper", "",
+       "| | τ [samples] | m | LLE per sample | LLE per s | D2 |", "|---|---|---|---|---|---|",
+       "| paper, simulation (Table 3 / Fig. 11b, 100 Hz) | 10 | 6 | 0.013 (unit not stated) | – | ≈ 1.8 |"]
+for name, title in [("chaos_tau10_m6.txt", "ω, paper's embedding, 100 Hz"),
+                    ("chaos_Omega_tau10_m6.txt", "Ω, paper's embedding, 100 Hz"),
+                    ("chaos_auto_omega.txt", "ω, toolkit's choice, 10 Hz"),
+                    ("chaos_auto_Omega.txt", "Ω, toolkit's choice, 10 Hz")]:
+    t_ = text(name)
+    m1 = re.search(lle_pat, t_)
+    cmp.append(f"| {title} | {grab(t_, tau_pat)} | {grab(t_, m_pat)} | "
+               f"{m1.group(1) if m1 else '–'} | {m1.group(2) if m1 else '–'} | {grab(t_, d2_pat, 'no plateau')} |")
+cmp.append(f"| twin runs (the model's own exponent) | – | – | {float(tw_val) / 100:.6f} | {tw_val} | – |"
+           if tw_val != "–" else "| twin runs | – | – | – | – | – |")
+lines += cmp + ["", "Toolkit's own choice at 100 Hz: " + (text("chaos_auto_100hz.txt").strip().splitlines() or ["–"])[0], ""]
 
 # --- risk -----------------------------------------------------------------------------------
 r = text("risk.txt")
