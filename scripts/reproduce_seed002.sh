@@ -94,6 +94,8 @@ $dc analyze chaos "$out/seed002_lab.csv" -c chain.Omega --from 100 --every 10 \
 .venv/bin/python scripts/seed002_report.py "$out" concat
 $dc analyze risk "$out/risk_record.csv" -c chain.omega --sets 17 --tau 10 --m 6 \
     --out "$out/risk" | tee "$out/logs/risk.txt"
+$dc analyze risk "$out/risk_record_10hz.csv" -c chain.Omega --accel bha.accel --sets 17 \
+    --tau 53 --m 4 --out "$out/risk" | tee "$out/logs/risk_10hz.txt"
 
 # 6. Figures and the report.
 .venv/bin/python scripts/seed002_report.py "$out"

@@ -46,16 +46,22 @@ def cycles(d, t0=TRANSIENT):
 
 
 if len(sys.argv) > 2 and sys.argv[2] == "concat":
-    parts, t_end = [], 0.0
+    # risk_record.csv: ω at 100 Hz. risk_record_10hz.csv: Ω thinned to 10 Hz and the BHA
+    # acceleration dω/dt (central differences at 100 Hz, then sampled at 10 Hz: the samples
+    # keep its RMS) for the toolkit's embedding of Ω.
+    parts, parts10, t_end = [], [], 0.0
     for r in sweep_rows():
         d = load(os.path.join(out, "ty_sweep", r["file"]))
         m = d["time"] > TRANSIENT
         tt = d["time"][m] - d["time"][m][0] + t_end
         parts.append(np.column_stack([tt, d["chain.omega"][m]]))
+        acc = np.gradient(d["chain.omega"], d["time"])[m]
+        parts10.append(np.column_stack([tt, d["chain.Omega"][m], acc])[::10])
         t_end = tt[-1] + (tt[1] - tt[0])
-    a = np.vstack(parts)
-    np.savetxt(os.path.join(out, "risk_record.csv"), a, delimiter=",",
+    np.savetxt(os.path.join(out, "risk_record.csv"), np.vstack(parts), delimiter=",",
                header="time [s],chain.omega [rad/s]", comments="", fmt="%.10g")
+    np.savetxt(os.path.join(out, "risk_record_10hz.csv"), np.vstack(parts10), delimiter=",",
+               header="time [s],chain.Omega [rad/s],bha.accel [rad/s2]", comments="", fmt="%.10g")
     sys.exit(0)
 
 
@@ -229,17 +235,20 @@ cmp.append(f"| twin runs (the model's own exponent) | – | – | {float(tw_val)
 lines += cmp + ["", "Toolkit's own choice at 100 Hz: " + (text("chaos_auto_100hz.txt").strip().splitlines() or ["–"])[0], ""]
 
 # --- risk -----------------------------------------------------------------------------------
-r = text("risk.txt")
-sets = re.findall(r"set (\d+): LLE ([-\d.eE+]+) 1/s, a_rms ([-\d.eE+]+), I_c ([-\d.eE+]+)", r)
-if sets:
+def risk_section(log, png, title):
+    r = text(log)
+    sets = re.findall(r"set (\d+): LLE ([-\d.eE+]+) 1/s, a_rms ([-\d.eE+]+), I_c ([-\d.eE+]+)", r)
+    if not sets:
+        return []
     fs = [GAIN * float(x["rss.dp"]) + OFFSET for x in rows]
-    lle = [float(s[1]) for s in sets]
-    ic = [float(s[3]) for s in sets]
+    lle = [float(v[1]) for v in sets]
+    ic = [float(v[3]) for v in sets]
     terms = re.search(r"terms \[([^\]]*)\]", r)
     terms = [float(v) for v in terms.group(1).split(",")] if terms else []
     fig, ax = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
     ax[0].plot(fs[:len(lle)], lle, "o-")
-    ax[0].set_ylabel("LLE [1/s] (τ = 10, m = 6)")
+    ax[0].set_ylabel("LLE of the set [1/s]")
+    ax[0].set_title(title, fontsize=9)
     ax[1].plot(fs[:len(ic)], ic, "o-")
     ax[1].set_ylabel("I_c = a_rms^1.5 t_d^0.5")
     if terms:
@@ -247,14 +256,21 @@ if sets:
         ax[2].plot(fs[:len(terms)], np.cumsum(terms), "s-", label="F_r cumulative")
         ax[2].legend()
     ax[2].set_ylabel("F_r")
-    ax[2].set_xlabel("F_steering of the data set [N] (300 s = 30,000 points each)")
+    ax[2].set_xlabel("F_steering of the data set [N] (300 s each)")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "risk_index.png"), dpi=110)
+    fig.savefig(os.path.join(out, png), dpi=110)
     plt.close(fig)
-    lines += ["## Risk workflow of §5 (`risk_index.png`)", "",
-              "The sweep's records (300 s each after the transient) one after the other, "
-              "F_steering rising set by set; `drillcosim analyze risk` with τ = 10, m = 6; "
-              "acceleration = dω/dt.", "", "```", r.strip(), "```", ""]
+    return [f"### {title} (`{png}`)", "", "```", r.strip(), "```", ""]
+
+
+lines += ["## Risk workflow of §5", "",
+          "The sweep's records (300 s each after the transient) one after the other, F_steering "
+          "rising set by set (17 consecutive data sets); `drillcosim analyze risk` gives the LLE "
+          "and I_c of each set and F_r (eq 27).", ""]
+lines += risk_section("risk.txt", "risk_index.png",
+                      "ω at 100 Hz, the paper's τ = 10, m = 6; acceleration dω/dt")
+lines += risk_section("risk_10hz.txt", "risk_index_10hz.png",
+                      "Ω at 10 Hz, the toolkit's τ = 53, m = 4 of the chaotic point; acceleration dω/dt")
 
 # --- field ----------------------------------------------------------------------------------
 fpath = os.path.join(out, "seed002_field.csv")
