@@ -24,9 +24,11 @@
 #   choice tau = 53, m = 4): LLE 0.044 /s, D2 = 1.71 (paper: 0.013, D2 = 1.8); with the paper's
 #   tau = 10, m = 6 at 100 Hz: LLE 0.037 /sample (3.7 /s) on omega — short-time divergence of the
 #   pad chatter, the same embedding gives ~2 /s on the limit cycle — and D2 1.04 on Omega.
-# - Risk (§5): with the paper's embedding the LLE of consecutive 300-s sets rises from ~2 /s
-#   (regular) to ~3.5 /s (chaotic sets), but I_c falls as the pads slow the string, so F_r (eq
-#   27) does not rise: the severity weighting dominates.
+# - Risk (§5) over 17 consecutive 300-s data sets (F_steering rising set by set): with the
+#   paper's embedding the sets' LLE rises from ~2 /s (regular sets) to ~3.5 /s (chaotic sets);
+#   with the toolkit's embedding of Omega at 10 Hz it scatters (-0.09..0.11 /s) on 3000-point
+#   sets. I_c falls (61 -> 8) as the pads slow the string, so F_r (eq 27, weighted by I_c) does
+#   not rise where the motion turns chaotic: the severity weighting dominates.
 # - Pads forced in time at a fixed Omega_F (phase_mode = 3) stayed regular in our runs (see
 #   scenarios/seed002_ty_sweep.toml); not part of this script.
 set -euo pipefail
