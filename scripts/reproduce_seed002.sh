@@ -1,30 +1,36 @@
 #!/usr/bin/env bash
 # Seed 002 ("The chaotic dynamics of drilling") end to end: results/seed002/report.md + figures.
 #
-# Parameter set (MODELS.md "Parameter scale"): LABORATORY scale, scenarios/seed002_lab.toml —
-# the Table 2 chain as printed (TorsionChain params = 0), Table 2 bit/pad constants (r_h 0.1555 m,
-# R 0.0841 m, zeta, e2, mu_s, mu_d), and every force of the bit and the pads scaled by S = 1e-4
-# against the field values (F_w = 10 N, e1 = 1.57e-5/S, eq-18 gain and offset x S, so dp keeps its
-# MPa meaning), T_drive = 0.4 N·m. The field-scale scenario (seed002_rss_chain.toml) is run too
-# (60 s, for reference); the T_Y sweep and the chaos metrics use the laboratory set.
+# Model (issue #11; MODELS.md, fmus/*/README.md): laboratory scale with NO global force scaling —
+# the Table 2 chain as printed (TorsionChain params = 0), the Spanos bit at F_w = 10 N with the
+# stick-step friction law (a real stop), eq 18 read with F_steering in N, the pads driven by the
+# actuator's states (pad_drive = 1) and pushing in turn as the string rotates (phase 3 phi_b).
+# The top drive is a torque source with speed droop (stall 0.375 N·m, c_top = 0.01), so a
+# stopped string is not an equilibrium.
 #
-# Findings (2 cores, ~3 min):
-# - Order -> chaos as T_Y grows (sweep rss.dp 0..30 MPa, F_steering 0.01..16 N): up to 15 MPa the
-#   string slides (omega 8.7 -> 2.7 rad/s) with the pads' 3-per-revolution ripple; the section
-#   at each pad cycle is a small closed curve (a torus: Table 2's C_t = 1e-4 leaves the chain's
-#   internal modes almost undamped), not a single point. Between 15.5 and 16 MPa the motion
-#   falls into irregular stick-slip (omega 0.05 <-> 2.2 rad/s, slip intervals 7..20 s),
-#   kept up to 30 MPa. No period-doubling cascade is seen: the transition is abrupt
-#   (a crisis-like jump once the mean pad torque brings the load near T_drive).
-# - Chaos metrics at dp = 20 MPa, 100,000 points at 100 Hz (1000 s after 100 s):
-#   with the paper's tau = 10, m = 6: LLE 0.048 /sample (4.8 /s), no D2 plateau (the stuck
-#   phases collapse onto one point at 0.1-s embedding windows); with our own embedding (mutual
-#   information tau = 181, Cao m = 8): LLE 0.0088 /sample (0.88 /s), D2 = 1.15.
-#   Paper (simulation): LLE 0.013 (unit not stated), D2 = 1.8. Per sample our 0.0088 is of the
-#   paper's order; per second it is 68x larger. D2 is lower than 1.8 (1.0..1.4 on 300-s windows).
-#   Kaplan-Glass k: 0.97 (tau = 10) / 0.05 (tau = 181); the paper finds 0.5-0.9.
-# - The regression test master/tests/seed002_regression.rs guards the LLE at dp = 20 MPa on
-#   300 s (0.00918 /sample, accepted 0.0060..0.0120) and that dp = 10 MPa stays far below it.
+# Findings (2 cores shared, ~20 min; the report has every number):
+# - Baseline, no pads (scenarios/seed002_baseline.toml, Fig. 10a): stick-slip limit cycle,
+#   period 12.60 s, stick fraction 0.223 (|omega| < v_s = 0.02 rad/s), speeds up to 10.3 rad/s.
+# - Route as F_steering grows (sweep rss.dp 0..0.8 MPa = F_steering 0.11..4.45 N; twin runs
+#   started 1e-6 rad/s apart tell regular from chaotic): up to 1.46 N (0.25 MPa) the pads'
+#   3-per-revolution push modulates the cycle, nearby starts stay close (quasi-periodic, a
+#   torus; cycle-to-cycle period spread 0.01-0.10 s, mean period 12.62 -> 12.83 s); at
+#   1.73-2.01 N nearby starts drift apart slowly (the torus breaks up); from 2.28 N (0.40 MPa)
+#   to 3.09 N irregular stick-slip with exponential divergence (chaos; period spread up to 0.34 s);
+#   3.36-3.90 N chaotic intermittency (stick episodes of up to 70 s, stick fraction 0.50-0.77);
+#   4.18-4.45 N the string is mostly stuck (stick fraction 0.79-0.87).
+# - Chaos metrics at dp = 0.5 MPa (F_steering 2.82 N), 100..1100 s: the model's own LLE (twin
+#   runs) 0.031 /s = 0.00031 per 100-Hz sample; toolkit on the top-drive speed at 10 Hz (its
+#   choice tau = 53, m = 4): LLE 0.044 /s, D2 = 1.71 (paper: 0.013, D2 = 1.8); with the paper's
+#   tau = 10, m = 6 at 100 Hz: LLE 0.037 /sample (3.7 /s) on omega — short-time divergence of the
+#   pad chatter, the same embedding gives ~2 /s on the limit cycle — and D2 1.04 on Omega.
+# - Risk (§5) over 17 consecutive 300-s data sets (F_steering rising set by set): with the
+#   paper's embedding the sets' LLE rises from ~2 /s (regular sets) to ~3.5 /s (chaotic sets);
+#   with the toolkit's embedding of Omega at 10 Hz it scatters (-0.09..0.11 /s) on 3000-point
+#   sets. I_c falls (61 -> 8) as the pads slow the string, so F_r (eq 27, weighted by I_c) does
+#   not rise where the motion turns chaotic: the severity weighting dominates.
+# - Pads forced in time at a fixed Omega_F (phase_mode = 3) stayed regular in our runs (see
+#   scenarios/seed002_ty_sweep.toml); not part of this script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${JOBS:-2}"
@@ -36,35 +42,63 @@ if [ ! -x "$dc" ] || [ ! -f dist/fmi2/TorsionChain.fmu ] || [ ! -f dist/fmi2/Rss
 fi
 mkdir -p "$out/logs"
 
-# 1. The chaotic laboratory point, 1100 s at 100 Hz, and the field-scale scenario (reference).
+# 1. Baseline (no pads), the chaotic point (1100 s at 100 Hz), and the field-scale scenario.
+$dc run scenarios/seed002_baseline.toml | tee "$out/logs/run_baseline.txt"
 $dc run scenarios/seed002_lab.toml | tee "$out/logs/run_lab.txt"
 $dc run scenarios/seed002_rss_chain.toml --out "$out/seed002_field.csv" | tee "$out/logs/run_field.txt"
 
-# 2. T_Y grows: sweep the RSS pressure drop (eq 18: F_steering grows with dp).
+# 2. The steering force grows: sweep the pressure drop (eq 18: F_steering = 5.4275 N/MPa dp + 0.1057 N).
 rm -rf "$out/ty_sweep"
-$dc sweep scenarios/seed002_ty_sweep.toml --parameter rss.dp --from 0 --to 30e6 --count 31 \
+$dc sweep scenarios/seed002_ty_sweep.toml --parameter rss.dp --from 0 --to 0.8e6 --count 17 \
     --out "$out/ty_sweep" --jobs "$jobs" | tail -3
-$dc analyze bifurcation "$out/ty_sweep" -c chain.omega --transient 200 --out "$out" \
+$dc analyze bifurcation "$out/ty_sweep" -c chain.omega --transient 100 --out "$out" \
     | tee "$out/logs/bifurcation.txt"
+# The same sweep from a start 1e-6 rad/s faster: how fast nearby states separate, point by point.
+sed -e 's/^initial_speed = 3.0$/initial_speed = 3.000001/' -e 's#"\.\./dist/#"../../dist/#' \
+    scenarios/seed002_ty_sweep.toml > "$out/seed002_ty_sweep_twin.toml"
+grep -q '^initial_speed = 3.000001$' "$out/seed002_ty_sweep_twin.toml"
+rm -rf "$out/ty_sweep_twin"
+$dc sweep "$out/seed002_ty_sweep_twin.toml" --parameter rss.dp --from 0 --to 0.8e6 --count 17 \
+    --out "$out/ty_sweep_twin" --jobs "$jobs" | tail -3
 
-# 3. Phase portraits along the sequence (omega against its rate), sweep points 0, 10, 16, 20 MPa.
-for k in 0000 0010 0016 0020; do
-    $dc analyze phase "$out/ty_sweep/point_$k.csv" -c chain.omega --from 300 --out "$out/phase" \
+# 3. Phase portraits and Poincaré sections (plane omega = 1 rad/s, rising: once per slip) at
+#    named points: 0 (limit cycle), 0.15 MPa (quasi-periodic), 0.5 MPa (chaos), 0.7 MPa (intermittency).
+for k in 0000 0003 0010 0014; do
+    $dc analyze phase "$out/ty_sweep/point_$k.csv" -c chain.omega --from 100 --out "$out/phase" \
         | tee "$out/logs/phase_$k.txt"
+    $dc analyze poincare "$out/ty_sweep/point_$k.csv" -c chain.Omega --rate chain.twist \
+        --plane chain.omega=1 --from 100 --out "$out/poincare" | tee "$out/logs/poincare_$k.txt"
 done
-$dc analyze phase "$out/seed002_lab.csv" -c chain.omega --from 100 --to 400 --out "$out/phase" \
-    | tee "$out/logs/phase_lab.txt"
+$dc analyze poincare "$out/seed002_lab.csv" -c chain.Omega --rate chain.twist \
+    --plane chain.omega=1 --from 100 --out "$out/poincare" | tee "$out/logs/poincare_lab.txt"
 
-# 4. Chaos metrics on 100,000 points (100 Hz, 100..1100 s): the paper's embedding, then ours.
+# 4a. The model's own LLE: a twin run of the chaotic point, started 1e-6 rad/s faster.
+$dc run scenarios/seed002_lab.toml --set chain.initial_speed=3.000001 --out "$out/seed002_lab_twin.csv" \
+    | tee "$out/logs/run_lab_twin.txt"
+
+# 4. Chaos metrics on the chaotic point, 100..1100 s: the paper's embedding on 100,000 points at
+#    100 Hz, then the toolkit's own choice (mutual information, Cao): at 100 Hz (100,000
+#    points), and thinned to 10 Hz (10,000 points) for the BHA speed and the top-drive speed.
 $dc analyze chaos "$out/seed002_lab.csv" -c chain.omega --tau 10 --m 6 --from 100 \
     --out "$out/chaos_paper_embedding" | tee "$out/logs/chaos_tau10_m6.txt"
-$dc analyze chaos "$out/seed002_lab.csv" -c chain.omega --from 100 \
-    --out "$out/chaos_auto" | tee "$out/logs/chaos_auto.txt"
-for a in 100 400 700; do
-    $dc analyze chaos "$out/seed002_lab.csv" -c chain.omega --tau 181 --m 8 --from $a \
-        --to $((a + 300)) --out "$out/chaos_windows" | tee "$out/logs/chaos_window_$a.txt"
-done
+$dc analyze chaos "$out/seed002_lab.csv" -c chain.Omega --tau 10 --m 6 --from 100 \
+    --out "$out/chaos_paper_embedding" | tee "$out/logs/chaos_Omega_tau10_m6.txt"
+$dc analyze chaos "$out/seed002_lab.csv" -c chain.omega --from 100 --out "$out/chaos_auto" \
+    > "$out/logs/chaos_auto_100hz.txt" 2>&1 || true
+cat "$out/logs/chaos_auto_100hz.txt"
+$dc analyze chaos "$out/seed002_lab.csv" -c chain.omega --from 100 --every 10 \
+    --out "$out/chaos_auto" | tee "$out/logs/chaos_auto_omega.txt"
+$dc analyze chaos "$out/seed002_lab.csv" -c chain.Omega --from 100 --every 10 \
+    --out "$out/chaos_auto" | tee "$out/logs/chaos_auto_Omega.txt"
 
-# 5. Section at every pad cycle, time series, and the report.
+# 5. Risk workflow of §5: the sweep's records one after the other (F_steering rising set by set),
+#    I_c of the BHA acceleration and F_r (eq 27) over the consecutive data sets.
+.venv/bin/python scripts/seed002_report.py "$out" concat
+$dc analyze risk "$out/risk_record.csv" -c chain.omega --sets 17 --tau 10 --m 6 \
+    --out "$out/risk" | tee "$out/logs/risk.txt"
+$dc analyze risk "$out/risk_record_10hz.csv" -c chain.Omega --accel bha.accel --sets 17 \
+    --tau 53 --m 4 --out "$out/risk" | tee "$out/logs/risk_10hz.txt"
+
+# 6. Figures and the report.
 .venv/bin/python scripts/seed002_report.py "$out"
 echo "report: $out/report.md"
