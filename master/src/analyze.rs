@@ -100,13 +100,15 @@ pub enum Analysis {
     Chaos {
         #[command(flatten)]
         input: Input,
-        /// Delay τ in samples (default: first minimum of the mutual information).
+        /// Delay τ in samples (default: the smaller of the first mutual-information minimum
+        /// and the first lag with autocorrelation below 1/e; 1 on a map).
         #[arg(long)]
         tau: Option<usize>,
         /// Embedding dimension (default: Cao's method).
         #[arg(long)]
         m: Option<usize>,
-        /// Theiler window in samples (default: τ·m).
+        /// Theiler window in samples (default: the larger of the mean period and the 1/e
+        /// autocorrelation time).
         #[arg(long)]
         theiler: Option<usize>,
         /// Take every n-th sample first.
@@ -607,76 +609,87 @@ fn chaos(
     let (_, x, label) = window(&s, &input.column, input.from, input.to)?;
     let x: Vec<f64> = x.into_iter().step_by(every.max(1)).collect();
     let dt = s.dt * every.max(1) as f64;
-    let tau = match tau {
-        Some(t) => t,
-        None => c::delay_by_mutual_information(&x, 200.min(x.len() / 10).max(2), 64)
-            .ok_or("no first minimum of the mutual information within 200 lags: give --tau")?,
-    };
-    let m = match m {
-        Some(m) => m,
-        None => c::cao(&x, tau, 12, tau, 0.05)
-            .m
-            .ok_or("Cao's E1 does not settle up to m = 12: give --m")?,
-    };
-    let theiler = theiler.unwrap_or(tau * m);
-    let traj_len = 10 * tau.max(2);
-    // The estimators need enough embedded vectors beyond the Theiler window and the divergence
-    // horizon: refuse clearly rather than fail inside them.
-    let vectors = x.len().saturating_sub((m - 1) * tau);
-    let needed = 2 * theiler + traj_len + 2;
-    if m == 0 || vectors < needed.max(50) {
-        return Err(format!(
-            "{}: {} samples give {vectors} delay vectors (m = {m}, τ = {tau}); the estimators need at least {} (Theiler window {theiler}, divergence horizon {traj_len}): use a longer record, --every to thin a finely sampled one, or smaller --tau/--m/--theiler",
-            input.column,
-            x.len(),
-            needed.max(50)
-        ));
-    }
-    println!("{label}: {} samples at dt = {dt} s; delay τ = {tau} samples, embedding m = {m}, Theiler window {theiler}", x.len());
-    let lle = c::largest_lyapunov(
+    let r = c::analyze(
         &x,
-        Some(dt),
-        &c::LyapParams {
-            m,
+        &c::AutoOptions {
             tau,
+            m,
             theiler,
-            traj_len,
-            ..Default::default()
+            dt: Some(dt),
         },
-    );
+    )
+    .map_err(|e| {
+        format!(
+            "{}: {e} (--every thins a finely sampled record)",
+            input.column
+        )
+    })?;
+    let why_tau = match &r.delay {
+        Some(d) => format!(
+            " (smaller of the first mutual-information minimum {} and the 1/e autocorrelation lag {})",
+            d.mi_minimum.map_or("–".into(), |v| v.to_string()),
+            d.acf_lag.map_or("–".into(), |v| v.to_string())
+        ),
+        None => String::new(),
+    };
+    let why_m = if m.is_some() {
+        ""
+    } else if r.cao_settled {
+        " (Cao)"
+    } else {
+        " (Cao's E1 does not settle up to 10: fallback 10, noise-like)"
+    };
     println!(
-        "  largest Lyapunov exponent (Rosenstein): {:.6} per sample, {:.6} per s (fit over steps {}–{}, {} reference points)",
+        "{label}: {} samples at dt = {dt} s; delay τ = {}{why_tau}, embedding m = {}{why_m}, Theiler window {} (mean period {:.1} samples)",
+        x.len(),
+        r.tau,
+        r.m,
+        r.theiler,
+        r.mean_period
+    );
+    let lle = &r.lyapunov;
+    println!(
+        "  largest Lyapunov exponent (Rosenstein): {:.6} per sample, {:.6} per s (linear region: steps {}–{} of {}, {} reference points)",
         lle.per_sample,
         lle.per_second.unwrap_or(f64::NAN),
         lle.fit.lo,
         lle.fit.hi,
+        lle.curve.len(),
         lle.refs
     );
-    let d2 = c::correlation_dimension(
-        &x,
-        &c::D2Params {
-            m,
-            tau,
-            theiler,
-            ..Default::default()
-        },
-    );
-    match &d2.scaling {
-        Some(f) => println!("  correlation dimension D2 = {:.4} (scaling region r = {:.4e} … {:.4e})", f.slope, d2.radii[f.lo], d2.radii[f.hi]),
-        None => println!("  correlation dimension: no scaling region (no finite D2 plateau: noise-like at this m)"),
-    }
-    let kg = c::kaplan_glass_test(&x, m.min(4), tau, 8, 1);
-    println!("  Kaplan–Glass determinism κ = {:.3} (shuffled surrogate {:.3}; excess {:.3}: ≈0 random, →1 deterministic)", kg.data.kappa, kg.surrogate.kappa, kg.excess);
-    let cp = c::cross_prediction(&x, m, tau, 5, 4, 1, theiler);
+    let d2_line = |d: &c::CorrelationDimension, m: usize| match &d.scaling {
+        Some(f) => format!(
+            "D2 = {:.4} at m = {m} (scaling region r = {:.4e} … {:.4e})",
+            f.slope, d.radii[f.lo], d.radii[f.hi]
+        ),
+        None => format!("no scaling region at m = {m}"),
+    };
     println!(
-        "  cross-prediction over 5 segments: mean δ {:.4}, max {:.4} → {}",
+        "  correlation dimension: {}; {}: {}",
+        d2_line(&r.d2, r.m),
+        d2_line(&r.d2_check, r.m + 2),
+        if r.low_dimensional {
+            "saturates with m: low-dimensional"
+        } else {
+            "does not saturate with m: not low-dimensional (noise-like)"
+        }
+    );
+    let kg = c::kaplan_glass_test(&x, r.m.min(4), r.tau, 8, 1);
+    println!("  Kaplan–Glass determinism κ = {:.3} (shuffled surrogate {:.3}; excess {:.3}: ≈0 random, →1 deterministic)", kg.data.kappa, kg.surrogate.kappa, kg.excess);
+    let cp = &r.stationarity;
+    println!(
+        "  cross-prediction over {} segments ({} steps ahead): mean δ {:.4}, max {:.4}; largest segment interaction ×{:.2} → {} (seed 002's max < 2 × mean: {})",
+        cp.segments,
+        r.tau,
         cp.mean,
         cp.max,
+        cp.interaction.exp(),
         if cp.stationary {
-            "stationary (max < 2 × mean)"
+            "stationary (< ×2)"
         } else {
             "not stationary"
-        }
+        },
+        if cp.seed_criterion { "yes" } else { "no" }
     );
     let dir = out_dir(&input.out)?;
     let name = input.tag();
@@ -684,32 +697,55 @@ fn chaos(
         .curve
         .iter()
         .enumerate()
+        .filter(|(_, y)| y.is_finite())
         .map(|(k, y)| (k as f64 * dt, *y))
         .collect();
+    let f = lle.fit;
+    let fitted: Vec<(f64, f64)> = [f.lo, f.hi]
+        .iter()
+        .map(|&k| (k as f64 * dt, f.intercept + f.slope * k as f64))
+        .collect();
     save(
-        &plot::line_figure(
+        &Figure::new(
             &format!("{label} — mean log divergence (Rosenstein)"),
             "time [s]",
             "<ln d(t)>",
-            &curve,
+        )
+        .line(Some("<ln d>"), curve)
+        .line(
+            Some(&format!(
+                "fit over the linear region: λ = {:.4} /s",
+                lle.per_second.unwrap_or(f64::NAN)
+            )),
+            fitted,
         ),
         &dir,
         &format!("{name}_lle"),
     )?;
-    let cr: Vec<(f64, f64)> = d2
-        .radii
-        .iter()
-        .zip(&d2.c)
-        .filter(|(_, c)| **c > 0.0)
-        .map(|(r, c)| (*r, *c))
-        .collect();
-    save(
-        &plot::scatter_figure(&format!("{label} — correlation sum"), "r", "C(r)", &cr)
-            .log_x()
-            .log_y(),
-        &dir,
-        &format!("{name}_d2"),
-    )
+    let cr = |d: &c::CorrelationDimension| -> Vec<(f64, f64)> {
+        d.radii
+            .iter()
+            .zip(&d.c)
+            .filter(|(_, c)| **c > 0.0)
+            .map(|(r, c)| (*r, *c))
+            .collect()
+    };
+    let mut fig = Figure::new(&format!("{label} — correlation sum"), "r", "C(r)")
+        .points(Some(&format!("m = {}", r.m)), cr(&r.d2), 2)
+        .points(Some(&format!("m = {}", r.m + 2)), cr(&r.d2_check), 2);
+    for (d, m) in [(&r.d2, r.m), (&r.d2_check, r.m + 2)] {
+        if let Some(f) = d.scaling {
+            let line: Vec<(f64, f64)> = [f.lo, f.hi]
+                .iter()
+                .map(|&k| (d.radii[k], (f.intercept + f.slope * d.radii[k].ln()).exp()))
+                .collect();
+            fig = fig.line(
+                Some(&format!("scaling region, m = {m}: D2 = {:.3}", f.slope)),
+                line,
+            );
+        }
+    }
+    save(&fig.log_x().log_y(), &dir, &format!("{name}_d2"))
 }
 
 fn risk(

@@ -191,3 +191,61 @@ fn chaos_metrics_of_the_logistic_map_and_the_risk_index() {
     assert!(ok, "{stderr}");
     assert!(stdout.contains("risk index F_r ="), "{stdout}");
 }
+
+#[test]
+fn chaos_with_no_options_on_the_henon_map() {
+    // The case: the old default delay (first MI minimum) was τ = 25 here, LLE 7.7e-4.
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("henon.csv");
+    let mut text = String::from("time [s],x [1]\n");
+    let (mut x, mut y) = (0.1f64, 0.1f64);
+    for n in 0..11_000 {
+        let xn = 1.0 - 1.4 * x * x + y;
+        y = 0.3 * x;
+        x = xn;
+        if n >= 1000 {
+            text.push_str(&format!("{},{x}\n", n - 1000));
+        }
+    }
+    std::fs::write(&csv, text).unwrap();
+    let out = dir.path().join("plots");
+    let (ok, stdout, stderr) = drillcosim(&[
+        "analyze",
+        "chaos",
+        csv.to_str().unwrap(),
+        "-c",
+        "x",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.contains("delay τ = 1 "), "{stdout}");
+    let num_after = |key: &str| -> f64 {
+        let l = stdout.lines().find(|l| l.contains(key)).unwrap();
+        let rest = &l[l.find(key).unwrap() + key.len()..];
+        rest.trim_start_matches([':', ' ', '='])
+            .split_whitespace()
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    // Literature: LLE 0.4189 per iteration, D2 1.21; the goal tolerances (10 %, 0.15).
+    let lle = num_after("exponent (Rosenstein)");
+    let d2 = num_after("D2 =");
+    assert!((lle - 0.4189).abs() < 0.1 * 0.4189, "{stdout}");
+    assert!((d2 - 1.21).abs() < 0.15, "{stdout}");
+    assert!(
+        stdout.contains("low-dimensional") && stdout.contains("→ stationary"),
+        "{stdout}"
+    );
+    assert!(out.join("henon_x_lle.svg").is_file() && out.join("henon_x_d2.png").is_file());
+    // The plots carry the fitted line and the scaling region.
+    let svg = std::fs::read_to_string(out.join("henon_x_lle.svg")).unwrap();
+    assert!(
+        svg.contains("linear region"),
+        "no fit in the divergence plot"
+    );
+    let svg = std::fs::read_to_string(out.join("henon_x_d2.svg")).unwrap();
+    assert!(svg.contains("scaling region"), "no fit in the C(r) plot");
+}

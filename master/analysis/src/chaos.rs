@@ -17,6 +17,7 @@
 //! (forward embedding, Euclidean norm, strict `d < r`, Rosenstein's curve as a mean of logs),
 //! so `tests/python/test_chaos_vs_nolds.py` can compare like with like.
 
+mod auto;
 mod determinism;
 mod dimension;
 mod embed;
@@ -27,6 +28,10 @@ mod severity;
 #[cfg(test)]
 mod tests;
 
+pub use auto::{
+    analyze, autocorrelation, choose_delay, linear_region, lyapunov_auto, mean_period,
+    stationarity_test, AutoOptions, ChaosReport, DelayChoice,
+};
 pub use determinism::{
     cross_prediction, kaplan_glass, kaplan_glass_test, CrossPrediction, DeterminismTest,
     KaplanGlass,

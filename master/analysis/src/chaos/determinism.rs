@@ -116,9 +116,30 @@ pub struct CrossPrediction {
     pub min: f64,
     /// Maximum δ_gh.
     pub max: f64,
-    /// Stationary by the seed's criterion: max δ_gh < 2 × mean ("the maximal cross-prediction
-    /// error is not one time larger than the average").
+    /// The seed's criterion: max δ_gh < 2 × mean ("the maximal cross-prediction error is not
+    /// one time larger than the average"). It reads segment-to-segment sampling spread as
+    /// non-stationarity: on 30k points of the (stationary) Lorenz flow max/mean is 2.1.
+    pub seed_criterion: bool,
+    /// Largest |interaction| of ln δ_gh after removing a row effect (how good segment g is as
+    /// a predictor) and a column effect (how hard segment h is to predict), i.e. the residual
+    /// of the additive two-way model ln δ_gh = a_g + b_h + e_gh.
+    pub interaction: f64,
+    /// Stationary: `interaction` < ln 2 — no pair of segments predicts the other more than a
+    /// factor 2 worse than their own qualities explain. A change of dynamics makes the old
+    /// segments poor predictors of the new ones only (an interaction); Lorenz gives 0.38,
+    /// Hénon followed by noise 1.2.
     pub stationary: bool,
+}
+
+/// Max |e_gh| of the additive two-way model of ln δ (S×S, row-major).
+fn log_interaction(errors: &[f64], s: usize) -> f64 {
+    let l: Vec<f64> = errors.iter().map(|e| e.max(1e-300).ln()).collect();
+    let all = l.iter().sum::<f64>() / l.len() as f64;
+    let row = |g: usize| (0..s).map(|h| l[g * s + h]).sum::<f64>() / s as f64;
+    let col = |h: usize| (0..s).map(|g| l[g * s + h]).sum::<f64>() / s as f64;
+    (0..s * s)
+        .map(|gh| (l[gh] - row(gh / s) - col(gh % s) + all).abs())
+        .fold(0.0, f64::max)
 }
 
 /// Cross-prediction stationarity test: the series is cut into `segments` non-overlapping
@@ -173,13 +194,16 @@ pub fn cross_prediction(
     let meanerr = errors.iter().sum::<f64>() / errors.len() as f64;
     let min = errors.iter().cloned().fold(f64::INFINITY, f64::min);
     let max = errors.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let interaction = log_interaction(&errors, segments);
     CrossPrediction {
         segments,
-        errors,
         mean: meanerr,
         min,
         max,
-        stationary: max < 2.0 * meanerr,
+        seed_criterion: max < 2.0 * meanerr,
+        interaction,
+        stationary: interaction < std::f64::consts::LN_2,
+        errors,
     }
 }
 

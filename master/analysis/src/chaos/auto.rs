@@ -1,0 +1,318 @@
+//! Defaults that work on any series: the delay, dimension, Theiler window, divergence horizon
+//! and fit windows chosen from the data, so that `drillcosim analyze chaos` with no options
+//! gives the literature's numbers on maps and flows alike (see `tests.rs`, `auto_*`).
+//!
+//! - Delay τ: the smaller of the first minimum of the mutual information and the first lag
+//!   where the autocorrelation falls below 1/e. On a map the autocorrelation is already small at
+//!   lag 1, so τ = 1 (the MI of a map has no meaningful minimum: its histogram noise makes
+//!   "first minimum" land anywhere, e.g. τ = 25 on Hénon); on a finely sampled flow the MI
+//!   minimum comes first (Lorenz), on a near-sinusoidal flow the 1/e lag (Rössler).
+//! - Theiler window: the larger of the mean period (1 / mean frequency of the power
+//!   spectrum, as nolds' `min_tsep`) and the 1/e autocorrelation time, so that temporally
+//!   correlated neighbours never pass for dynamical ones (Theiler 1986; what makes AR(1) noise
+//!   look low-dimensional otherwise).
+//! - Dimension m: Cao's E1 (tolerance 0.05); where E1 never settles, m = 10.
+//! - Divergence horizon: grown (doubling) until the mean log divergence has saturated, i.e.
+//!   the fitted line ends well before the horizon and the curve is flat after it.
+//! - LLE fit window: [`linear_region`], the longest stretch of the rising curve whose local
+//!   slope (smoothed over about half a mean period) stays within ±`rel_tol` of its mean; the
+//!   early steep part (neighbours turning into the unstable direction) and the plateau both
+//!   fall outside it.
+//! - D2: the Grassberger–Procaccia scaling region at m, and again at m + 2; the dimension is
+//!   called low when a plateau exists at both and they agree (saturation with m): noise gives
+//!   slopes that follow m.
+
+use super::determinism::{cross_prediction, CrossPrediction};
+use super::dimension::{correlation_dimension, CorrelationDimension, D2Params};
+use super::embed::{cao, first_minimum, mutual_information};
+use super::fit::{fit_line, flat_slope_range, LineFit};
+use super::lyapunov::{largest_lyapunov, LyapFit, LyapParams, Lyapunov};
+use realfft::RealFftPlanner;
+
+/// Normalised autocorrelation r(k) = Σ (x_t − x̄)(x_{t+k} − x̄) / Σ (x_t − x̄)², k = 0 … max_lag.
+pub fn autocorrelation(x: &[f64], max_lag: usize) -> Vec<f64> {
+    let n = x.len();
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let d: Vec<f64> = x.iter().map(|v| v - mean).collect();
+    let var: f64 = d.iter().map(|v| v * v).sum();
+    (0..=max_lag.min(n.saturating_sub(1)))
+        .map(|k| {
+            let s: f64 = d[..n - k].iter().zip(&d[k..]).map(|(a, b)| a * b).sum();
+            if var > 0.0 {
+                s / var
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
+/// Mean period in samples: 1 / (power-weighted mean frequency) of the one-sided periodogram
+/// of the mean-removed series (nolds' `min_tsep` rule). A map with a flat spectrum gives ≈ 4.
+pub fn mean_period(x: &[f64]) -> f64 {
+    let n = x.len();
+    if n < 4 {
+        return 1.0;
+    }
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let mut buf: Vec<f64> = x.iter().map(|v| v - mean).collect();
+    let fft = RealFftPlanner::<f64>::new().plan_fft_forward(n);
+    let mut out = fft.make_output_vec();
+    if fft.process(&mut buf, &mut out).is_err() {
+        return 1.0;
+    }
+    let (mut sp, mut sfp) = (0.0, 0.0);
+    for (k, c) in out.iter().enumerate().skip(1) {
+        let p = c.norm_sqr();
+        sp += p;
+        sfp += p * k as f64 / n as f64;
+    }
+    if sfp > 0.0 {
+        sp / sfp
+    } else {
+        n as f64
+    }
+}
+
+/// Why a delay was chosen.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DelayChoice {
+    /// The delay in samples.
+    pub tau: usize,
+    /// First minimum of the mutual information, if any within the lags looked at.
+    pub mi_minimum: Option<usize>,
+    /// First lag with autocorrelation below 1/e, if any.
+    pub acf_lag: Option<usize>,
+}
+
+/// The delay: min(first MI minimum, first lag with autocorrelation < 1/e), lags up to
+/// `max_lag`; `None` when neither exists (a series correlated beyond `max_lag`).
+pub fn choose_delay(x: &[f64], max_lag: usize) -> Option<DelayChoice> {
+    let mi = mutual_information(x, max_lag, 64);
+    let mi_minimum = first_minimum(&mi);
+    let acf = autocorrelation(x, max_lag);
+    let acf_lag = (1..acf.len()).find(|&k| acf[k] < (-1.0f64).exp());
+    let tau = match (mi_minimum, acf_lag) {
+        (Some(a), Some(b)) => a.min(b),
+        (Some(a), None) => a,
+        (None, Some(b)) => b,
+        (None, None) => return None,
+    };
+    Some(DelayChoice {
+        tau: tau.max(1),
+        mi_minimum,
+        acf_lag,
+    })
+}
+
+/// The linear region of a mean log-divergence curve and the line fitted over it.
+///
+/// Local slopes are centred differences over ±`half_width` steps. The saturation level is the
+/// curve's maximum; only the rising part below 90 % of the rise from the start counts. Within
+/// it, the fit window is the longest run of at least `min_len` steps whose slopes stay within
+/// ±`rel_tol` (relative) of their mean (ties: the flatter one). Without such a run (a curve
+/// too short or too noisy) the line is fitted over the whole rising part.
+pub fn linear_region(curve: &[f64], half_width: usize, min_len: usize, rel_tol: f64) -> LineFit {
+    let ks: Vec<f64> = (0..curve.len()).map(|k| k as f64).collect();
+    let first = curve
+        .iter()
+        .position(|v| v.is_finite())
+        .expect("no finite divergence values");
+    let last = first
+        + curve[first..]
+            .iter()
+            .take_while(|v| v.is_finite())
+            .count()
+            .saturating_sub(1);
+    if last <= first + 1 {
+        return fit_line(&ks, curve, first, last.max(first + 1).min(curve.len() - 1));
+    }
+    let y = &curve[first..=last];
+    let n = y.len();
+    let (kmax, ymax) =
+        y.iter().enumerate().fold(
+            (0, f64::NEG_INFINITY),
+            |a, (k, &v)| if v > a.1 { (k, v) } else { a },
+        );
+    let y0 = y[0];
+    let ceiling = y0 + 0.9 * (ymax - y0);
+    // The rising part: up to the first point above the ceiling.
+    let end = (0..=kmax).find(|&k| y[k] > ceiling).unwrap_or(kmax).max(1);
+    let h = half_width.max(1);
+    let slopes: Vec<f64> = (0..=end)
+        .map(|k| {
+            let (a, b) = (k.saturating_sub(h), (k + h).min(n - 1));
+            (y[b] - y[a]) / (b - a) as f64
+        })
+        .collect();
+    let positive = |k: usize| slopes[k] > 0.0;
+    match flat_slope_range(&slopes, min_len.max(2), rel_tol, positive) {
+        Some((lo, hi)) => fit_line(&ks, curve, first + lo, first + hi),
+        None => fit_line(&ks, curve, first, first + end),
+    }
+}
+
+/// What the caller fixes; everything left `None` is chosen from the data.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct AutoOptions {
+    /// Delay τ in samples.
+    pub tau: Option<usize>,
+    /// Embedding dimension m.
+    pub m: Option<usize>,
+    /// Theiler window in samples.
+    pub theiler: Option<usize>,
+    /// Sampling step (s) for per-second exponents.
+    pub dt: Option<f64>,
+}
+
+/// Everything `analyze chaos` reports, with the choices made.
+#[derive(Clone, Debug)]
+pub struct ChaosReport {
+    /// Delay used, and why (`None` when given).
+    pub tau: usize,
+    pub delay: Option<DelayChoice>,
+    /// Embedding dimension used; `cao_settled` is false when Cao's E1 never levelled off and
+    /// the fallback m = 10 was used.
+    pub m: usize,
+    pub cao_settled: bool,
+    /// Theiler window used.
+    pub theiler: usize,
+    /// Mean period in samples.
+    pub mean_period: f64,
+    /// Rosenstein LLE with the fit window found by [`linear_region`].
+    pub lyapunov: Lyapunov,
+    /// D2 at m and at m + 2.
+    pub d2: CorrelationDimension,
+    pub d2_check: CorrelationDimension,
+    /// True when both have a scaling region and agree within 0.1 + 0.05·D2 (saturation).
+    pub low_dimensional: bool,
+    /// Cross-prediction stationarity test.
+    pub stationarity: CrossPrediction,
+}
+
+/// The LLE with a divergence horizon grown until the curve saturates (doubling from
+/// max(20, 4 mean periods) up to a quarter of the vectors) and the fit over [`linear_region`].
+pub fn lyapunov_auto(
+    x: &[f64],
+    dt: Option<f64>,
+    m: usize,
+    tau: usize,
+    theiler: usize,
+    mean_period: f64,
+) -> Lyapunov {
+    let vectors = x.len().saturating_sub((m - 1) * tau);
+    let cap = (vectors / 4).max(8);
+    let mut traj_len = ((4.0 * mean_period).ceil() as usize).max(20).min(cap);
+    // Smooth the local slopes over about half a mean period (a flow's divergence curve carries
+    // the orbit's modulation), at least ±1 step; windows at least a mean period long.
+    let half = ((mean_period / 4.0).round() as usize).max(1);
+    let min_len = ((mean_period).round() as usize).max(4);
+    loop {
+        let p = LyapParams {
+            m,
+            tau,
+            theiler,
+            traj_len,
+            max_refs: Some(5000),
+            fit: LyapFit::Range(0, 1),
+        };
+        let mut l = largest_lyapunov(x, dt, &p);
+        let fit = linear_region(&l.curve, half, min_len, 0.2);
+        l.fit = fit;
+        l.per_sample = fit.slope;
+        l.per_second = dt.map(|dt| fit.slope / dt);
+        // Saturated: after the fit window the curve rises by less than a third of what the
+        // line would predict over the rest of the horizon.
+        let n = l.curve.len();
+        let rest = (n - 1 - fit.hi) as f64;
+        let rise_after = l.curve[n - 1] - l.curve[fit.hi];
+        let saturated = rest >= 0.3 * n as f64 && rise_after < 0.34 * fit.slope * rest;
+        if saturated || traj_len >= cap {
+            return l;
+        }
+        traj_len = (traj_len * 2).min(cap);
+    }
+}
+
+/// The full analysis with defaults chosen from the data (see the module documentation).
+pub fn analyze(x: &[f64], opts: &AutoOptions) -> Result<ChaosReport, String> {
+    if x.len() < 500 {
+        return Err(format!(
+            "{} samples: the chaos metrics need at least 500",
+            x.len()
+        ));
+    }
+    let max_lag = 200.min(x.len() / 10).max(2);
+    let (tau, delay) = match opts.tau {
+        Some(t) => (t.max(1), None),
+        None => {
+            let d = choose_delay(x, max_lag).ok_or(format!(
+                "neither a mutual-information minimum nor an autocorrelation below 1/e within {max_lag} lags: give --tau"
+            ))?;
+            (d.tau, Some(d))
+        }
+    };
+    let period = mean_period(x);
+    let acf = autocorrelation(x, max_lag);
+    let decorrelation = (1..acf.len())
+        .find(|&k| acf[k] < (-1.0f64).exp())
+        .unwrap_or(max_lag);
+    let theiler = opts
+        .theiler
+        .unwrap_or_else(|| (period.ceil() as usize).max(decorrelation));
+    let (m, cao_settled) = match opts.m {
+        Some(m) => (m.max(1), true),
+        None => {
+            let c = cao(x, tau, 10, theiler.min(x.len() / 20), 0.05);
+            match c.m {
+                Some(m) => (m, true),
+                None => (10, false),
+            }
+        }
+    };
+    let vectors = x.len().saturating_sub((m + 1) * tau);
+    if vectors < 2 * theiler + 100 {
+        return Err(format!(
+            "{} samples give {vectors} delay vectors at m = {m}, τ = {tau}; with a Theiler window of {theiler} the estimators need at least {}: a longer record, or smaller --tau/--m/--theiler",
+            x.len(),
+            2 * theiler + 100
+        ));
+    }
+    let lyapunov = lyapunov_auto(x, opts.dt, m, tau, theiler, period);
+    let d2p = |m| D2Params {
+        m,
+        tau,
+        theiler,
+        ..D2Params::default()
+    };
+    let d2 = correlation_dimension(x, &d2p(m));
+    let d2_check = correlation_dimension(x, &d2p(m + 2));
+    let low_dimensional = match (d2.d2, d2_check.d2) {
+        (Some(a), Some(b)) => (a - b).abs() <= 0.1 + 0.05 * a,
+        _ => false,
+    };
+    let stationarity = stationarity_test(x, m, tau, theiler);
+    Ok(ChaosReport {
+        tau,
+        delay,
+        m,
+        cao_settled,
+        theiler,
+        mean_period: period,
+        lyapunov,
+        d2,
+        d2_check,
+        low_dimensional,
+        stationarity,
+    })
+}
+
+/// Cross-prediction over 5 segments, predicting τ steps ahead (about a quarter period on a
+/// flow, one step on a map: an error dominated by the dynamics, not by interpolation noise)
+/// from the 4 nearest neighbours.
+pub fn stationarity_test(x: &[f64], m: usize, tau: usize, theiler: usize) -> CrossPrediction {
+    let segments = 5;
+    let seg = x.len() / segments;
+    let theiler = theiler.min(seg / 8);
+    cross_prediction(x, m, tau, segments, 4, tau.max(1), theiler)
+}
