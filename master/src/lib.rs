@@ -35,12 +35,36 @@ pub fn run_with(
     out: &Path,
     progress: &mut dyn FnMut(usize),
 ) -> Result<algorithm::Stats, String> {
+    run_with_end_state(plan, overrides, out, progress).map(|(stats, _)| stats)
+}
+
+/// As [`run_with`], and returns the end values of every instance's continuous states (the
+/// variables its `derivative` attributes name, i.e. the ModelStructure's states) as
+/// `("instance.variable", value)`: what a continuation sweep starts the next point from. Only
+/// the continuous states are carried: an FMU's other internal memory starts afresh.
+pub fn run_with_end_state(
+    plan: &Plan,
+    overrides: &[scenario::Override],
+    out: &Path,
+    progress: &mut dyn FnMut(usize),
+) -> Result<(algorithm::Stats, Vec<(String, f64)>), String> {
+    use slave::Unit;
     let mut units = instantiate(plan, overrides)?;
     let stats = run_units(plan, &mut units, out, progress)?;
+    let mut end = Vec::new();
+    for (inst, u) in plan.instances.iter().zip(units.iter_mut()) {
+        let vars = inst.fmu.md().state_variables();
+        let vrs: Vec<u32> = vars.iter().map(|v| v.value_reference).collect();
+        let mut x = vec![0.0; vrs.len()];
+        u.get(&vrs, &mut x)?;
+        for (v, x) in vars.iter().zip(x) {
+            end.push((format!("{}.{}", inst.name, v.name), x));
+        }
+    }
     for u in &mut units {
         u.terminate()?;
     }
-    Ok(stats)
+    Ok((stats, end))
 }
 
 /// What [`run_profiled`] measured.

@@ -39,6 +39,11 @@ enum Command {
         /// Override a start value: instance.variable=value (repeatable).
         #[arg(long = "set", value_name = "INSTANCE.VARIABLE=VALUE")]
         set: Vec<String>,
+        /// Write the end values of the continuous states to this file, one
+        /// `instance.variable=value` per line (exact digits): `--set` arguments for the next run
+        /// of a continuation (scripts/dask_sweep.py).
+        #[arg(long, value_name = "FILE")]
+        save_state: Option<PathBuf>,
     },
     /// Run a scenario once per value of one start value, in parallel; one CSV per point plus
     /// index.csv in the output folder.
@@ -60,6 +65,25 @@ enum Command {
         /// Parallel runs (default: all cores).
         #[arg(long)]
         jobs: Option<usize>,
+        /// Continuation: none (every point from the initial state), up, down or both (each
+        /// point from the previous point's end state; branches up and down show hysteresis).
+        #[arg(long, default_value = "none")]
+        continuation: drillcosim::sweep::Continuation,
+        /// Initial states per point (per branch with --continuation): member 0 the scenario's,
+        /// the others drawn from the --perturb ranges (seeded, reproducible).
+        #[arg(long, default_value_t = 1)]
+        ensemble: usize,
+        /// A start value drawn uniformly for ensemble members ≥ 1: instance.variable=lo:hi
+        /// (repeatable).
+        #[arg(
+            long,
+            value_name = "INSTANCE.VARIABLE=LO:HI",
+            allow_hyphen_values = true
+        )]
+        perturb: Vec<String>,
+        /// Seed of the ensemble draws.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
     },
     /// Analyse a results CSV or a sweep folder: spectra, spectrograms, bands, phase portraits,
     /// Poincaré sections, bifurcation diagrams (PNG + SVG plots).
@@ -107,6 +131,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             quiet,
             profile,
             set,
+            save_state,
         } => {
             let plan = scenario::load(&scenario).map_err(Failure::Input)?;
             let overrides = set
@@ -160,11 +185,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     drillcosim::run_profiled(&plan, &out, &mut tick).map_err(Failure::Run)?;
                 (s, Some(b))
             } else {
-                (
-                    drillcosim::run_with(&plan, &overrides, &out, &mut tick)
-                        .map_err(Failure::Run)?,
-                    None,
-                )
+                let (s, end) = drillcosim::run_with_end_state(&plan, &overrides, &out, &mut tick)
+                    .map_err(Failure::Run)?;
+                if let Some(path) = &save_state {
+                    let text: String = end.iter().map(|(k, v)| format!("{k}={v:?}\n")).collect();
+                    std::fs::write(path, text)
+                        .map_err(|e| Failure::Run(format!("{}: {e}", path.display())))?;
+                }
+                (s, None)
             };
             let total = start.elapsed().as_secs_f64();
             bar.finish_and_clear();
@@ -217,15 +245,40 @@ fn run(cli: Cli) -> Result<(), Failure> {
             count,
             out,
             jobs,
+            continuation,
+            ensemble,
+            perturb,
+            seed,
         } => {
             let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            let ensemble = drillcosim::sweep::Ensemble {
+                members: ensemble.max(1),
+                ranges: perturb
+                    .iter()
+                    .map(|p| drillcosim::sweep::parse_range(p))
+                    .collect::<Result<_, _>>()
+                    .map_err(Failure::Input)?,
+                seed,
+            };
+            if ensemble.members > 1 && ensemble.ranges.is_empty() {
+                return Err(Failure::Input(
+                    "--ensemble > 1 needs at least one --perturb range".into(),
+                ));
+            }
             let stem = scenario
                 .file_stem()
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_default();
             let dir = out.unwrap_or_else(|| PathBuf::from("results").join(format!("{stem}_sweep")));
             let values = drillcosim::sweep::linspace(from, to, count);
-            let bar = indicatif::ProgressBar::new(values.len() as u64);
+            let runs = values.len()
+                * ensemble.members
+                * if continuation == drillcosim::sweep::Continuation::Both {
+                    2
+                } else {
+                    1
+                };
+            let bar = indicatif::ProgressBar::new(runs as u64);
             bar.set_style(
                 indicatif::ProgressStyle::with_template(
                     "{bar:40} {pos}/{len} runs, {elapsed} (eta {eta})",
@@ -239,9 +292,15 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let start = std::time::Instant::now();
             let results = pool
                 .install(|| {
-                    drillcosim::sweep::run(&plan, &parameter, &values, &dir, &|k| {
-                        bar.set_position(k as u64)
-                    })
+                    drillcosim::sweep::run_sweep(
+                        &plan,
+                        &parameter,
+                        &values,
+                        continuation,
+                        &ensemble,
+                        &dir,
+                        &|k| bar.set_position(k as u64),
+                    )
                 })
                 .map_err(Failure::Input)?;
             bar.finish_and_clear();

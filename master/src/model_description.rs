@@ -192,6 +192,16 @@ impl ModelDescription {
             .find(|v| v.name == name)
     }
 
+    /// The continuous states: the variables that `derivative` attributes name (1-based
+    /// indices into the variable list), in the order of their derivatives.
+    pub fn state_variables(&self) -> Vec<&ScalarVariable> {
+        let vars = &self.model_variables.variables;
+        vars.iter()
+            .filter_map(|v| v.real.as_ref().and_then(|r| r.derivative))
+            .filter_map(|i| vars.get((i as usize).checked_sub(1)?))
+            .collect()
+    }
+
     /// The ModelExchange states: the variables referenced by `derivative` attributes, in order.
     pub fn n_states(&self) -> usize {
         self.model_variables

@@ -1,20 +1,149 @@
-//! Parameter sweeps: one scenario run per parameter point, in parallel on all cores (rayon),
-//! each run's results streamed to its own CSV, with an index of the points. The analysis
+//! Parameter sweeps: scenario runs over the values of one start value, in parallel on all cores
+//! (rayon), each run's results streamed to its own CSV, with an index of the runs. The analysis
 //! (bifurcation diagrams, Poincaré maps) reads them afterwards.
+//!
+//! Three ways to start each run, combinable:
+//! - **fixed** (the default): every point from the scenario's initial state;
+//! - **continuation** ([`Continuation`]): each point from the previous point's end state (the
+//!   continuous states, see [`crate::run_with_end_state`]), sweeping up, down or both, so
+//!   coexisting attractors and hysteresis show; a branch is a sequential chain of runs, the
+//!   branches run in parallel;
+//! - **ensembles** ([`Ensemble`]): `members` initial states per point (or per branch start):
+//!   member 0 is the scenario's, members ≥ 1 draw each listed variable uniformly in its range
+//!   from a counter-based generator ([`draw`]), so every draw is reproducible, independent of
+//!   scheduling, and the same in `scripts/dask_sweep.py`.
+//!
+//! Layout: a fixed sweep with one member writes `point_<k>.csv` and
+//! `index.csv` = `point,<parameter>,file,error` (as before); otherwise the files are
+//! `<branch>_m<member>_p<k>.csv` and the index has `point,<parameter>,branch,member,file,error`,
+//! with branch `fixed`, `up` or `down`, rows ordered by branch, member, then sweep order.
 
-use crate::scenario::Plan;
+use crate::scenario::{Override, Plan};
 use rayon::prelude::*;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// One point's outcome.
+/// One run's outcome.
 #[derive(Clone, Debug)]
 pub struct PointResult {
+    /// Index of the parameter value in the sweep's list.
     pub index: usize,
     pub value: f64,
+    /// `fixed`, `up` or `down`.
+    pub branch: Branch,
+    /// Ensemble member (0 = the scenario's initial state).
+    pub member: usize,
     pub file: PathBuf,
     pub error: Option<String>,
+}
+
+/// How a run's initial state is chosen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Branch {
+    /// The scenario's (or the member's) initial state.
+    Fixed,
+    /// Continued from the previous point of increasing index.
+    Up,
+    /// Continued from the previous point of decreasing index.
+    Down,
+}
+
+impl Branch {
+    pub fn name(self) -> &'static str {
+        match self {
+            Branch::Fixed => "fixed",
+            Branch::Up => "up",
+            Branch::Down => "down",
+        }
+    }
+}
+
+/// Continuation directions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Continuation {
+    /// No continuation: every point from its initial state.
+    #[default]
+    None,
+    Up,
+    Down,
+    /// Up and down (two branches per member).
+    Both,
+}
+
+impl std::str::FromStr for Continuation {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "none" => Ok(Continuation::None),
+            "up" => Ok(Continuation::Up),
+            "down" => Ok(Continuation::Down),
+            "both" | "up-down" => Ok(Continuation::Both),
+            _ => Err(format!("continuation {s:?}: none, up, down or both")),
+        }
+    }
+}
+
+/// Initial-state ensembles.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ensemble {
+    /// Members per point (≥ 1); member 0 keeps the scenario's initial state.
+    pub members: usize,
+    /// `instance.variable` drawn uniformly in `[lo, hi]` for members ≥ 1.
+    pub ranges: Vec<(String, f64, f64)>,
+    /// Seed of the draws.
+    pub seed: u64,
+}
+
+impl Default for Ensemble {
+    fn default() -> Self {
+        Ensemble {
+            members: 1,
+            ranges: Vec::new(),
+            seed: 0,
+        }
+    }
+}
+
+/// Parses `instance.variable=lo:hi`.
+pub fn parse_range(s: &str) -> Result<(String, f64, f64), String> {
+    let (name, r) = s
+        .split_once('=')
+        .ok_or_else(|| format!("--perturb {s}: expected instance.variable=lo:hi"))?;
+    let (lo, hi) = r
+        .split_once(':')
+        .ok_or_else(|| format!("--perturb {s}: expected lo:hi after '='"))?;
+    let num = |v: &str| {
+        v.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("--perturb {s}: {v:?} is not a number"))
+    };
+    let (lo, hi) = (num(lo)?, num(hi)?);
+    if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+        return Err(format!("--perturb {s}: need finite lo ≤ hi"));
+    }
+    Ok((name.trim().to_string(), lo, hi))
+}
+
+/// SplitMix64's output function (Steele, Lea & Flood 2014).
+fn splitmix64(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// The draw for `member` (≥ 1) at sweep index `point`, variable `var` of the ensemble list, in
+/// `[lo, hi)`: `lo + (hi − lo)·u` with u = (the top 53 bits of
+/// splitmix64(seed·φ ⊕ member·2⁴⁰ ⊕ point·2²⁰ ⊕ var)) · 2⁻⁵³. Counter-based: no generator
+/// state, so the value depends only on its coordinates.
+pub fn draw(seed: u64, member: usize, point: usize, var: usize, lo: f64, hi: f64) -> f64 {
+    let key = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ ((member as u64) << 40)
+        ^ ((point as u64) << 20)
+        ^ var as u64;
+    let u = (splitmix64(key) >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+    lo + (hi - lo) * u
 }
 
 /// The values `from`, …, `to` in `count` equal steps.
@@ -28,9 +157,183 @@ pub fn linspace(from: f64, to: f64, count: usize) -> Vec<f64> {
     }
 }
 
-/// Runs the plan once per value of `parameter` (`instance.variable`), writing
-/// `dir/point_<k>.csv` and `dir/index.csv` (k, value, file, error). A failing point is
-/// recorded with its error; the others go on. `progress(done)` after each point.
+/// One chain of runs: points in order, each continued from the last (or all fixed).
+struct Chain {
+    branch: Branch,
+    member: usize,
+    points: Vec<usize>,
+}
+
+fn file_name(legacy: bool, branch: Branch, member: usize, k: usize) -> String {
+    if legacy {
+        format!("point_{k:04}.csv")
+    } else {
+        format!("{}_m{member:03}_p{k:04}.csv", branch.name())
+    }
+}
+
+/// Runs the plan over `values` of `parameter` (`instance.variable`) into `dir` (layout in the
+/// module documentation). A failing run is recorded with its error and the others go on; in a
+/// continuation the point after a failure starts again from the member's initial state.
+/// `progress(done)` after each run.
+pub fn run_sweep(
+    plan: &Plan,
+    parameter: &str,
+    values: &[f64],
+    continuation: Continuation,
+    ensemble: &Ensemble,
+    dir: &Path,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<PointResult>, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    // Check the parameter and the ensemble variables once, before any run.
+    plan.override_start(parameter, values.first().copied().unwrap_or(0.0))?;
+    for (name, lo, _) in &ensemble.ranges {
+        plan.override_start(name, *lo)?;
+    }
+    let members = ensemble.members.max(1);
+    let legacy = continuation == Continuation::None && members == 1;
+    let n = values.len();
+    let mut chains = Vec::new();
+    for member in 0..members {
+        match continuation {
+            Continuation::None => chains.extend((0..n).map(|k| Chain {
+                branch: Branch::Fixed,
+                member,
+                points: vec![k],
+            })),
+            c => {
+                if matches!(c, Continuation::Up | Continuation::Both) {
+                    chains.push(Chain {
+                        branch: Branch::Up,
+                        member,
+                        points: (0..n).collect(),
+                    });
+                }
+                if matches!(c, Continuation::Down | Continuation::Both) {
+                    chains.push(Chain {
+                        branch: Branch::Down,
+                        member,
+                        points: (0..n).rev().collect(),
+                    });
+                }
+            }
+        }
+    }
+    let member_state = |member: usize, point: usize| -> Result<Vec<Override>, String> {
+        if member == 0 {
+            return Ok(Vec::new());
+        }
+        ensemble
+            .ranges
+            .iter()
+            .enumerate()
+            .map(|(j, (name, lo, hi))| {
+                plan.override_start(name, draw(ensemble.seed, member, point, j, *lo, *hi))
+            })
+            .collect()
+    };
+    let done = AtomicUsize::new(0);
+    let per_chain: Vec<Vec<PointResult>> = chains
+        .par_iter()
+        .map(|chain| {
+            let mut out = Vec::with_capacity(chain.points.len());
+            let mut carried: Option<Vec<(String, f64)>> = None;
+            for &k in &chain.points {
+                let file = dir.join(file_name(legacy, chain.branch, chain.member, k));
+                let result = (|| {
+                    let mut o = match &carried {
+                        Some(end) => end
+                            .iter()
+                            .map(|(name, x)| plan.override_start(name, *x))
+                            .collect::<Result<Vec<_>, _>>()?,
+                        None => member_state(chain.member, k)?,
+                    };
+                    o.push(plan.override_start(parameter, values[k])?);
+                    crate::run_with_end_state(plan, &o, &file, &mut |_| {}).map(|(_, end)| end)
+                })();
+                let error = match result {
+                    Ok(end) => {
+                        if chain.branch != Branch::Fixed {
+                            carried = Some(end);
+                        }
+                        None
+                    }
+                    Err(e) => {
+                        carried = None;
+                        Some(e)
+                    }
+                };
+                progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                out.push(PointResult {
+                    index: k,
+                    value: values[k],
+                    branch: chain.branch,
+                    member: chain.member,
+                    file,
+                    error,
+                });
+            }
+            out
+        })
+        .collect();
+    let mut results: Vec<PointResult> = per_chain.into_iter().flatten().collect();
+    if continuation == Continuation::None {
+        // Fixed runs: by member, then point (chains were one point each, member-major).
+        results.sort_by_key(|r| (r.member, r.index));
+    } else {
+        // By branch (up before down), then member, then sweep order.
+        let order = |b: Branch| if b == Branch::Up { 0 } else { 1 };
+        results.sort_by_key(|r| {
+            let pos = if r.branch == Branch::Up {
+                r.index
+            } else {
+                n - 1 - r.index
+            };
+            (order(r.branch), r.member, pos)
+        });
+    }
+    write_index(dir, parameter, legacy, &results)?;
+    Ok(results)
+}
+
+fn write_index(
+    dir: &Path,
+    parameter: &str,
+    legacy: bool,
+    results: &[PointResult],
+) -> Result<(), String> {
+    let index_path = dir.join("index.csv");
+    let mut text = if legacy {
+        format!("point,{parameter},file,error\n")
+    } else {
+        format!("point,{parameter},branch,member,file,error\n")
+    };
+    for r in results {
+        let err = r.error.as_deref().unwrap_or("").replace(['"', '\n'], "'");
+        let name = r
+            .file
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        if legacy {
+            text.push_str(&format!("{},{:?},{name},\"{err}\"\n", r.index, r.value));
+        } else {
+            text.push_str(&format!(
+                "{},{:?},{},{},{name},\"{err}\"\n",
+                r.index,
+                r.value,
+                r.branch.name(),
+                r.member
+            ));
+        }
+    }
+    std::fs::File::create(&index_path)
+        .and_then(|mut f| f.write_all(text.as_bytes()))
+        .map_err(|e| format!("{}: {e}", index_path.display()))
+}
+
+/// A fixed sweep, one member per point (`point_<k>.csv`; the original layout).
 pub fn run(
     plan: &Plan,
     parameter: &str,
@@ -38,47 +341,13 @@ pub fn run(
     dir: &Path,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<PointResult>, String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    // Check the parameter once, before any run.
-    plan.override_start(parameter, values.first().copied().unwrap_or(0.0))?;
-    let done = AtomicUsize::new(0);
-    let results: Vec<PointResult> = values
-        .par_iter()
-        .enumerate()
-        .map(|(index, &value)| {
-            let file = dir.join(format!("point_{index:04}.csv"));
-            let error = plan
-                .override_start(parameter, value)
-                .and_then(|o| crate::run_with(plan, &[o], &file, &mut |_| {}))
-                .err();
-            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
-            PointResult {
-                index,
-                value,
-                file,
-                error,
-            }
-        })
-        .collect();
-    let index_path = dir.join("index.csv");
-    let mut f =
-        std::fs::File::create(&index_path).map_err(|e| format!("{}: {e}", index_path.display()))?;
-    let line = |f: &mut std::fs::File, s: String| {
-        f.write_all(s.as_bytes())
-            .map_err(|e| format!("{}: {e}", index_path.display()))
-    };
-    line(&mut f, format!("point,{parameter},file,error\n"))?;
-    for r in &results {
-        let err = r.error.as_deref().unwrap_or("").replace(['"', '\n'], "'");
-        let name = r
-            .file
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        line(
-            &mut f,
-            format!("{},{:?},{name},\"{err}\"\n", r.index, r.value),
-        )?;
-    }
-    Ok(results)
+    run_sweep(
+        plan,
+        parameter,
+        values,
+        Continuation::None,
+        &Ensemble::default(),
+        dir,
+        progress,
+    )
 }
