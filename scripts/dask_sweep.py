@@ -27,6 +27,15 @@ The points are `drillcosim sweep`'s: from + (to - from) k / (N - 1), the same fl
 operations, and index.csv prints them as Rust's `{:?}` does, so the folder is byte-identical
 to `drillcosim sweep`'s for the same binary and inputs (tests/python/test_dask_sweep.py).
 
+Continuation and ensembles (`--continuation up|down|both`, `--ensemble K --perturb
+inst.var=lo:hi --seed S`) as `drillcosim sweep`: a continuation branch is one task that runs its
+points in order, each with `drillcosim run --save-state` and the previous point's end state
+passed back as `--set` arguments (the exact digits the master writes), so the runs are the
+master's own; ensemble members draw their start values with the master's counter-based
+SplitMix64 draw (`drillcosim::sweep::draw`), integer for integer. File names and index.csv
+follow the master's layout (`<branch>_m<member>_p<k>.csv`; columns point, parameter, branch,
+member, file, error), so the folder is again byte-identical.
+
 Exit codes as drillcosim: 0 done, 1 some point failed (listed), 2 bad input.
 """
 
@@ -87,6 +96,39 @@ def rust_debug_f64(v):
         return f"{sign}{digits[:point]}.{digits[point:]}"
     mant = digits[0] + ("." + digits[1:] if len(digits) > 1 else "")
     return f"{sign}{mant}e{point - 1}"
+
+
+MASK = (1 << 64) - 1
+
+
+def splitmix64(z):
+    """`drillcosim::sweep::splitmix64`, with 64-bit wrapping."""
+    z = (z + 0x9E3779B97F4A7C15) & MASK
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & MASK
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & MASK
+    return z ^ (z >> 31)
+
+
+def draw(seed, member, point, var, lo, hi):
+    """`drillcosim::sweep::draw`: the same integers, the same two float operations."""
+    key = ((seed * 0x9E3779B97F4A7C15) & MASK) ^ ((member << 40) & MASK) \
+        ^ ((point << 20) & MASK) ^ var
+    u = float(splitmix64(key) >> 11) * (1.0 / float(1 << 53))
+    return lo + (hi - lo) * u
+
+
+def parse_range(text):
+    name, eq, r = text.partition("=")
+    lo, colon, hi = r.partition(":")
+    if not eq or not colon:
+        raise BadInput(f"--perturb {text}: expected instance.variable=lo:hi")
+    try:
+        lo, hi = float(lo), float(hi)
+    except ValueError:
+        raise BadInput(f"--perturb {text}: not a number")
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
+        raise BadInput(f"--perturb {text}: need finite lo <= hi")
+    return name.strip(), lo, hi
 
 
 # ---------------------------------------------------------------- scenario copies (TOML)
@@ -229,7 +271,132 @@ def run_point(binary, toml_text, set_arg):
         return data, (msg.removeprefix("error: ") or f"exit code {p.returncode}")
 
 
+def run_chain(binary, toml_text, steps):
+    """Runs a continuation branch on one worker: `steps` is a list of (k, [--set args]) in
+    sweep order; each run after the first also gets the previous run's end state (the
+    `--save-state` file's lines, verbatim) before its own arguments, as the master does. After a
+    failed run the next starts afresh (its own arguments only). Returns [(k, csv bytes, err)]."""
+    out = []
+    carried = None
+    with tempfile.TemporaryDirectory(prefix="drillcosim_chain_") as tmp:
+        scen = pathlib.Path(tmp) / "point.toml"
+        scen.write_text(toml_text)
+        for k, own in steps:
+            csv = pathlib.Path(tmp) / f"p{k}.csv"
+            state = pathlib.Path(tmp) / f"p{k}.state"
+            sets = (carried + own[-1:]) if carried is not None else own
+            cmd = [binary, "run", str(scen), "--out", str(csv), "--quiet",
+                   "--save-state", str(state)]
+            for a in sets:
+                cmd += ["--set", a]
+            p = subprocess.run(cmd, capture_output=True, text=True)
+            data = csv.read_bytes() if csv.exists() else None
+            if p.returncode == 0:
+                carried = state.read_text().splitlines()
+                out.append((k, data, None))
+            else:
+                carried = None
+                err = p.stderr.strip().splitlines()
+                msg = " ".join(line for line in err if line.startswith("error:")) or " ".join(err)
+                out.append((k, data, msg.removeprefix("error: ") or f"exit code {p.returncode}"))
+    return out
+
+
+def run_fixed(binary, toml_text, sets):
+    """One fixed run with several --set arguments (an ensemble member)."""
+    return run_chain(binary, toml_text, [(0, sets)])[0][1:]
+
+
 # ---------------------------------------------------------------- the sweep
+
+
+def sweep_runs(scenario, parameter, a, b, count, out, continuation="none", members=1,
+               ranges=(), seed=1, scheduler=None, workers=None, binary=DEFAULT_BINARY,
+               log=print):
+    """A continuation and/or ensemble sweep on Dask, in `drillcosim sweep`'s layout; returns
+    [(branch, member, k, value, error)] in index order."""
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    if continuation not in ("none", "up", "down", "both"):
+        raise BadInput(f"continuation {continuation!r}: none, up, down or both")
+    members = max(1, int(members))
+    if members > 1 and not ranges:
+        raise BadInput("--ensemble > 1 needs at least one --perturb range")
+    binary = str(pathlib.Path(binary).resolve())
+    if not has_set_flag(binary):
+        raise BadInput(f"{binary}: continuation and ensembles need `drillcosim run --set`")
+    doc, ty = prepare(scenario, parameter)
+    for name, lo, _ in ranges:
+        prepare(scenario, name)
+    values = linspace(a, b, count)
+    for v in values[:1]:
+        check_value(parameter, ty, v)
+    text = to_toml(doc)
+    n = len(values)
+
+    def own(member, k, start):
+        sets = []
+        if member > 0:
+            sets = [f"{name}={draw(seed, member, start, j, lo, hi)!r}"
+                    for j, (name, lo, hi) in enumerate(ranges)]
+        return sets + [f"{parameter}={values[k]!r}"]
+
+    chains = []  # (branch, member, [(k, sets)])
+    for m in range(members):
+        if continuation == "none":
+            chains += [("fixed", m, [(k, own(m, k, k))]) for k in range(n)]
+        else:
+            if continuation in ("up", "both"):
+                chains.append(("up", m, [(k, own(m, k, k)) for k in range(n)]))
+            if continuation in ("down", "both"):
+                chains.append(("down", m, [(k, own(m, k, k)) for k in reversed(range(n))]))
+    out = pathlib.Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    results = {}
+    t0 = time.time()
+    cluster = None
+    if scheduler:
+        client = Client(scheduler)
+    else:
+        cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
+                               processes=True, dashboard_address=None)
+        client = Client(cluster)
+    try:
+        futures = {}
+        for c, (branch, m, steps) in enumerate(chains):
+            f = client.submit(run_chain, binary, text, steps, pure=False,
+                              key=f"drillcosim-chain-{c}-{time.time_ns()}")
+            futures[f] = (branch, m)
+        done = 0
+        for f in as_completed(list(futures)):
+            branch, m = futures[f]
+            try:
+                runs = f.result()
+            except Exception as e:  # the task itself failed (worker lost, …)
+                steps = next(s for b, mm, s in chains if b == branch and mm == m)
+                runs = [(k, None, f"task failed: {e}") for k, _ in steps]
+            for k, data, err in runs:
+                if data is not None:
+                    (out / f"{branch}_m{m:03}_p{k:04}.csv").write_bytes(data)
+                results[(branch, m, k)] = err
+            done += 1
+            log(f"{done}/{len(futures)} tasks, {time.time() - t0:.1f} s", file=sys.stderr)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    rows = []
+    for branch in (("fixed",) if continuation == "none" else ("up", "down")):
+        for m in range(members):
+            order = reversed(range(n)) if branch == "down" else range(n)
+            rows += [(branch, m, k) for k in order if (branch, m, k) in results]
+    with open(out / "index.csv", "w", newline="") as f:
+        f.write(f"point,{parameter},branch,member,file,error\n")
+        for branch, m, k in rows:
+            err = (results[(branch, m, k)] or "").replace('"', "'").replace("\n", "'")
+            f.write(f'{k},{rust_debug_f64(values[k])},{branch},{m},'
+                    f'{branch}_m{m:03}_p{k:04}.csv,"{err}"\n')
+    return [(b, m, k, values[k], results[(b, m, k)]) for b, m, k in rows]
 
 
 def sweep(scenario, parameter, a, b, count, out, scheduler=None, workers=None,
@@ -319,13 +486,26 @@ def main(argv=None):
     ap.add_argument("--override", choices=["auto", "set", "toml"], default="auto",
                     help="pass the point with `run --set` or in the scenario copy (auto: --set "
                          "when the binary has it)")
+    ap.add_argument("--continuation", choices=["none", "up", "down", "both"], default="none")
+    ap.add_argument("--ensemble", type=int, default=1)
+    ap.add_argument("--perturb", action="append", default=[],
+                    help="instance.variable=lo:hi for ensemble members >= 1 (repeatable)")
+    ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args(argv)
     out = args.out or pathlib.Path("results") / f"{pathlib.Path(args.scenario).stem}_dask_sweep"
     t0 = time.time()
     try:
-        results = sweep(args.scenario, args.parameter, args.a, args.b, args.count, out,
-                        args.scheduler, args.workers, args.binary,
-                        log=lambda *a, **k: None, override=args.override)
+        if args.continuation != "none" or args.ensemble > 1:
+            runs = sweep_runs(args.scenario, args.parameter, args.a, args.b, args.count, out,
+                              args.continuation, args.ensemble,
+                              [parse_range(p) for p in args.perturb], args.seed,
+                              args.scheduler, args.workers, args.binary,
+                              log=lambda *a, **k: None)
+            results = [(k, v, e) for _, _, k, v, e in runs]
+        else:
+            results = sweep(args.scenario, args.parameter, args.a, args.b, args.count, out,
+                            args.scheduler, args.workers, args.binary,
+                            log=lambda *a, **k: None, override=args.override)
     except BadInput as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

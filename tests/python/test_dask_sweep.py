@@ -92,3 +92,36 @@ def test_bad_parameter_is_refused(short_seed000):
     assert ty == "Integer"
     with pytest.raises(dask_sweep.BadInput):
         dask_sweep.check_value("bit.z", ty, 3.5)
+
+
+@pytest.mark.parametrize("mode", ["continuation", "ensemble"])
+def test_continuation_and_ensembles_match_drillcosim_sweep(tmp_path, mode):
+    """Continuation (both branches, 2 members) and a fixed ensemble on the Duffing FMU: the
+    Dask folder equals `drillcosim sweep`'s byte for byte (state passed through
+    `run --save-state`, draws by the same SplitMix64)."""
+    doc, _ = dask_sweep.prepare(ROOT / "scenarios" / "duffing_sweep.toml", "duffing.omega")
+    doc["simulation"]["stop"] = 20.0
+    scen = tmp_path / "duffing_short.toml"
+    scen.write_text(dask_sweep.to_toml(doc))
+    cont = "both" if mode == "continuation" else "none"
+    members = 2 if mode == "continuation" else 3
+    ranges = ["duffing.x=-2.5:2.5", "duffing.v=-2.5:2.5"]
+    ref, dask = tmp_path / "ref", tmp_path / "dask"
+    cmd = [str(DRILLCOSIM), "sweep", str(scen), "--parameter", "duffing.omega",
+           "--from", "1.5", "--to", "2.0", "--count", "4", "--jobs", "2", "--out", str(ref),
+           "--continuation", cont, "--ensemble", str(members), "--seed", "11"]
+    for r in ranges:
+        cmd += ["--perturb", r]
+    subprocess.run(cmd, check=True, capture_output=True)
+    runs = dask_sweep.sweep_runs(scen, "duffing.omega", 1.5, 2.0, 4, dask, cont, members,
+                                 [dask_sweep.parse_range(r) for r in ranges], 11, workers=2,
+                                 log=lambda *x, **k: None)
+    assert all(e is None for *_, e in runs)
+    names = sorted(p.name for p in ref.iterdir())
+    expected = 1 + 4 * members * (2 if cont == "both" else 1)
+    assert len(names) == expected and sorted(p.name for p in dask.iterdir()) == names
+    for name in names:
+        assert (dask / name).read_bytes() == (ref / name).read_bytes(), name
+    # The draws are the master's: members differ, and so do their runs.
+    assert (ref / names[1]).read_bytes() != (ref / names[-1]).read_bytes()
+    assert dask_sweep.draw(7, 1, 0, 0, -2.5, 2.5) != dask_sweep.draw(7, 2, 0, 0, -2.5, 2.5)
