@@ -149,6 +149,15 @@ pub enum Analysis {
         /// Transient discarded at the start of every run, s.
         #[arg(long, default_value_t = 0.0)]
         transient: f64,
+        /// Period-n tolerance: section points closer than this fraction of the run's range of
+        /// the column are one cluster (1e-3 suits clean simulated results; raise it for
+        /// results with integration noise or slow drift).
+        #[arg(long, default_value_t = 1e-3)]
+        tolerance: f64,
+        /// Also the largest Lyapunov exponent of every run (Rosenstein, the defaults of
+        /// `analyze chaos`, on the column after the transient).
+        #[arg(long)]
+        lle: bool,
         #[arg(long)]
         out: Option<PathBuf>,
     },
@@ -482,8 +491,19 @@ pub fn run(a: Analysis) -> Result<(), String> {
             period,
             angular_frequency,
             transient,
+            tolerance,
+            lle,
             out,
-        } => bifurcation(&dir, &column, period, angular_frequency, transient, &out),
+        } => bifurcation(
+            &dir,
+            &column,
+            period,
+            angular_frequency,
+            transient,
+            tolerance,
+            lle,
+            &out,
+        ),
         Analysis::Chaos {
             input,
             tau,
@@ -511,14 +531,18 @@ pub fn run(a: Analysis) -> Result<(), String> {
     }
 }
 
-fn bifurcation(
-    dir: &Path,
-    column: &str,
-    period: Option<f64>,
-    angular_frequency: bool,
-    transient: f64,
-    out: &Option<PathBuf>,
-) -> Result<(), String> {
+/// One run of a sweep folder: its index line.
+struct IndexRow {
+    value: f64,
+    /// `fixed`, `up` or `down` (`fixed` for the one-member layout).
+    branch: String,
+    member: usize,
+    file: String,
+}
+
+/// Reads a sweep folder's index.csv: `point,<parameter>,file,error` or
+/// `point,<parameter>,branch,member,file,error`. Failed runs are reported and skipped.
+fn read_index(dir: &Path) -> Result<(String, Vec<IndexRow>), String> {
     let index = dir.join("index.csv");
     let text = std::fs::read_to_string(&index)
         .map_err(|e| format!("{}: {e} (a `drillcosim sweep` folder?)", index.display()))?;
@@ -527,37 +551,72 @@ fn bifurcation(
         .next()
         .ok_or_else(|| format!("{}: empty", index.display()))?;
     let parameter = header.split(',').nth(1).unwrap_or("parameter").to_string();
-    let mut runs = Vec::new();
+    let grouped = header.ends_with(",branch,member,file,error");
+    let cols = if grouped { 6 } else { 4 };
+    let mut rows = Vec::new();
     for (k, line) in lines.enumerate() {
-        let cells: Vec<&str> = line.splitn(4, ',').collect();
-        let (value, file) = match cells.as_slice() {
-            [_, v, f, err] if err.trim_matches('"').is_empty() => (
-                v.parse::<f64>()
-                    .map_err(|_| format!("{}:{}: bad value", index.display(), k + 2))?,
-                f.to_string(),
-            ),
-            [_, v, _, err] => {
-                eprintln!(
-                    "skipping {parameter} = {v}: the run failed ({})",
-                    err.trim_matches('"')
-                );
-                continue;
-            }
-            _ => return Err(format!("{}:{}: malformed line", index.display(), k + 2)),
+        let cells: Vec<&str> = line.splitn(cols, ',').collect();
+        if cells.len() != cols {
+            return Err(format!("{}:{}: malformed line", index.display(), k + 2));
+        }
+        let err = cells[cols - 1].trim_matches('"');
+        let v = cells[1];
+        if !err.is_empty() {
+            eprintln!("skipping {parameter} = {v}: the run failed ({err})");
+            continue;
+        }
+        let value = v
+            .parse::<f64>()
+            .map_err(|_| format!("{}:{}: bad value", index.display(), k + 2))?;
+        let (branch, member) = if grouped {
+            let m = cells[3]
+                .parse::<usize>()
+                .map_err(|_| format!("{}:{}: bad member", index.display(), k + 2))?;
+            (cells[2].to_string(), m)
+        } else {
+            ("fixed".to_string(), 0)
         };
-        let s = Series::read(dir.join(&file)).map_err(|e| format!("{file}: {e}"))?;
+        rows.push(IndexRow {
+            value,
+            branch,
+            member,
+            file: cells[cols - 2].to_string(),
+        });
+    }
+    Ok((parameter, rows))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn bifurcation(
+    dir: &Path,
+    column: &str,
+    period: Option<f64>,
+    angular_frequency: bool,
+    transient: f64,
+    tolerance: f64,
+    lle: bool,
+    out: &Option<PathBuf>,
+) -> Result<(), String> {
+    use drillcosim_analysis::chaos as c;
+    if !(tolerance > 0.0 && tolerance < 1.0) {
+        return Err(format!("--tolerance {tolerance}: a fraction in (0, 1)"));
+    }
+    let (parameter, rows) = read_index(dir)?;
+    let mut runs = Vec::new();
+    for r in &rows {
+        let s = Series::read(dir.join(&r.file)).map_err(|e| format!("{}: {e}", r.file))?;
         let x = s
             .values(column)
-            .map_err(|e| format!("{file}: {e}"))?
+            .map_err(|e| format!("{}: {e}", r.file))?
             .to_vec();
-        runs.push((value, s.time.clone(), x));
+        runs.push((r.value, s.time.clone(), x, s.dt));
     }
     if angular_frequency && runs.iter().any(|r| r.0 <= 0.0) {
         return Err("--angular-frequency: every swept value must be > 0".into());
     }
     let sweep: Vec<signal::SweepRun> = runs
         .iter()
-        .map(|(p, t, x)| signal::SweepRun {
+        .map(|(p, t, x, _)| signal::SweepRun {
             parameter: *p,
             t,
             x,
@@ -577,19 +636,51 @@ fn bifurcation(
     };
     let opts = signal::BifurcationOptions {
         transient,
+        tolerance,
         ..Default::default()
     };
     let diagram =
         signal::bifurcation_diagram(&sweep, sampling, &opts).map_err(|e| e.to_string())?;
-    for b in &diagram.branches {
-        println!("  {parameter} = {:<12.6} {:?}", b.parameter, b.motion);
+    // Groups: one per (branch, member), in the index's order.
+    let mut groups: Vec<(String, Vec<usize>)> = Vec::new();
+    let several = rows.iter().any(|r| r.branch != "fixed" || r.member != 0);
+    for (i, (r, b)) in rows.iter().zip(&diagram.branches).enumerate() {
+        let name = if r.branch == "fixed" {
+            format!("member {}", r.member)
+        } else {
+            format!("{} (member {})", r.branch, r.member)
+        };
+        match groups.iter_mut().find(|g| g.0 == name) {
+            Some(g) => g.1.push(i),
+            None => groups.push((name.clone(), vec![i])),
+        }
+        let mut line = format!("  {parameter} = {:<12.6}", b.parameter);
+        if several {
+            line.push_str(&format!(" {:<16}", name));
+        }
+        line.push_str(&format!(" {}", b.verdict));
+        if lle {
+            let (_, t, x, dt) = &runs[i];
+            let skip = t.partition_point(|&tt| tt < t.first().copied().unwrap_or(0.0) + transient);
+            let rec = &x[skip..];
+            match c::analyze_lle(rec, Some(*dt)) {
+                Ok(l) => line.push_str(&format!(
+                    "; LLE {:+.4} per unit time (τ = {}, m = {})",
+                    l.0.per_second.unwrap_or(f64::NAN),
+                    l.1,
+                    l.2
+                )),
+                Err(e) => line.push_str(&format!("; LLE: {e}")),
+            }
+        }
+        println!("{line}");
     }
-    let fig = plot::bifurcation_figure(
-        &format!("bifurcation of {column}"),
-        &diagram,
-        &parameter,
-        column,
-    );
+    let title = format!("bifurcation of {column}");
+    let fig = if several {
+        plot::bifurcation_figure_grouped(&title, &diagram, &groups, &parameter, column)
+    } else {
+        plot::bifurcation_figure(&title, &diagram, &parameter, column)
+    };
     save(
         &fig,
         &out_dir(out)?,

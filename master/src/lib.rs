@@ -48,9 +48,21 @@ pub fn run_with_end_state(
     out: &Path,
     progress: &mut dyn FnMut(usize),
 ) -> Result<(algorithm::Stats, Vec<(String, f64)>), String> {
+    run_timed(plan, &plan.sim, overrides, out, progress)
+}
+
+/// As [`run_with_end_state`] with the simulation settings `sim` in place of the scenario's
+/// (a sweep point with its own step and stop time).
+pub fn run_timed(
+    plan: &Plan,
+    sim: &scenario::Simulation,
+    overrides: &[scenario::Override],
+    out: &Path,
+    progress: &mut dyn FnMut(usize),
+) -> Result<(algorithm::Stats, Vec<(String, f64)>), String> {
     use slave::Unit;
     let mut units = instantiate(plan, overrides)?;
-    let stats = run_units(plan, &mut units, out, progress)?;
+    let stats = run_units(plan, sim, &mut units, out, progress)?;
     let mut end = Vec::new();
     for (inst, u) in plan.instances.iter().zip(units.iter_mut()) {
         let vars = inst.fmu.md().state_variables();
@@ -87,7 +99,7 @@ pub fn run_profiled(
         .into_iter()
         .map(Timed::new)
         .collect();
-    let stats = run_units(plan, &mut units, out, progress)?;
+    let stats = run_units(plan, &plan.sim, &mut units, out, progress)?;
     let busy = units.iter().map(|u| u.busy).sum();
     let calls = units.iter().map(|u| u.calls).sum();
     for u in &mut units {
@@ -116,6 +128,7 @@ fn instantiate(plan: &Plan, overrides: &[scenario::Override]) -> Result<Vec<Slav
 
 fn run_units<U: slave::Unit>(
     plan: &Plan,
+    sim: &scenario::Simulation,
     units: &mut [U],
     out: &Path,
     progress: &mut dyn FnMut(usize),
@@ -125,7 +138,7 @@ fn run_units<U: slave::Unit>(
     let coupling = algorithm::Coupling::new(units.len(), &plan.elements());
     let names = |i: usize, vr: u32| plan.variable_name(i, vr);
     let result = algorithm::run(
-        units, &coupling, &plan.sim, plan.every, &mut csv, progress, &names,
+        units, &coupling, sim, plan.every, &mut csv, progress, &names,
     );
     // Keep what was written, whatever happened.
     let flushed = csv.finish();

@@ -44,6 +44,12 @@ enum Command {
         /// of a continuation (scripts/dask_sweep.py).
         #[arg(long, value_name = "FILE")]
         save_state: Option<PathBuf>,
+        /// Stop time in place of the scenario's.
+        #[arg(long)]
+        stop: Option<f64>,
+        /// Communication step in place of the scenario's.
+        #[arg(long)]
+        step: Option<f64>,
     },
     /// Run a scenario once per value of one start value, in parallel; one CSV per point plus
     /// index.csv in the output folder.
@@ -84,6 +90,14 @@ enum Command {
         /// Seed of the ensemble draws.
         #[arg(long, default_value_t = 1)]
         seed: u64,
+        /// The swept parameter is an angular frequency ω: run each point for this many forcing
+        /// periods 2π/ω (ending at forcing phase 0, so a continuation starts in phase), with
+        /// --steps-per-period steps each, in place of the scenario's stop and step.
+        #[arg(long)]
+        periods: Option<usize>,
+        /// Communication steps per forcing period with --periods.
+        #[arg(long, default_value_t = 50, requires = "periods")]
+        steps_per_period: usize,
     },
     /// Analyse a results CSV or a sweep folder: spectra, spectrograms, bands, phase portraits,
     /// Poincaré sections, bifurcation diagrams (PNG + SVG plots).
@@ -132,8 +146,21 @@ fn run(cli: Cli) -> Result<(), Failure> {
             profile,
             set,
             save_state,
+            stop,
+            step,
         } => {
-            let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            let mut plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            if let Some(x) = stop {
+                plan.sim.stop = x;
+            }
+            if let Some(x) = step {
+                plan.sim.step = x;
+            }
+            if !(plan.sim.step > 0.0 && plan.sim.stop > plan.sim.start) {
+                return Err(Failure::Input(
+                    "--stop/--step: need step > 0 and stop > start".into(),
+                ));
+            }
             let overrides = set
                 .iter()
                 .map(|kv| {
@@ -249,7 +276,13 @@ fn run(cli: Cli) -> Result<(), Failure> {
             ensemble,
             perturb,
             seed,
+            periods,
+            steps_per_period,
         } => {
+            let timing = periods.map(|periods| drillcosim::sweep::PeriodTiming {
+                periods,
+                steps_per_period,
+            });
             let plan = scenario::load(&scenario).map_err(Failure::Input)?;
             let ensemble = drillcosim::sweep::Ensemble {
                 members: ensemble.max(1),
@@ -298,6 +331,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                         &values,
                         continuation,
                         &ensemble,
+                        timing,
                         &dir,
                         &|k| bar.set_position(k as u64),
                     )

@@ -157,6 +157,27 @@ pub fn linspace(from: f64, to: f64, count: usize) -> Vec<f64> {
     }
 }
 
+/// Per-point timing for a swept angular frequency ω: every run lasts `periods` forcing periods
+/// 2π/ω with `steps_per_period` communication steps each, so every run ends at forcing phase
+/// 0 (a continuation starts the next point in phase) and the stroboscopic times fall on steps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PeriodTiming {
+    pub periods: usize,
+    pub steps_per_period: usize,
+}
+
+impl PeriodTiming {
+    /// The point's (step, stop): step = 2π/(ω·S), stop = start + (N·S)·step. The same
+    /// operations in `scripts/dask_sweep.py`.
+    pub fn step_stop(&self, start: f64, omega: f64) -> (f64, f64) {
+        let step = std::f64::consts::TAU / (omega * self.steps_per_period as f64);
+        (
+            step,
+            start + (self.periods * self.steps_per_period) as f64 * step,
+        )
+    }
+}
+
 /// One chain of runs: points in order, each continued from the last (or all fixed).
 struct Chain {
     branch: Branch,
@@ -176,16 +197,26 @@ fn file_name(legacy: bool, branch: Branch, member: usize, k: usize) -> String {
 /// module documentation). A failing run is recorded with its error and the others go on; in a
 /// continuation the point after a failure starts again from the member's initial state.
 /// `progress(done)` after each run.
+#[allow(clippy::too_many_arguments)]
 pub fn run_sweep(
     plan: &Plan,
     parameter: &str,
     values: &[f64],
     continuation: Continuation,
     ensemble: &Ensemble,
+    timing: Option<PeriodTiming>,
     dir: &Path,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<PointResult>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    if let Some(t) = timing {
+        if t.periods == 0 || t.steps_per_period == 0 || values.iter().any(|&v| !(v > 0.0)) {
+            return Err(
+                "per-period timing needs periods ≥ 1, steps per period ≥ 1 and every swept ω > 0"
+                    .into(),
+            );
+        }
+    }
     // Check the parameter and the ensemble variables once, before any run.
     plan.override_start(parameter, values.first().copied().unwrap_or(0.0))?;
     for (name, lo, _) in &ensemble.ranges {
@@ -250,7 +281,11 @@ pub fn run_sweep(
                         None => member_state(chain.member, k)?,
                     };
                     o.push(plan.override_start(parameter, values[k])?);
-                    crate::run_with_end_state(plan, &o, &file, &mut |_| {}).map(|(_, end)| end)
+                    let mut sim = plan.sim.clone();
+                    if let Some(t) = timing {
+                        (sim.step, sim.stop) = t.step_stop(sim.start, values[k]);
+                    }
+                    crate::run_timed(plan, &sim, &o, &file, &mut |_| {}).map(|(_, end)| end)
                 })();
                 let error = match result {
                     Ok(end) => {
@@ -347,6 +382,7 @@ pub fn run(
         values,
         Continuation::None,
         &Ensemble::default(),
+        None,
         dir,
         progress,
     )

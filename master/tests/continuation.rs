@@ -43,6 +43,7 @@ fn continuation_up_and_down_shows_the_hysteresis_loop() {
         &values,
         Continuation::Both,
         &Ensemble::default(),
+        None,
         dir.path(),
         &|_| {},
     )
@@ -105,6 +106,7 @@ fn a_seeded_ensemble_finds_both_attractors_and_is_reproducible() {
             &[1.8],
             Continuation::None,
             &ens,
+            None,
             dir,
             &|_| {},
         )

@@ -9,6 +9,7 @@
 //!   automatically found scaling region (the longest run of radii whose local slope is flat
 //!   within a tolerance), with subsampled reference points;
 //! - [`kaplan_glass`] determinism statistic (and [`kaplan_glass_test`] against a shuffled surrogate), [`cross_prediction`] stationarity test;
+//! - [`zero_one_test`]: the 0–1 test for chaos (quasi-periodic vs chaotic without an embedding);
 //! - [`severity`] I_c = a_rms^1.5 · t_d^0.5 and [`risk_index`] F_r (eq 27).
 //!
 //! Every neighbour search goes through [`KdTree`] (see its module for why a k-d tree at m = 6–10
@@ -27,9 +28,10 @@ mod lyapunov;
 mod severity;
 #[cfg(test)]
 mod tests;
+mod zero_one;
 
 pub use auto::{
-    analyze, autocorrelation, choose_delay, linear_region, lyapunov_auto, mean_period,
+    analyze, analyze_lle, autocorrelation, choose_delay, linear_region, lyapunov_auto, mean_period,
     stationarity_test, AutoOptions, ChaosReport, DelayChoice,
 };
 pub use determinism::{
@@ -46,3 +48,4 @@ pub use fit::{fit_line, flat_slope_range, local_slopes, LineFit};
 pub use kdtree::{KdTree, Norm};
 pub use lyapunov::{fit_curve, largest_lyapunov, LyapFit, LyapParams, Lyapunov};
 pub use severity::{risk_index, severity, RiskIndex, Severity};
+pub use zero_one::{zero_one_test, ZeroOne};

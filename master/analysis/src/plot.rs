@@ -783,6 +783,29 @@ pub fn bifurcation_figure(
     Figure::new(title, parameter_label, x_label).points(None, diagram.scatter(), 1)
 }
 
+/// A bifurcation diagram with one colour per group of branches (a continuation direction or
+/// an ensemble member): `groups` = (legend, indices into `diagram.branches`).
+pub fn bifurcation_figure_grouped(
+    title: &str,
+    diagram: &BifurcationDiagram,
+    groups: &[(String, Vec<usize>)],
+    parameter_label: &str,
+    x_label: &str,
+) -> Figure {
+    let mut fig = Figure::new(title, parameter_label, x_label);
+    for (name, idx) in groups {
+        let pts: Vec<(f64, f64)> = idx
+            .iter()
+            .flat_map(|&i| {
+                let b = &diagram.branches[i];
+                b.points.iter().map(move |&x| (b.parameter, x))
+            })
+            .collect();
+        fig = fig.points(Some(name), pts, 1);
+    }
+    fig
+}
+
 /// A generic line plot (e.g. the mean log divergence against time for the largest Lyapunov
 /// exponent); add `.log_x()`/`.log_y()` for logarithmic axes.
 pub fn line_figure(title: &str, x_label: &str, y_label: &str, data: &[(f64, f64)]) -> Figure {

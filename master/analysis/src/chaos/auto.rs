@@ -316,3 +316,32 @@ pub fn stationarity_test(x: &[f64], m: usize, tau: usize, theiler: usize) -> Cro
     let theiler = theiler.min(seg / 8);
     cross_prediction(x, m, tau, segments, 4, tau.max(1), theiler)
 }
+
+/// The largest Lyapunov exponent alone with the defaults of [`analyze`] (delay, Theiler
+/// window, Cao's m, divergence horizon and linear region all from the data): what
+/// `analyze bifurcation --lle` prints per run. Returns the exponent, τ and m.
+pub fn analyze_lle(x: &[f64], dt: Option<f64>) -> Result<(Lyapunov, usize, usize), String> {
+    if x.len() < 500 {
+        return Err(format!("{} samples: need at least 500", x.len()));
+    }
+    let max_lag = 200.min(x.len() / 10).max(2);
+    let tau = choose_delay(x, max_lag)
+        .ok_or("no delay: correlated beyond 200 lags")?
+        .tau;
+    let period = mean_period(x);
+    let acf = autocorrelation(x, max_lag);
+    let decorrelation = (1..acf.len())
+        .find(|&k| acf[k] < (-1.0f64).exp())
+        .unwrap_or(max_lag);
+    let theiler = (period.ceil() as usize).max(decorrelation);
+    let m = cao(x, tau, 10, theiler.min(x.len() / 20), 0.05)
+        .m
+        .unwrap_or(10);
+    let vectors = x.len().saturating_sub((m + 1) * tau);
+    if vectors < 2 * theiler + 100 {
+        return Err(format!(
+            "too short: {vectors} delay vectors at m = {m}, τ = {tau}, Theiler {theiler}"
+        ));
+    }
+    Ok((lyapunov_auto(x, dt, m, tau, theiler, period), tau, m))
+}

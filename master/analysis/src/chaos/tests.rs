@@ -421,3 +421,30 @@ fn linear_region_skips_the_steep_start_and_the_plateau() {
     assert!((f.slope - 1.0).abs() < 1e-9, "{f:?}");
     assert!(f.lo >= 10 && f.hi <= 70 && f.hi - f.lo >= 50, "{f:?}");
 }
+
+#[test]
+fn zero_one_test_tells_chaos_from_quasi_periodic_and_periodic() {
+    // Chaos: the logistic map at r = 4 and the Hénon map. Gottwald & Melbourne report K within
+    // a few 0.01 of 1 for N ~ 1000–5000; accept K > 0.8.
+    for (name, x) in [("logistic", logistic(3000)), ("henon", henon_x(3000))] {
+        let z = zero_one_test(&x, 32, 1);
+        eprintln!("{name}: K = {}", z.k);
+        assert!(z.k > 0.8 && z.chaotic(), "{name}: {z:?}");
+    }
+    // Quasi-periodic: two incommensurate frequencies (a torus section); periodic: period 3.
+    // Both regular: K within a few 0.01 of 0; accept K < 0.2.
+    let qp: Vec<f64> = (0..3000)
+        .map(|n| {
+            let n = n as f64;
+            (n * 0.5 * (5f64.sqrt() - 1.0)).sin() + 0.5 * (n * std::f64::consts::SQRT_2).cos()
+        })
+        .collect();
+    let p3: Vec<f64> = (0..3000).map(|n| [0.1, 0.7, -0.4][n % 3]).collect();
+    for (name, x) in [("quasi-periodic", qp), ("period-3", p3)] {
+        let z = zero_one_test(&x, 32, 1);
+        eprintln!("{name}: K = {}", z.k);
+        assert!(z.k < 0.2 && !z.chaotic(), "{name}: {z:?}");
+    }
+    // A constant section (period 1): K = 0.
+    assert_eq!(zero_one_test(&[0.3; 500], 32, 1).k, 0.0);
+}

@@ -44,6 +44,56 @@ pub struct BifurcationBranch {
     pub points: Vec<f64>,
     /// Period-n or not, from the points' clusters (tolerance relative to the range of `x`).
     pub motion: Motion,
+    /// Period-n, or for a non-periodic section the 0–1 test's call (quasi-periodic or chaotic).
+    pub verdict: Verdict,
+}
+
+/// What a branch's section says.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Verdict {
+    /// n clusters visited cyclically.
+    Periodic(usize),
+    /// Non-periodic, 0–1 test K ≤ 0.5 (a torus).
+    QuasiPeriodic { k: f64 },
+    /// Non-periodic, 0–1 test K > 0.5.
+    Chaotic { k: f64 },
+    /// Non-periodic with fewer than [`MIN_ZERO_ONE_POINTS`] section points: no call.
+    Undetermined,
+}
+
+/// Section points the 0–1 test needs before it is trusted (N/10 = 10 lags at least).
+pub const MIN_ZERO_ONE_POINTS: usize = 100;
+
+impl Verdict {
+    /// From the cluster count and, if non-periodic, the 0–1 test of the points (32 c's,
+    /// seed 1: deterministic).
+    pub fn of(motion: Motion, points: &[f64]) -> Verdict {
+        match motion {
+            Motion::Periodic(n) => Verdict::Periodic(n),
+            Motion::NonPeriodic { .. } if points.len() < MIN_ZERO_ONE_POINTS => {
+                Verdict::Undetermined
+            }
+            Motion::NonPeriodic { .. } => {
+                let z = crate::chaos::zero_one_test(points, 32, 1);
+                if z.chaotic() {
+                    Verdict::Chaotic { k: z.k }
+                } else {
+                    Verdict::QuasiPeriodic { k: z.k }
+                }
+            }
+        }
+    }
+}
+
+impl std::fmt::Display for Verdict {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Verdict::Periodic(n) => write!(f, "period-{n}"),
+            Verdict::QuasiPeriodic { k } => write!(f, "quasi-periodic (0-1 test K = {k:.2})"),
+            Verdict::Chaotic { k } => write!(f, "chaotic (0-1 test K = {k:.2})"),
+            Verdict::Undetermined => write!(f, "non-periodic (too few points for the 0-1 test)"),
+        }
+    }
 }
 
 /// A bifurcation diagram's data, one branch per run, in the order given.
@@ -97,6 +147,7 @@ pub fn bifurcation_diagram(
                 parameter: run.parameter,
                 points: Vec::new(),
                 motion: Motion::NonPeriodic { distinct: 0 },
+                verdict: Verdict::Undetermined,
             });
             continue;
         };
@@ -143,10 +194,12 @@ pub fn bifurcation_diagram(
         let as_2d: Vec<[f64; 2]> = points.iter().map(|&v| [v, 0.0]).collect();
         let tol = Tolerance::relative(opts.tolerance, x, &[0.0]);
         let motion = classify_motion(&as_2d, tol, opts.max_period);
+        let verdict = Verdict::of(motion, &points);
         branches.push(BifurcationBranch {
             parameter: run.parameter,
             points,
             motion,
+            verdict,
         });
     }
     Ok(BifurcationDiagram { branches })
