@@ -114,6 +114,8 @@ enum Command {
 enum Failure {
     Input(String),
     Run(String),
+    /// Stopped by Ctrl-C after a complete step; what was written is kept.
+    Interrupted(String),
 }
 
 fn main() -> ExitCode {
@@ -133,6 +135,10 @@ fn main() -> ExitCode {
         Err(Failure::Run(e)) => {
             eprintln!("simulation failed: {e}");
             ExitCode::from(1)
+        }
+        Err(Failure::Interrupted(e)) => {
+            eprintln!("interrupted: {e}");
+            ExitCode::from(drillcosim::interrupt::EXIT_CODE)
         }
     }
 }
@@ -156,10 +162,24 @@ fn run(cli: Cli) -> Result<(), Failure> {
             if let Some(x) = step {
                 plan.sim.step = x;
             }
-            if !(plan.sim.step > 0.0 && plan.sim.stop > plan.sim.start) {
-                return Err(Failure::Input(
-                    "--stop/--step: need step > 0 and stop > start".into(),
-                ));
+            let sim = &plan.sim;
+            if !(sim.stop.is_finite()
+                && sim.step.is_finite()
+                && sim.step > 0.0
+                && sim.stop > sim.start
+                && sim.step <= sim.stop - sim.start)
+            {
+                return Err(Failure::Input(format!(
+                    "--stop {} / --step {}: need finite values, step > 0, stop > start ({}) and step ≤ stop − start",
+                    sim.stop, sim.step, sim.start
+                )));
+            }
+            let steps = (sim.stop - sim.start) / sim.step;
+            if steps > scenario::MAX_STEPS {
+                return Err(Failure::Input(format!(
+                    "--stop/--step: {steps:.3e} steps, more than the {:e} a run may take",
+                    scenario::MAX_STEPS
+                )));
             }
             let overrides = set
                 .iter()
@@ -182,6 +202,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             let out = out.unwrap_or_else(|| plan.output_file.clone());
             let steps = plan.steps();
+            drillcosim::interrupt::install();
             let bar = if quiet {
                 indicatif::ProgressBar::hidden()
             } else {
@@ -223,6 +244,15 @@ fn run(cli: Cli) -> Result<(), Failure> {
             };
             let total = start.elapsed().as_secs_f64();
             bar.finish_and_clear();
+            if stats.interrupted {
+                return Err(Failure::Interrupted(format!(
+                    "stopped after {} of {steps} steps (t = {} s); {} rows kept in {}",
+                    stats.steps,
+                    plan.sim.start + stats.steps as f64 * plan.sim.step,
+                    stats.rows + 1,
+                    out.display()
+                )));
+            }
             if let Some(p) = busy {
                 let busy = p.busy.as_secs_f64();
                 let timers = pair.as_secs_f64() * p.calls as f64;
@@ -279,6 +309,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
             periods,
             steps_per_period,
         } => {
+            check_sweep_size(count, jobs).map_err(Failure::Input)?;
+            check_sweep_runs(count, ensemble, periods, steps_per_period).map_err(Failure::Input)?;
             let timing = periods.map(|periods| drillcosim::sweep::PeriodTiming {
                 periods,
                 steps_per_period,
@@ -323,6 +355,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .build()
                 .map_err(|e| Failure::Input(format!("--jobs: {e}")))?;
             let start = std::time::Instant::now();
+            drillcosim::interrupt::install();
             let results = pool
                 .install(|| {
                     drillcosim::sweep::run_sweep(
@@ -338,6 +371,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 })
                 .map_err(Failure::Input)?;
             bar.finish_and_clear();
+            if drillcosim::interrupt::requested() {
+                return Err(Failure::Interrupted(format!(
+                    "the points running at the interruption stopped early; see {}/index.csv",
+                    dir.display()
+                )));
+            }
             let failed: Vec<_> = results.iter().filter(|r| r.error.is_some()).collect();
             eprintln!(
                 "{}: {} runs of {parameter} in [{from}, {to}] in {:.1} s → {}/index.csv",
@@ -367,6 +406,10 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Analyze { what } => drillcosim::analyze::run(what).map_err(Failure::Input),
         Command::Validate { scenario } => {
             let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            // Everything short of stepping: each FMU instantiated (its GUID checked by the
+            // binary), given its start values and initialised (its own parameter checks).
+            drillcosim::initialise_only(&plan)
+                .map_err(|e| Failure::Input(format!("{}: {e}", scenario.display())))?;
             println!("{}: valid", scenario.display());
             if !plan.description.is_empty() {
                 println!("  {}", plan.description);
@@ -416,6 +459,60 @@ fn run(cli: Cli) -> Result<(), Failure> {
             Ok(())
         }
     }
+}
+
+/// Most points one sweep may have (each writes its own CSV).
+const MAX_SWEEP_POINTS: usize = 100_000;
+/// Most parallel runs: beyond a few per core they only compete for memory.
+const MAX_JOBS: usize = 256;
+
+fn check_sweep_size(count: usize, jobs: Option<usize>) -> Result<(), String> {
+    if !(1..=MAX_SWEEP_POINTS).contains(&count) {
+        return Err(format!(
+            "--count {count}: a sweep has 1 to {MAX_SWEEP_POINTS} points"
+        ));
+    }
+    if let Some(j) = jobs.filter(|j| !(1..=MAX_JOBS).contains(j)) {
+        return Err(format!(
+            "--jobs {j}: between 1 and {MAX_JOBS} parallel runs"
+        ));
+    }
+    Ok(())
+}
+
+/// Most initial states per point.
+const MAX_ENSEMBLE: usize = 10_000;
+
+/// Ensemble size, total runs and --periods × --steps-per-period within bounds.
+fn check_sweep_runs(
+    count: usize,
+    ensemble: usize,
+    periods: Option<usize>,
+    steps_per_period: usize,
+) -> Result<(), String> {
+    if !(1..=MAX_ENSEMBLE).contains(&ensemble) {
+        return Err(format!(
+            "--ensemble {ensemble}: 1 to {MAX_ENSEMBLE} initial states per point"
+        ));
+    }
+    if count.saturating_mul(ensemble) > MAX_SWEEP_POINTS {
+        return Err(format!(
+            "--count {count} × --ensemble {ensemble}: a sweep has at most {MAX_SWEEP_POINTS} runs per branch"
+        ));
+    }
+    if let Some(p) = periods {
+        if p == 0 || steps_per_period == 0 {
+            return Err("--periods and --steps-per-period must be at least 1".into());
+        }
+        let steps = p as f64 * steps_per_period as f64;
+        if steps > drillcosim::scenario::MAX_STEPS {
+            return Err(format!(
+                "--periods {p} × --steps-per-period {steps_per_period} = {steps:.3e} steps, more than the {:e} a run may take",
+                drillcosim::scenario::MAX_STEPS
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn print_info(md: &ModelDescription) {

@@ -222,3 +222,232 @@ fn a_failing_run_names_instance_variable_and_time_and_keeps_results() {
         "the rows before the failure are kept: {csv}"
     );
 }
+
+/// Runs the `drillcosim` binary; returns (exit code, stderr). A crash has no exit code.
+fn drillcosim(args: &[&str]) -> (Option<i32>, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_drillcosim"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// An FMU like TwoMassTool.fmu whose binary is replaced by `binary` (and its modelDescription
+/// by `xml`, when given).
+fn repacked(dir: &Path, name: &str, binary: &[u8], xml: Option<&str>) -> PathBuf {
+    let md = model_description();
+    let p = dir.join(name);
+    zip_with(
+        &p,
+        &[
+            ("modelDescription.xml", xml.map_or(&md[..], str::as_bytes)),
+            ("binaries/linux64/TwoMassTool.so", binary),
+        ],
+    );
+    p
+}
+
+/// A binary cut to 64 KiB used to kill `info` and `run` with SIGBUS inside dlopen; now it is
+/// refused before loading, exit 2, naming the .fmu and the binary.
+#[test]
+fn a_truncated_or_foreign_binary_is_refused_before_loading() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = std::fs::read(dist("TwoMassTool.fmu")).unwrap();
+    let mut z = zip::ZipArchive::new(std::io::Cursor::new(fmu)).unwrap();
+    let mut so = Vec::new();
+    std::io::Read::read_to_end(
+        &mut z.by_name("binaries/linux64/TwoMassTool.so").unwrap(),
+        &mut so,
+    )
+    .unwrap();
+    let cut = repacked(dir.path(), "cut.fmu", &so[..64 << 10], None);
+    for cmd in ["info", "validate"] {
+        let target = if cmd == "info" {
+            cut.display().to_string()
+        } else {
+            let scn = dir.path().join("s.toml");
+            std::fs::write(
+                &scn,
+                format!(
+                    "[simulation]\nstop = 1.0\nstep = 0.1\n[fmus.tool]\npath = {:?}\n",
+                    cut.display().to_string()
+                ),
+            )
+            .unwrap();
+            scn.display().to_string()
+        };
+        let (code, err) = drillcosim(&[cmd, &target]);
+        assert_eq!(code, Some(2), "{cmd}: {err}");
+        assert!(
+            err.contains("cut.fmu") && err.contains("TwoMassTool.so") && err.contains("truncated"),
+            "{cmd}: {err}"
+        );
+    }
+    let mut arm = so.clone();
+    arm[18..20].copy_from_slice(
+        &(if cfg!(target_arch = "x86_64") {
+            183u16
+        } else {
+            62
+        })
+        .to_le_bytes(),
+    );
+    let foreign = repacked(dir.path(), "arm.fmu", &arm, None);
+    let (code, err) = drillcosim(&["info", &foreign.display().to_string()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("arm.fmu") && err.contains("built for"),
+        "{err}"
+    );
+}
+
+/// `modelIdentifier="../../outside"` joined the binary path unchecked: run loaded a library
+/// from outside the FMU. FMI requires a C identifier there.
+#[test]
+fn a_model_identifier_that_is_not_a_c_identifier_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let xml = String::from_utf8(model_description()).unwrap();
+    for bad in ["../../outside", "Two Mass", "9lives", ""] {
+        let evil = xml.replace(
+            "modelIdentifier=\"TwoMassTool\"",
+            &format!("modelIdentifier=\"{bad}\""),
+        );
+        assert_ne!(evil, xml);
+        let p = repacked(dir.path(), "evil.fmu", b"", Some(&evil));
+        let e = err_of(FmuFile::open(&p).map(|_| ()));
+        assert!(
+            e.contains("evil.fmu") && e.contains("not a C identifier"),
+            "{bad}: {e}"
+        );
+    }
+}
+
+#[test]
+fn model_descriptions_that_break_the_standard_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let xml = String::from_utf8(model_description()).unwrap();
+    let start = xml.find("<ModelVariables>").unwrap();
+    let end = xml.find("</ModelVariables>").unwrap() + "</ModelVariables>".len();
+    let cases = [
+        (
+            format!("{}{}", &xml[..start], &xml[end..]),
+            "ModelVariables",
+        ),
+        (
+            xml.replacen("causality=\"parameter\"", "causality=\"sometimes\"", 1),
+            "unknown causality",
+        ),
+        (
+            xml.replacen("variability=\"fixed\"", "variability=\"wobbly\"", 1),
+            "unknown variability",
+        ),
+        (
+            xml.replacen("<Real start=\"", "<Real start=\"x", 1),
+            "not a number",
+        ),
+        (
+            xml.replacen("derivative=\"", "derivative=\"9999", 1),
+            "does not index",
+        ),
+    ];
+    for (text, needle) in cases {
+        assert_ne!(text, xml, "{needle}: the mutation did not apply");
+        let p = repacked(dir.path(), "md.fmu", b"", Some(&text));
+        let e = err_of(FmuFile::open(&p).map(|_| ()));
+        assert!(e.contains("md.fmu") && e.contains(needle), "{needle}: {e}");
+    }
+}
+
+/// In every shipped scenario, a bad stop, step or every is reported at the exact line of its
+/// key — the first textual match used to win, often a comment. The expected line is found here
+/// independently: the one line where the key starts a statement.
+#[test]
+fn errors_in_shipped_scenarios_name_the_exact_line_of_the_key() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let dist = root.join("dist/fmi2").canonicalize().unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let mut checked = 0;
+    for entry in std::fs::read_dir(root.join("scenarios")).unwrap() {
+        let p = entry.unwrap().path();
+        if p.extension().is_none_or(|e| e != "toml") {
+            continue;
+        }
+        // FMU paths made absolute on their own lines, so the copy keeps every line number.
+        let text = std::fs::read_to_string(&p)
+            .unwrap()
+            .replace("\"../dist/fmi2/", &format!("\"{}/", dist.display()));
+        for (key, bad) in [("stop", "-1.0"), ("step", "-1.0"), ("every", "0")] {
+            let lines: Vec<&str> = text.lines().collect();
+            let hits: Vec<usize> = (0..lines.len())
+                .filter(|&i| {
+                    let l = lines[i].trim_start();
+                    l.strip_prefix(key)
+                        .is_some_and(|r| r.trim_start().starts_with('='))
+                })
+                .collect();
+            let [line] = hits[..] else { continue };
+            let mut mutated: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+            mutated[line] = format!("{key} = {bad}");
+            let q = dir.path().join(p.file_name().unwrap());
+            std::fs::write(&q, mutated.join("\n")).unwrap();
+            let e = err_of(scenario::load(&q).map(|_| ()));
+            let want = format!("{}:{}:", q.display(), line + 1);
+            assert!(
+                e.starts_with(&want),
+                "{}: {key}: {e} (want {want})",
+                p.display()
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 20, "only {checked} keys checked");
+}
+
+#[test]
+fn start_values_outside_their_bounds_and_special_files_are_refused_at_load() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = dist("TwoMassTool.fmu");
+    let scn = dir.path().join("s.toml");
+    std::fs::write(
+        &scn,
+        format!("[simulation]\nstop = 1.0\nstep = 0.1\n\n[fmus.tool]\npath = {:?}\n[fmus.tool.start]\n# m1 is the bit mass\nm1 = -5.0\n", fmu.display().to_string()),
+    )
+    .unwrap();
+    let e = err_of(scenario::load(&scn).map(|_| ()));
+    assert!(
+        e.contains("s.toml:9:") && e.contains("m1") && e.contains("outside"),
+        "{e}"
+    );
+    // A tiny step that would mean 2^64 steps, an absurd iteration cap, a NaN delay gain.
+    for (extra, needle) in [
+        ("[simulation]\nstop = 1.0\nstep = 5e-324\n", "more than"),
+        (
+            "[simulation]\nstop = 1.0\nstep = 0.1\niterations = 9223372036854775807\n",
+            "iterations",
+        ),
+    ] {
+        std::fs::write(
+            &scn,
+            format!(
+                "{extra}[fmus.tool]\npath = {:?}\n",
+                fmu.display().to_string()
+            ),
+        )
+        .unwrap();
+        let e = err_of(scenario::load(&scn).map(|_| ()));
+        assert!(e.contains("s.toml:") && e.contains(needle), "{e}");
+    }
+    #[cfg(unix)]
+    {
+        let fifo = dir.path().join("fifo.toml");
+        let c = std::ffi::CString::new(fifo.display().to_string()).unwrap();
+        assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+        let e = err_of(scenario::load(&fifo).map(|_| ()));
+        assert!(e.contains("not a regular file"), "{e}");
+        let e = err_of(FmuFile::open(&fifo).map(|_| ()));
+        assert!(e.contains("not a regular file"), "{e}");
+    }
+}
