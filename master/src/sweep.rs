@@ -210,7 +210,10 @@ pub fn run_sweep(
 ) -> Result<Vec<PointResult>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     if let Some(t) = timing {
-        if t.periods == 0 || t.steps_per_period == 0 || values.iter().any(|&v| !(v > 0.0)) {
+        if t.periods == 0
+            || t.steps_per_period == 0
+            || values.iter().any(|&v| v.is_nan() || v <= 0.0)
+        {
             return Err(
                 "per-period timing needs periods ≥ 1, steps per period ≥ 1 and every swept ω > 0"
                     .into(),

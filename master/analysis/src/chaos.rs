@@ -31,8 +31,9 @@ mod tests;
 mod zero_one;
 
 pub use auto::{
-    analyze, analyze_lle, autocorrelation, choose_delay, linear_region, lyapunov_auto, mean_period,
-    stationarity_test, AutoOptions, ChaosReport, DelayChoice,
+    analyze, analyze_lle, autocorrelation, check_options, choose_delay, linear_region,
+    lyapunov_auto, mean_period, stationarity_test, AutoOptions, ChaosReport, DelayChoice,
+    MAX_EMBEDDING,
 };
 pub use determinism::{
     cross_prediction, kaplan_glass, kaplan_glass_test, CrossPrediction, DeterminismTest,

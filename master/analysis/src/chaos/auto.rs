@@ -234,6 +234,45 @@ pub fn lyapunov_auto(
     }
 }
 
+/// Largest embedding dimension accepted: beyond it every estimator here is starved of
+/// neighbours at any record length the tools handle.
+pub const MAX_EMBEDDING: usize = 30;
+
+/// The given τ, m and Theiler window within what a record of `n` samples can support: τ ≥ 1
+/// and at most n/20 (Cao's method embeds up to m = 11), 1 ≤ m ≤ [`MAX_EMBEDDING`], Theiler
+/// window below n/4.
+pub fn check_options(n: usize, opts: &AutoOptions) -> Result<(), String> {
+    if let Some(t) = opts.tau {
+        if t == 0 || t > (n / 20).max(1) {
+            return Err(format!(
+                "τ = {t}: the delay is between 1 and {} samples for a record of {n} (a twentieth of it)",
+                (n / 20).max(1)
+            ));
+        }
+    }
+    if let Some(m) = opts.m {
+        if m == 0 || m > MAX_EMBEDDING {
+            return Err(format!(
+                "m = {m}: the embedding dimension is between 1 and {MAX_EMBEDDING}"
+            ));
+        }
+    }
+    if let Some(w) = opts.theiler {
+        if w >= n / 4 {
+            return Err(format!(
+                "Theiler window {w}: below a quarter of the record ({} samples)",
+                n / 4
+            ));
+        }
+    }
+    if let Some(dt) = opts.dt {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(format!("sampling interval {dt}: must be finite and > 0"));
+        }
+    }
+    Ok(())
+}
+
 /// The full analysis with defaults chosen from the data (see the module documentation).
 pub fn analyze(x: &[f64], opts: &AutoOptions) -> Result<ChaosReport, String> {
     if x.len() < 500 {
@@ -242,9 +281,10 @@ pub fn analyze(x: &[f64], opts: &AutoOptions) -> Result<ChaosReport, String> {
             x.len()
         ));
     }
+    check_options(x.len(), opts)?;
     let max_lag = 200.min(x.len() / 10).max(2);
     let (tau, delay) = match opts.tau {
-        Some(t) => (t.max(1), None),
+        Some(t) => (t, None),
         None => {
             let d = choose_delay(x, max_lag).ok_or(format!(
                 "neither a mutual-information minimum nor an autocorrelation below 1/e within {max_lag} lags: give --tau"
@@ -261,7 +301,7 @@ pub fn analyze(x: &[f64], opts: &AutoOptions) -> Result<ChaosReport, String> {
         .theiler
         .unwrap_or_else(|| (period.ceil() as usize).max(decorrelation));
     let (m, cao_settled) = match opts.m {
-        Some(m) => (m.max(1), true),
+        Some(m) => (m, true),
         None => {
             let c = cao(x, tau, 10, theiler.min(x.len() / 20), 0.05);
             match c.m {

@@ -426,7 +426,19 @@ fn linear_region_skips_the_steep_start_and_the_plateau() {
 fn zero_one_test_tells_chaos_from_quasi_periodic_and_periodic() {
     // Chaos: the logistic map at r = 4 and the Hénon map. Gottwald & Melbourne report K within
     // a few 0.01 of 1 for N ~ 1000–5000; accept K > 0.8.
-    for (name, x) in [("logistic", logistic(3000)), ("henon", henon_x(3000))] {
+    // Lorenz: a flow, so the test gets the successive maxima of x (the Lorenz map), a map as
+    // a Poincaré section would give; oversampling a flow makes p, q too smooth (G&M 2009 §4).
+    let lx = lorenz_x(200_000, 0.01);
+    let maxima: Vec<f64> = (1..lx.len() - 1)
+        .filter(|&i| lx[i] > lx[i - 1] && lx[i] >= lx[i + 1])
+        .map(|i| lx[i])
+        .collect();
+    assert!(maxima.len() > 1000, "{}", maxima.len());
+    for (name, x) in [
+        ("logistic", logistic(3000)),
+        ("henon", henon_x(3000)),
+        ("lorenz maxima", maxima),
+    ] {
         let z = zero_one_test(&x, 32, 1);
         eprintln!("{name}: K = {}", z.k);
         assert!(z.k > 0.8 && z.chaotic(), "{name}: {z:?}");

@@ -357,3 +357,112 @@ fn bad_input_is_an_error() {
     ));
     assert!(derivative(&[0.0, 1.0, 1.0], &[0.0; 3]).is_err());
 }
+
+/// A forced second-order system x'' = f(t, x, x') by RK4 at `steps` per forcing period 2π/ω,
+/// for `periods` periods from (x0, v0): the times and displacements, every step.
+fn forced(
+    f: impl Fn(f64, f64, f64) -> f64,
+    omega: f64,
+    (x0, v0): (f64, f64),
+    periods: usize,
+    steps: usize,
+) -> (Vec<f64>, Vec<f64>) {
+    let h = 2.0 * PI / (omega * steps as f64);
+    let (mut x, mut v) = (x0, v0);
+    let mut ts = Vec::with_capacity(periods * steps + 1);
+    let mut xs = Vec::with_capacity(periods * steps + 1);
+    ts.push(0.0);
+    xs.push(x);
+    for i in 0..periods * steps {
+        let t = i as f64 * h;
+        let (k1x, k1v) = (v, f(t, x, v));
+        let (k2x, k2v) = (
+            v + 0.5 * h * k1v,
+            f(t + 0.5 * h, x + 0.5 * h * k1x, v + 0.5 * h * k1v),
+        );
+        let (k3x, k3v) = (
+            v + 0.5 * h * k2v,
+            f(t + 0.5 * h, x + 0.5 * h * k2x, v + 0.5 * h * k2v),
+        );
+        let (k4x, k4v) = (v + h * k3v, f(t + h, x + h * k3x, v + h * k3v));
+        x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+        v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        ts.push((i + 1) as f64 * h);
+        xs.push(x);
+    }
+    (ts, xs)
+}
+
+/// Verdicts on simulated (integrated, not synthetic) data: Ueda's forced Duffing oscillator
+/// x'' + 0.05 x' + x³ = B cos t is period 1 at B = 0.5 and chaotic at B = 7.5 (Ueda 1979,
+/// the "Japanese attractor"); a weakly forced van der Pol oscillator at a frequency far from
+/// locking (ω = golden ratio, F = 0.05) is quasi-periodic (a torus: a closed curve on the
+/// section). The 0–1 test of the section decides the two non-periodic ones.
+#[test]
+fn verdicts_on_integrated_forced_oscillators() {
+    let duffing = |b: f64| move |t: f64, x: f64, v: f64| -0.05 * v - x * x * x + b * t.cos();
+    let golden = 0.5 * (1.0 + 5f64.sqrt());
+    let vdp = move |t: f64, x: f64, v: f64| 0.2 * (1.0 - x * x) * v - x + 0.05 * (golden * t).cos();
+    let (periods, steps) = (800, 100);
+    let series = [
+        (
+            0.5,
+            forced(duffing(0.5), 1.0, (1.0, 0.0), periods, steps),
+            1.0,
+        ),
+        (
+            7.5,
+            forced(duffing(7.5), 1.0, (1.0, 0.0), periods, steps),
+            1.0,
+        ),
+        (1.0, forced(vdp, golden, (2.0, 0.0), periods, steps), golden),
+    ];
+    let runs: Vec<SweepRun> = series
+        .iter()
+        .map(|(p, (t, x), omega)| SweepRun {
+            parameter: *p,
+            t,
+            x,
+            period: Some(2.0 * PI / omega),
+            section: None,
+        })
+        .collect();
+    // 300 periods of transient (the Duffing's decay time 2/0.05 = 40 is 6 periods; the van der
+    // Pol's limit cycle attracts at rate ε/2 = 0.1), 500 section points each.
+    let opts = BifurcationOptions {
+        transient: 300.0 * 2.0 * PI,
+        ..BifurcationOptions::default()
+    };
+    let mut d = bifurcation_diagram(&runs[..2], Sampling::Stroboscopic { phase: 0.0 }, &opts)
+        .unwrap()
+        .branches;
+    d.extend(
+        bifurcation_diagram(
+            &runs[2..],
+            Sampling::Stroboscopic { phase: 0.0 },
+            &BifurcationOptions {
+                transient: 300.0 * 2.0 * PI / golden,
+                ..opts
+            },
+        )
+        .unwrap()
+        .branches,
+    );
+    for b in &d {
+        eprintln!("{}: {} points, {}", b.parameter, b.points.len(), b.verdict);
+        assert!(b.points.len() >= 490, "{}", b.points.len());
+    }
+    // Period 1 at the default tolerance (10⁻³ of the range): RK4 at 100 steps per period
+    // leaves section-to-section differences far below that once the transient is gone.
+    assert_eq!(d[0].verdict, Verdict::Periodic(1));
+    assert!(
+        matches!(d[1].verdict, Verdict::Chaotic { k } if k > 0.8),
+        "{}",
+        d[1].verdict
+    );
+    assert!(
+        matches!(d[2].verdict, Verdict::QuasiPeriodic { k } if k < 0.2),
+        "{}",
+        d[2].verdict
+    );
+}
