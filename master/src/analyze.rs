@@ -5,7 +5,7 @@ use clap::{Args, Subcommand};
 use drillcosim_analysis::csv_series::Series;
 use drillcosim_analysis::plot::{self, Figure};
 use drillcosim_analysis::signal::{
-    self, Band, Direction, Motion, Sampling, SpectrumOptions, Tolerance, Window,
+    self, Band, Direction, Sampling, SpectrumOptions, Tolerance, Window,
 };
 use std::path::{Path, PathBuf};
 
@@ -93,6 +93,10 @@ pub enum Analysis {
         /// Direction of the plane crossings: rising, falling or both.
         #[arg(long, default_value = "rising")]
         direction: String,
+        /// Period-n tolerance: section points closer than this fraction of the record's range
+        /// are one cluster (1e-3 suits clean simulated results).
+        #[arg(long, default_value_t = 1e-3)]
+        tolerance: f64,
     },
     /// Chaos identification as seed 002 does it: delay by mutual information, dimension by Cao,
     /// Rosenstein's largest Lyapunov exponent, Grassberger–Procaccia D2, Kaplan–Glass
@@ -149,6 +153,10 @@ pub enum Analysis {
         /// Transient discarded at the start of every run, s.
         #[arg(long, default_value_t = 0.0)]
         transient: f64,
+        /// With --angular-frequency: the transient as a number of forcing periods 2π/ω of each
+        /// run (in place of --transient; a sweep with --periods has runs of unequal length).
+        #[arg(long, requires = "angular_frequency", conflicts_with = "transient")]
+        transient_periods: Option<f64>,
         /// Period-n tolerance: section points closer than this fraction of the run's range of
         /// the column are one cluster (1e-3 suits clean simulated results; raise it for
         /// results with integration noise or slow drift).
@@ -192,7 +200,36 @@ fn detrend_of(name: &str) -> Result<signal::Detrend, String> {
 }
 
 fn read(input: &Input) -> Result<Series, String> {
-    Series::read(&input.csv).map_err(|e| format!("{}: {e}", input.csv.display()))
+    if input.from.is_nan() || input.to.is_nan() || input.from >= input.to {
+        return Err(format!(
+            "--from {} --to {}: need from < to",
+            input.from, input.to
+        ));
+    }
+    // Series::read names the file in its errors.
+    Series::read(&input.csv).map_err(|e| e.to_string())
+}
+
+/// A positive finite value, or an error naming the option.
+fn positive(name: &str, v: f64) -> Result<f64, String> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{name} {v:?}: must be a finite number > 0"))
+    }
+}
+
+/// A sampling period (stroboscopic section) of at least one sample interval `dt` and at most
+/// the record's duration: a shorter one would only interpolate between samples and could ask
+/// for any number of section points.
+fn section_period(name: &str, period: f64, dt: f64, duration: f64) -> Result<f64, String> {
+    positive(name, period)?;
+    if period < dt || period > duration {
+        return Err(format!(
+            "{name} {period:?}: the section period must lie between the sample interval {dt:?} s and the record's duration {duration:?} s"
+        ));
+    }
+    Ok(period)
 }
 
 /// Time and values of a column within [from, to].
@@ -285,6 +322,9 @@ pub fn run(a: Analysis) -> Result<(), String> {
             detrend,
             fmax,
         } => {
+            if let Some(f) = fmax {
+                positive("--fmax", f)?;
+            }
             let s = read(&input)?;
             let (_, x, label) = window(&s, &input.column, input.from, input.to)?;
             let win =
@@ -330,8 +370,22 @@ pub fn run(a: Analysis) -> Result<(), String> {
             overlap,
             fmax,
         } => {
+            if let Some(f) = fmax {
+                positive("--fmax", f)?;
+            }
+            positive("--segment", segment)?;
+            if !(0.0..=0.95).contains(&overlap) {
+                return Err(format!("--overlap {overlap}: a fraction from 0 to 0.95"));
+            }
             let s = read(&input)?;
             let (t, x, label) = window(&s, &input.column, input.from, input.to)?;
+            let duration = t[t.len() - 1] - t[0];
+            if segment < 8.0 * s.dt || segment > duration {
+                return Err(format!(
+                    "--segment {segment}: between 8 samples ({} s) and the record's duration {duration} s",
+                    8.0 * s.dt
+                ));
+            }
             let opts = signal::SpectrogramOptions::seconds(segment, overlap, s.dt);
             let sg = signal::spectrogram(&x, t[0], s.dt, &opts)
                 .map_err(|e| format!("{}: {e}", input.column))?;
@@ -367,11 +421,18 @@ pub fn run(a: Analysis) -> Result<(), String> {
                     .map(|b| {
                         let p: Vec<&str> = b.split(':').collect();
                         match p.as_slice() {
-                            [n, lo, hi] => Ok(Band::new(
-                                n,
-                                lo.parse().map_err(|_| format!("--band {b}"))?,
-                                hi.parse().map_err(|_| format!("--band {b}"))?,
-                            )),
+                            [n, lo, hi] => {
+                                let lo: f64 =
+                                    lo.parse().map_err(|_| format!("--band {b}: bad low"))?;
+                                let hi: f64 =
+                                    hi.parse().map_err(|_| format!("--band {b}: bad high"))?;
+                                if !(lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo < hi) {
+                                    return Err(format!(
+                                        "--band {b}: need finite 0 ≤ low < high, Hz"
+                                    ));
+                                }
+                                Ok(Band::new(n, lo, hi))
+                            }
                             _ => Err(format!("--band {b}: expected name:low:high")),
                         }
                     })
@@ -425,7 +486,11 @@ pub fn run(a: Analysis) -> Result<(), String> {
             period,
             plane,
             direction,
+            tolerance,
         } => {
+            if !(tolerance > 0.0 && tolerance < 1.0) {
+                return Err(format!("--tolerance {tolerance}: a fraction in (0, 1)"));
+            }
             let s = read(&input)?;
             let (t, x, label) = window(&s, &input.column, input.from, input.to)?;
             let v = match &rate {
@@ -434,8 +499,11 @@ pub fn run(a: Analysis) -> Result<(), String> {
             };
             let section = match (period, &plane) {
                 // From one period in: the first sample's rate is a one-sided difference.
-                (Some(p), None) => signal::stroboscopic_section(&t, &x, &v, t[0] + p, p)
-                    .map_err(|e| e.to_string())?,
+                (Some(p), None) => {
+                    section_period("--period", p, s.dt, t[t.len() - 1] - t[0])?;
+                    signal::stroboscopic_section(&t, &x, &v, t[0] + p, p)
+                        .map_err(|e| e.to_string())?
+                }
                 (None, Some(pl)) => {
                     let (col, level) = pl
                         .split_once('=')
@@ -443,7 +511,11 @@ pub fn run(a: Analysis) -> Result<(), String> {
                     let level: f64 = level
                         .trim()
                         .parse()
-                        .map_err(|_| format!("--plane {pl}: bad level"))?;
+                        .ok()
+                        .filter(|l: &f64| l.is_finite())
+                        .ok_or_else(|| {
+                            format!("--plane {pl}: the level must be a finite number")
+                        })?;
                     let (_, sv, _) = window(&s, col.trim(), input.from, input.to)?;
                     let dir = match direction.as_str() {
                         "rising" => Direction::Rising,
@@ -460,15 +532,17 @@ pub fn run(a: Analysis) -> Result<(), String> {
                     )
                 }
             };
-            let tol = Tolerance::relative(1e-3, &x, &v);
-            match signal::classify_motion(&section.points, tol, 64) {
-                Motion::Periodic(n) => println!(
+            let tol = Tolerance::relative(tolerance, &x, &v);
+            let motion = signal::classify_motion(&section.points, tol, 64);
+            let first: Vec<f64> = section.points.iter().map(|p| p[0]).collect();
+            match signal::Verdict::of(motion, &first) {
+                signal::Verdict::Periodic(n) => println!(
                     "{}: {} section points, period-{n} motion",
                     input.column,
                     section.points.len()
                 ),
-                m => println!(
-                    "{}: {} section points, {m:?}",
+                verdict => println!(
+                    "{}: {} section points, {verdict} ({motion:?})",
                     input.column,
                     section.points.len()
                 ),
@@ -491,6 +565,7 @@ pub fn run(a: Analysis) -> Result<(), String> {
             period,
             angular_frequency,
             transient,
+            transient_periods,
             tolerance,
             lle,
             out,
@@ -499,7 +574,10 @@ pub fn run(a: Analysis) -> Result<(), String> {
             &column,
             period,
             angular_frequency,
-            transient,
+            Transient {
+                time: transient,
+                periods: transient_periods,
+            },
             tolerance,
             lle,
             &out,
@@ -544,6 +622,12 @@ struct IndexRow {
 /// `point,<parameter>,branch,member,file,error`. Failed runs are reported and skipped.
 fn read_index(dir: &Path) -> Result<(String, Vec<IndexRow>), String> {
     let index = dir.join("index.csv");
+    if !index.is_file() {
+        return Err(format!(
+            "{}: missing or not a regular file (a `drillcosim sweep` folder?)",
+            index.display()
+        ));
+    }
     let text = std::fs::read_to_string(&index)
         .map_err(|e| format!("{}: {e} (a `drillcosim sweep` folder?)", index.display()))?;
     let mut lines = text.lines();
@@ -586,13 +670,19 @@ fn read_index(dir: &Path) -> Result<(String, Vec<IndexRow>), String> {
     Ok((parameter, rows))
 }
 
+/// The transient of every run of a bifurcation analysis: a time, or a number of forcing periods.
+struct Transient {
+    time: f64,
+    periods: Option<f64>,
+}
+
 #[allow(clippy::too_many_arguments)]
 fn bifurcation(
     dir: &Path,
     column: &str,
     period: Option<f64>,
     angular_frequency: bool,
-    transient: f64,
+    transient: Transient,
     tolerance: f64,
     lle: bool,
     out: &Option<PathBuf>,
@@ -601,18 +691,40 @@ fn bifurcation(
     if !(tolerance > 0.0 && tolerance < 1.0) {
         return Err(format!("--tolerance {tolerance}: a fraction in (0, 1)"));
     }
+    if !(transient.time.is_finite() && transient.time >= 0.0) {
+        return Err(format!("--transient {}: a finite time ≥ 0", transient.time));
+    }
+    if let Some(n) = transient.periods {
+        if !(n.is_finite() && n >= 0.0) {
+            return Err(format!("--transient-periods {n}: a finite number ≥ 0"));
+        }
+    }
     let (parameter, rows) = read_index(dir)?;
     let mut runs = Vec::new();
     for r in &rows {
-        let s = Series::read(dir.join(&r.file)).map_err(|e| format!("{}: {e}", r.file))?;
+        let s = Series::read(dir.join(&r.file)).map_err(|e| e.to_string())?;
         let x = s
             .values(column)
             .map_err(|e| format!("{}: {e}", r.file))?
             .to_vec();
         runs.push((r.value, s.time.clone(), x, s.dt));
     }
-    if angular_frequency && runs.iter().any(|r| r.0 <= 0.0) {
-        return Err("--angular-frequency: every swept value must be > 0".into());
+    if angular_frequency && runs.iter().any(|r| !(r.0 > 0.0 && r.0.is_finite())) {
+        return Err("--angular-frequency: every swept value must be finite and > 0".into());
+    }
+    // Every run's section period between its sample interval and its duration.
+    for (r, (p, t, _, dt)) in rows.iter().zip(&runs) {
+        let duration = t.last().copied().unwrap_or(0.0) - t.first().copied().unwrap_or(0.0);
+        if angular_frequency {
+            section_period(
+                &format!("{}: {parameter} = {p} makes 2π/ω", r.file),
+                std::f64::consts::TAU / p,
+                *dt,
+                duration,
+            )?;
+        } else if let Some(period) = period {
+            section_period(&format!("{}: --period", r.file), period, *dt, duration)?;
+        }
     }
     let sweep: Vec<signal::SweepRun> = runs
         .iter()
@@ -634,13 +746,34 @@ fn bifurcation(
     } else {
         Sampling::Maxima
     };
-    let opts = signal::BifurcationOptions {
-        transient,
-        tolerance,
-        ..Default::default()
+    // Each run's transient: the time given, or its own number of forcing periods.
+    let transient_of = |omega: f64| match transient.periods {
+        Some(n) => n * std::f64::consts::TAU / omega,
+        None => transient.time,
     };
-    let diagram =
-        signal::bifurcation_diagram(&sweep, sampling, &opts).map_err(|e| e.to_string())?;
+    let diagram = if transient.periods.is_some() {
+        let mut d = signal::BifurcationDiagram::default();
+        for run in &sweep {
+            let opts = signal::BifurcationOptions {
+                transient: transient_of(run.parameter),
+                tolerance,
+                ..Default::default()
+            };
+            d.branches.extend(
+                signal::bifurcation_diagram(std::slice::from_ref(run), sampling, &opts)
+                    .map_err(|e| e.to_string())?
+                    .branches,
+            );
+        }
+        d
+    } else {
+        let opts = signal::BifurcationOptions {
+            transient: transient.time,
+            tolerance,
+            ..Default::default()
+        };
+        signal::bifurcation_diagram(&sweep, sampling, &opts).map_err(|e| e.to_string())?
+    };
     // Groups: one per (branch, member), in the index's order.
     let mut groups: Vec<(String, Vec<usize>)> = Vec::new();
     let several = rows.iter().any(|r| r.branch != "fixed" || r.member != 0);
@@ -660,8 +793,9 @@ fn bifurcation(
         }
         line.push_str(&format!(" {}", b.verdict));
         if lle {
-            let (_, t, x, dt) = &runs[i];
-            let skip = t.partition_point(|&tt| tt < t.first().copied().unwrap_or(0.0) + transient);
+            let (p, t, x, dt) = &runs[i];
+            let t0 = t.first().copied().unwrap_or(0.0) + transient_of(*p);
+            let skip = t.partition_point(|&tt| tt < t0);
             let rec = &x[skip..];
             match c::analyze_lle(rec, Some(*dt)) {
                 Ok(l) => line.push_str(&format!(
@@ -696,10 +830,26 @@ fn chaos(
     every: usize,
 ) -> Result<(), String> {
     use drillcosim_analysis::chaos as c;
+    if every == 0 {
+        return Err("--every 0: take every n-th sample with n ≥ 1".into());
+    }
     let s = read(input)?;
     let (_, x, label) = window(&s, &input.column, input.from, input.to)?;
-    let x: Vec<f64> = x.into_iter().step_by(every.max(1)).collect();
-    let dt = s.dt * every.max(1) as f64;
+    if every > x.len() / 500 {
+        return Err(format!(
+            "--every {every}: {} samples thinned by {every} leave fewer than the 500 the chaos metrics need",
+            x.len()
+        ));
+    }
+    let x: Vec<f64> = x.into_iter().step_by(every).collect();
+    let dt = s.dt * every as f64;
+    check_embedding(x.len(), tau, m)?;
+    if let Some(w) = theiler.filter(|&w| w >= x.len() / 4) {
+        return Err(format!(
+            "--theiler {w}: below a quarter of the {} samples analysed",
+            x.len()
+        ));
+    }
     let r = c::analyze(
         &x,
         &c::AutoOptions {
@@ -839,6 +989,23 @@ fn chaos(
     save(&fig.log_x().log_y(), &dir, &format!("{name}_d2"))
 }
 
+/// --tau within 1 … n/20 and --m within 1 … MAX_EMBEDDING for a record of n samples.
+fn check_embedding(n: usize, tau: Option<usize>, m: Option<usize>) -> Result<(), String> {
+    let max_tau = (n / 20).max(1);
+    if let Some(t) = tau.filter(|&t| t == 0 || t > max_tau) {
+        return Err(format!(
+            "--tau {t}: the delay is between 1 and {max_tau} samples here (a twentieth of the {n} samples analysed)"
+        ));
+    }
+    let max_m = drillcosim_analysis::chaos::MAX_EMBEDDING;
+    if let Some(m) = m.filter(|&m| m == 0 || m > max_m) {
+        return Err(format!(
+            "--m {m}: the embedding dimension is between 1 and {max_m}"
+        ));
+    }
+    Ok(())
+}
+
 fn risk(
     input: &Input,
     accel: Option<&str>,
@@ -852,6 +1019,14 @@ fn risk(
     }
     let s = read(input)?;
     let (t, x, label) = window(&s, &input.column, input.from, input.to)?;
+    if sets > x.len() / 500 {
+        return Err(format!(
+            "--sets {sets}: {} samples make at most {} data sets of the 500 samples each needs",
+            x.len(),
+            x.len() / 500
+        ));
+    }
+    check_embedding(x.len() / sets, tau, m)?;
     let a = match accel {
         Some(name) => window(&s, name, input.from, input.to)?.1,
         None => signal::derivative(&t, &x).map_err(|e| e.to_string())?,

@@ -170,6 +170,24 @@ fn chaos_metrics_of_the_logistic_map_and_the_risk_index() {
         "3000",
     ]);
     assert!(
+        !ok && stderr.contains("--tau 500") && !stderr.contains("panicked"),
+        "{stderr}"
+    );
+    // Each within its bound, together too long for the record: the estimators' own message.
+    let (ok, _, stderr) = drillcosim(&[
+        "analyze",
+        "chaos",
+        csv.to_str().unwrap(),
+        "-c",
+        "x",
+        "--tau",
+        "140",
+        "--m",
+        "25",
+        "--to",
+        "3000",
+    ]);
+    assert!(
         !ok && stderr.contains("delay vectors") && !stderr.contains("panicked"),
         "{stderr}"
     );

@@ -161,6 +161,16 @@ impl Series {
     /// Read a results file.
     pub fn read(path: impl AsRef<Path>) -> Result<Series, CsvError> {
         let path = path.as_ref();
+        // Opening a FIFO would block until a writer comes, a device would never end: only a
+        // regular file (or a symbolic link to one) is read.
+        let meta = std::fs::metadata(path)
+            .map_err(|e| CsvError::Format(format!("{}: {e}", path.display())))?;
+        if !meta.is_file() {
+            return Err(CsvError::Format(format!(
+                "{}: not a regular file (a results CSV is read from a file, not a FIFO, device or folder)",
+                path.display()
+            )));
+        }
         let file = std::fs::File::open(path)
             .map_err(|e| CsvError::Format(format!("{}: {e}", path.display())))?;
         Series::from_reader(file).map_err(|e| match e {
@@ -177,6 +187,8 @@ impl Series {
             .has_headers(true)
             .trim(csv::Trim::All)
             .comment(Some(b'#'))
+            // Ragged rows reach the check below, which names the line and the cell counts.
+            .flexible(true)
             .from_reader(reader);
         let headers: Vec<(String, Option<String>)> =
             rdr.headers()?.iter().map(split_header).collect();
@@ -310,6 +322,9 @@ impl Series {
 const UNIFORM_TOLERANCE: f64 = 1e-6;
 
 /// The uniform grid for `time`: itself when uniform, else a grid at the median step.
+/// Resampling may make at most this many times the file's rows.
+pub const MAX_RESAMPLE_FACTOR: usize = 16;
+
 fn uniform_grid(time: &[f64]) -> Result<(Vec<f64>, f64, Option<Resampled>), CsvError> {
     let n = time.len();
     let (t0, t_end) = (time[0], time[n - 1]);
@@ -330,7 +345,18 @@ fn uniform_grid(time: &[f64]) -> Result<(Vec<f64>, f64, Option<Resampled>), CsvE
         .collect();
     steps.sort_by(f64::total_cmp);
     let median = steps[steps.len() / 2];
-    let intervals = ((t_end - t0) / median).round().max(1.0) as usize;
+    let intervals = ((t_end - t0) / median).round().max(1.0);
+    // A few tiny steps among large ones would make the median grid enormous: at most
+    // MAX_RESAMPLE_FACTOR times the file's rows.
+    let cap = (MAX_RESAMPLE_FACTOR * n) as f64;
+    if intervals > cap {
+        return Err(CsvError::Format(format!(
+            "time column not uniform (steps {:e}..{:e} s over {n} rows): its median step {median:e} s would resample it to {intervals:e} rows, more than {MAX_RESAMPLE_FACTOR}× the file's",
+            steps[0],
+            steps[steps.len() - 1]
+        )));
+    }
+    let intervals = intervals as usize;
     let dt = (t_end - t0) / intervals as f64;
     let grid: Vec<f64> = (0..=intervals).map(|k| t0 + k as f64 * dt).collect();
     let note = Resampled {
