@@ -9,9 +9,10 @@
 //! variables of [`V`] (value references independent of N) followed by the N-dependent modal
 //! block built once at run time ([`Modal`]).
 //!
-//! A variant binary (e.g. `FluidPipe_N4`) needs only [`N`] and [`NAME`] to come from the build,
-//! e.g. `option_env!("FLUID_PIPE_N")` parsed in a `const fn`, and a second `fmu/` crate;
-//! nothing else here depends on the value 2.
+//! N is a type parameter ([`Modes`]): [`FluidPipe`] is the N = 2 binary of the seed,
+//! [`FluidPipeN4`] the `FluidPipe_N4` binary (crate `fmu_n4/`). [`N`], [`NAME`] and the
+//! [`VarId`] of [`Modal`] are those of the N = 2 binary; [`Modal::vr_in`] gives the value
+//! references of any N.
 
 use crate::{
     derivatives, displacement, dissipation, energy, flow, velocity, FlowMode, Inputs, Params,
@@ -19,6 +20,7 @@ use crate::{
 use fmu_runtime::{variables, Experiment, Model, ModelInfo, Values, VarId, Variable};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+use std::marker::PhantomData;
 use std::sync::OnceLock;
 
 /// Galerkin modes of this binary (MODELS.md: N is fixed per binary; N = 2 as the seed).
@@ -27,9 +29,45 @@ pub const N: usize = 2;
 /// modelName / modelIdentifier of this binary.
 pub const NAME: &str = "FluidPipe";
 
-/// Largest internal CS step: a quarter of the period-scale 1/λ_N² of the fastest mode
-/// (N = 2: λ_2² = 39.5, so 6.3e-3 τ, ~25 steps per period of mode 2).
-const MAX_STEP: f64 = 0.25 / ((N as f64 * PI) * (N as f64 * PI));
+/// Largest internal CS step for `n` modes: a quarter of the period-scale 1/λ_N² of the fastest
+/// mode (N = 2: λ_2² = 39.5, so 6.3e-3 τ, ~25 steps per period of mode 2; N = 4: 1.6e-3 τ).
+const fn max_step(n: usize) -> f64 {
+    0.25 / ((n as f64 * PI) * (n as f64 * PI))
+}
+
+/// The structural constant of one binary: N, its modelIdentifier and its table.
+pub trait Modes: Clone + Send + Sync + std::fmt::Debug + 'static {
+    const N: usize;
+    const NAME: &'static str;
+    /// `build_table(Self::N)`, built once (a `static OnceLock` in the impl).
+    fn table() -> &'static [Variable];
+}
+
+/// N = 2, the seed's truncation: the `FluidPipe` binary.
+#[derive(Clone, Debug)]
+pub struct N2;
+
+impl Modes for N2 {
+    const N: usize = N;
+    const NAME: &'static str = NAME;
+    fn table() -> &'static [Variable] {
+        static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+        TABLE.get_or_init(|| build_table(Self::N))
+    }
+}
+
+/// N = 4: the `FluidPipe_N4` binary (the truncation check of the seed's diagrams).
+#[derive(Clone, Debug)]
+pub struct N4;
+
+impl Modes for N4 {
+    const N: usize = 4;
+    const NAME: &'static str = "FluidPipe_N4";
+    fn table() -> &'static [Variable] {
+        static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+        TABLE.get_or_init(|| build_table(Self::N))
+    }
+}
 
 const N_MODES: &str = "Number of Galerkin modes N (structural: fixed per binary, it sets the 2N \
 states; build a variant FMU for another N). Seed 001 uses N = 2";
@@ -80,16 +118,24 @@ pub enum Modal {
     DerQDot(usize),
 }
 
-impl VarId for Modal {
-    fn vr(self) -> usize {
+impl Modal {
+    /// The value reference in the table of an `n`-mode binary.
+    pub fn vr_in(self, n: usize) -> usize {
         let (block, r) = match self {
             Modal::Q(r) => (0, r),
             Modal::QDot(r) => (1, r),
             Modal::DerQ(r) => (2, r),
             Modal::DerQDot(r) => (3, r),
         };
-        assert!((1..=N).contains(&r), "mode number {r} not in 1..={N}");
-        V::TABLE.len() + block * N + (r - 1)
+        assert!((1..=n).contains(&r), "mode number {r} not in 1..={n}");
+        V::TABLE.len() + block * n + (r - 1)
+    }
+}
+
+/// Value references of the N = 2 binary ([`FluidPipe`]).
+impl VarId for Modal {
+    fn vr(self) -> usize {
+        self.vr_in(N)
     }
 }
 
@@ -120,13 +166,20 @@ fn leak(s: String) -> &'static str {
     Box::leak(s.into_boxed_str())
 }
 
-/// The full table, built once: named variables, then the modal block.
-fn table() -> &'static [Variable] {
-    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
-    TABLE.get_or_init(|| {
+/// The full table for `n` modes: named variables (with `n_modes` fixed to `n`), then the
+/// modal block. Called once per binary (the names are leaked).
+pub fn build_table(n: usize) -> Vec<Variable> {
+    {
         let mut t = V::TABLE.to_vec();
+        let nf = n as f64;
+        t[V::n_modes as usize] = Variable {
+            start: nf,
+            min: nf,
+            max: nf,
+            ..t[V::n_modes as usize]
+        };
         let start = Params::default().q1_init;
-        for r in 1..=N {
+        for r in 1..=n {
             let q0 = if r == 1 { start } else { 0.0 };
             t.push(Variable {
                 ident: leak(format!("q[{r}]")),
@@ -139,36 +192,41 @@ fn table() -> &'static [Variable] {
                 )
             });
         }
-        for r in 1..=N {
+        for r in 1..=n {
             t.push(Variable {
                 ident: leak(format!("q_dot[{r}]")),
                 ..Variable::state(0.0, "", leak(format!("Modal velocity dq_{r}/dtau")))
             });
         }
-        for r in 1..=N {
+        for r in 1..=n {
             t.push(Variable {
                 ident: leak(format!("der_q[{r}]")),
-                ..Variable::derivative(Modal::Q(r).vr(), "", leak(format!("dq_{r}/dtau")))
+                ..Variable::derivative(Modal::Q(r).vr_in(n), "", leak(format!("dq_{r}/dtau")))
             });
         }
-        for r in 1..=N {
+        for r in 1..=n {
             t.push(Variable {
                 ident: leak(format!("der_q_dot[{r}]")),
                 ..Variable::derivative(
-                    Modal::QDot(r).vr(),
+                    Modal::QDot(r).vr_in(n),
                     "",
                     leak(format!("Modal acceleration d2q_{r}/dtau2 (eq 8)")),
                 )
             });
         }
         t
-    })
+    }
 }
 
-/// The physics parameters held by the values (N from the binary).
+/// The physics parameters held by the values of the N = 2 binary.
 pub fn params_from(v: &Values) -> Params {
+    params_of(v, N)
+}
+
+/// The physics parameters held by the values of an `n`-mode binary.
+pub fn params_of(v: &Values, n: usize) -> Params {
     Params {
-        n_modes: N,
+        n_modes: n,
         beta: v[V::beta],
         alpha: v[V::alpha],
         kappa: v[V::kappa],
@@ -182,7 +240,7 @@ pub fn params_from(v: &Values) -> Params {
             FlowMode::Pulsating
         },
         // The FMU's initial state is the start values of the states themselves.
-        q1_init: v[Modal::Q(1)],
+        q1_init: v[Id(Modal::Q(1).vr_in(n))],
     }
 }
 
@@ -196,58 +254,75 @@ fn inputs_from(v: &Values) -> Inputs {
     }
 }
 
-/// The FMU model: the parameters, fixed at initialisation.
+/// The FMU model for `S::N` modes: the parameters, fixed at initialisation.
 #[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct FluidPipe {
+#[serde(bound = "")]
+pub struct Pipe<S: Modes> {
     p: Params,
+    #[serde(skip)]
+    size: PhantomData<S>,
 }
 
-impl Model for FluidPipe {
+/// The N = 2 FMU (`FluidPipe`).
+pub type FluidPipe = Pipe<N2>;
+
+/// The N = 4 FMU (`FluidPipe_N4`).
+pub type FluidPipeN4 = Pipe<N4>;
+
+/// Room for the largest truncation, so evaluation never allocates.
+const MAX_STATES: usize = 2 * crate::params::MAX_MODES;
+
+impl<S: Modes> Model for Pipe<S> {
     const INFO: ModelInfo = ModelInfo {
-        name: NAME,
+        name: S::NAME,
         description: "Simply supported pipe conveying pulsating fluid, N-mode Galerkin model \
 (seed 001, eqs 5-13). Dimensionless: time is tau = t sqrt(EI/(m_f + m_d))/l^2",
-        variables: table,
+        variables: S::table,
         experiment: Experiment {
             start: 0.0,
             stop: 20.0,
             step: 0.02,
             tolerance: 1e-8,
         },
-        max_step: MAX_STEP,
+        max_step: max_step(S::N),
     };
 
     fn initialize(v: &mut Values) -> Result<Self, String> {
-        let p = params_from(v);
+        let p = params_of(v, S::N);
         p.validate()?;
-        Ok(FluidPipe { p })
+        Ok(Pipe {
+            p,
+            size: PhantomData,
+        })
     }
 
     fn evaluate(&self, v: &mut Values, t: f64) -> Result<(), String> {
         let p = &self.p;
         let inp = inputs_from(v);
-        let mut x = [0.0; 2 * N];
-        for r in 1..=N {
-            x[r - 1] = v[Modal::Q(r)];
-            x[N + r - 1] = v[Modal::QDot(r)];
+        let n = S::N;
+        let (mut xb, mut dxb) = ([0.0; MAX_STATES], [0.0; MAX_STATES]);
+        let (x, dx) = (&mut xb[..2 * n], &mut dxb[..2 * n]);
+        for r in 1..=n {
+            x[r - 1] = v[Id(Modal::Q(r).vr_in(n))];
+            x[n + r - 1] = v[Id(Modal::QDot(r).vr_in(n))];
         }
-        let mut dx = [0.0; 2 * N];
-        derivatives(p, t, &x, &inp, &mut dx);
-        for r in 1..=N {
-            v[Modal::DerQ(r)] = dx[r - 1];
-            v[Modal::DerQDot(r)] = dx[N + r - 1];
+        derivatives(p, t, x, &inp, dx);
+        let x = &*x;
+        for r in 1..=n {
+            v[Id(Modal::DerQ(r).vr_in(n))] = dx[r - 1];
+            v[Id(Modal::DerQDot(r).vr_in(n))] = dx[n + r - 1];
         }
         let fl = flow(p, t, &inp);
-        v[V::eta_025] = displacement(p, &x, 0.25);
-        v[V::eta_050] = displacement(p, &x, 0.5);
-        v[V::eta_075] = displacement(p, &x, 0.75);
-        v[V::eta_dot_050] = velocity(p, &x, 0.5);
-        v[V::eta_a] = displacement(p, &x, p.xi_a);
-        v[V::eta_b] = displacement(p, &x, p.xi_b);
+        v[V::eta_025] = displacement(p, x, 0.25);
+        v[V::eta_050] = displacement(p, x, 0.5);
+        v[V::eta_075] = displacement(p, x, 0.75);
+        v[V::eta_dot_050] = velocity(p, x, 0.5);
+        v[V::eta_a] = displacement(p, x, p.xi_a);
+        v[V::eta_b] = displacement(p, x, p.xi_b);
         v[V::u] = fl.u;
         v[V::u_dot] = fl.u_dot;
-        v[V::E] = energy(p, &x, fl.u).total;
-        v[V::P_diss] = dissipation(p, &x);
+        v[V::E] = energy(p, x, fl.u).total;
+        v[V::P_diss] = dissipation(p, x);
         Ok(())
     }
 }

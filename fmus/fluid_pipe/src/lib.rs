@@ -15,7 +15,10 @@ mod params;
 pub use dynamics::{derivatives, initial_state, linear_matrices, n_states};
 pub use energy::{dissipation, energy, Energy};
 pub use flow::{flow, Flow, Inputs};
-pub use fmu::{params_from, FluidPipe, Id, Modal, N, NAME, V};
+pub use fmu::{
+    build_table, params_from, params_of, FluidPipe, FluidPipeN4, Id, Modal, Modes, Pipe, N, N2, N4,
+    NAME, V,
+};
 pub use outputs::{displacement, outputs, velocity, Outputs};
 pub use params::{FlowMode, Params, MAX_MODES};
 

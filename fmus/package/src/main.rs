@@ -18,6 +18,9 @@ use std::process::ExitCode;
 struct Fmu {
     library: PathBuf,
     doc: PathBuf,
+    /// The model's main binary (`fmu/`), whose default experiment the plot shows; false for a
+    /// variant (`fmu_<variant>/`).
+    main: bool,
 }
 
 const PLOT: &str = "default_experiment.png";
@@ -51,11 +54,26 @@ fn discover(lib_dir: &Path) -> Result<Vec<Fmu>, String> {
         .collect();
     dirs.sort();
     for dir in dirs {
-        let lib = package_name(&dir.join("fmu/Cargo.toml"))?;
-        out.push(Fmu {
-            library: lib_dir.join(format!("lib{lib}.so")),
-            doc: dir,
-        });
+        // `fmu/` is the model's main binary; `fmu_<variant>/` (e.g. fmu_n4, fmu_p50) are
+        // binaries of the same model with another structural size, sharing its documentation.
+        let mut crates: Vec<PathBuf> = std::fs::read_dir(&dir)
+            .map_err(|e| format!("{}: {e}", dir.display()))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| {
+                let name = p.file_name().map(|n| n.to_string_lossy().into_owned());
+                name.is_some_and(|n| n == "fmu" || n.starts_with("fmu_"))
+                    && p.join("Cargo.toml").is_file()
+            })
+            .collect();
+        crates.sort();
+        for c in crates {
+            let lib = package_name(&c.join("Cargo.toml"))?;
+            out.push(Fmu {
+                library: lib_dir.join(format!("lib{lib}.so")),
+                doc: dir.clone(),
+                main: c.ends_with("fmu"),
+            });
+        }
     }
     Ok(out)
 }
@@ -150,7 +168,9 @@ fn run() -> Result<(), String> {
         let xml = description_of(&fmu.library)?;
         let name = model_identifier(&xml)?;
         let committed = root().join(format!("modelDescriptions/{name}.xml"));
-        index.push_str(&format!("{name}\t{}\n", fmu.doc.display()));
+        if fmu.main {
+            index.push_str(&format!("{name}\t{}\n", fmu.doc.display()));
+        }
         if write {
             std::fs::write(&committed, &xml)
                 .map_err(|e| format!("{}: {e}", committed.display()))?;
@@ -164,7 +184,8 @@ fn run() -> Result<(), String> {
             );
         }
     }
-    // Model name → crate folder, for scripts (e.g. document_fmus.sh).
+    // Model name → crate folder of the main binaries, for scripts (e.g. document_fmus.sh,
+    // which writes each folder's plot from its main binary).
     let index_path = out_dir.join("index.tsv");
     std::fs::write(&index_path, index).map_err(|e| format!("{}: {e}", index_path.display()))?;
     if !stale.is_empty() {

@@ -164,6 +164,19 @@ impl ChainSize for P4 {
     }
 }
 
+/// p = 50, a finer discretisation of the same string: the `TorsionChain_p50` binary.
+#[derive(Clone, Debug)]
+pub struct P50;
+
+impl ChainSize for P50 {
+    const P: usize = 50;
+    const NAME: &'static str = "TorsionChain_p50";
+    fn table() -> &'static [Variable] {
+        static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+        TABLE.get_or_init(|| build_table(Self::P))
+    }
+}
+
 /// The FMU model for `S::P` elements.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(bound = "")]
@@ -175,6 +188,9 @@ pub struct Chain<S: ChainSize> {
 
 /// The p = 4 FMU.
 pub type TorsionChain = Chain<P4>;
+
+/// The p = 50 FMU.
+pub type TorsionChainP50 = Chain<P50>;
 
 /// Physical parameters from the values (p fixed to `p`), or the field-scale set.
 fn params_from(v: &Values, p: usize) -> Params {
