@@ -271,11 +271,12 @@ def run_point(binary, toml_text, set_arg):
         return data, (msg.removeprefix("error: ") or f"exit code {p.returncode}")
 
 
-def run_chain(binary, toml_text, steps):
+def run_chain(binary, toml_text, steps, timing=None):
     """Runs a continuation branch on one worker: `steps` is a list of (k, [--set args]) in
     sweep order; each run after the first also gets the previous run's end state (the
     `--save-state` file's lines, verbatim) before its own arguments, as the master does. After a
-    failed run the next starts afresh (its own arguments only). Returns [(k, csv bytes, err)]."""
+    failed run the next starts afresh (its own arguments only). `timing`: {k: (stop, step)}
+    passed as `--stop`/`--step` (per-period timing). Returns [(k, csv bytes, err)]."""
     out = []
     carried = None
     with tempfile.TemporaryDirectory(prefix="drillcosim_chain_") as tmp:
@@ -289,6 +290,9 @@ def run_chain(binary, toml_text, steps):
                    "--save-state", str(state)]
             for a in sets:
                 cmd += ["--set", a]
+            if timing is not None:
+                stop, step = timing[k]
+                cmd += ["--stop", repr(stop), "--step", repr(step)]
             p = subprocess.run(cmd, capture_output=True, text=True)
             data = csv.read_bytes() if csv.exists() else None
             if p.returncode == 0:
@@ -312,7 +316,7 @@ def run_fixed(binary, toml_text, sets):
 
 def sweep_runs(scenario, parameter, a, b, count, out, continuation="none", members=1,
                ranges=(), seed=1, scheduler=None, workers=None, binary=DEFAULT_BINARY,
-               log=print):
+               log=print, periods=None, steps_per_period=50):
     """A continuation and/or ensemble sweep on Dask, in `drillcosim sweep`'s layout; returns
     [(branch, member, k, value, error)] in index order."""
     from dask.distributed import Client, LocalCluster, as_completed
@@ -333,6 +337,18 @@ def sweep_runs(scenario, parameter, a, b, count, out, continuation="none", membe
         check_value(parameter, ty, v)
     text = to_toml(doc)
     n = len(values)
+    timing = None
+    if periods is not None:
+        # drillcosim::sweep::PeriodTiming::step_stop, the same operations: step = 2π/(ω·S),
+        # stop = start + (N·S)·step.
+        if periods < 1 or steps_per_period < 1 or any(not v > 0 for v in values):
+            raise BadInput("per-period timing needs periods ≥ 1, steps per period ≥ 1 and "
+                           "every swept ω > 0")
+        start = float(doc.get("simulation", {}).get("start", 0.0))
+        timing = {}
+        for k, v in enumerate(values):
+            step = math.tau / (v * float(steps_per_period))
+            timing[k] = (start + float(periods * steps_per_period) * step, step)
 
     def own(member, k, start):
         sets = []
@@ -350,6 +366,10 @@ def sweep_runs(scenario, parameter, a, b, count, out, continuation="none", membe
                 chains.append(("up", m, [(k, own(m, k, k)) for k in range(n)]))
             if continuation in ("down", "both"):
                 chains.append(("down", m, [(k, own(m, k, k)) for k in reversed(range(n))]))
+    # One member without continuation: the master's one-point-per-file layout.
+    legacy = continuation == "none" and members == 1
+    name_of = (lambda b, m, k: f"point_{k:04}.csv") if legacy else (  # noqa: E731
+        lambda b, m, k: f"{b}_m{m:03}_p{k:04}.csv")
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     results = {}
@@ -364,7 +384,7 @@ def sweep_runs(scenario, parameter, a, b, count, out, continuation="none", membe
     try:
         futures = {}
         for c, (branch, m, steps) in enumerate(chains):
-            f = client.submit(run_chain, binary, text, steps, pure=False,
+            f = client.submit(run_chain, binary, text, steps, timing, pure=False,
                               key=f"drillcosim-chain-{c}-{time.time_ns()}")
             futures[f] = (branch, m)
         done = 0
@@ -377,7 +397,7 @@ def sweep_runs(scenario, parameter, a, b, count, out, continuation="none", membe
                 runs = [(k, None, f"task failed: {e}") for k, _ in steps]
             for k, data, err in runs:
                 if data is not None:
-                    (out / f"{branch}_m{m:03}_p{k:04}.csv").write_bytes(data)
+                    (out / name_of(branch, m, k)).write_bytes(data)
                 results[(branch, m, k)] = err
             done += 1
             log(f"{done}/{len(futures)} tasks, {time.time() - t0:.1f} s", file=sys.stderr)
@@ -391,11 +411,17 @@ def sweep_runs(scenario, parameter, a, b, count, out, continuation="none", membe
             order = reversed(range(n)) if branch == "down" else range(n)
             rows += [(branch, m, k) for k in order if (branch, m, k) in results]
     with open(out / "index.csv", "w", newline="") as f:
-        f.write(f"point,{parameter},branch,member,file,error\n")
+        if legacy:
+            f.write(f"point,{parameter},file,error\n")
+        else:
+            f.write(f"point,{parameter},branch,member,file,error\n")
         for branch, m, k in rows:
             err = (results[(branch, m, k)] or "").replace('"', "'").replace("\n", "'")
-            f.write(f'{k},{rust_debug_f64(values[k])},{branch},{m},'
-                    f'{branch}_m{m:03}_p{k:04}.csv,"{err}"\n')
+            if legacy:
+                f.write(f'{k},{rust_debug_f64(values[k])},{name_of(branch, m, k)},"{err}"\n')
+            else:
+                f.write(f'{k},{rust_debug_f64(values[k])},{branch},{m},'
+                        f'{name_of(branch, m, k)},"{err}"\n')
     return [(b, m, k, values[k], results[(b, m, k)]) for b, m, k in rows]
 
 
@@ -491,16 +517,20 @@ def main(argv=None):
     ap.add_argument("--perturb", action="append", default=[],
                     help="instance.variable=lo:hi for ensemble members >= 1 (repeatable)")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--periods", type=int, help="the parameter is ω: runs of this many forcing "
+                    "periods (as drillcosim sweep --periods)")
+    ap.add_argument("--steps-per-period", type=int, default=50)
     args = ap.parse_args(argv)
     out = args.out or pathlib.Path("results") / f"{pathlib.Path(args.scenario).stem}_dask_sweep"
     t0 = time.time()
     try:
-        if args.continuation != "none" or args.ensemble > 1:
+        if args.continuation != "none" or args.ensemble > 1 or args.periods is not None:
             runs = sweep_runs(args.scenario, args.parameter, args.a, args.b, args.count, out,
                               args.continuation, args.ensemble,
                               [parse_range(p) for p in args.perturb], args.seed,
                               args.scheduler, args.workers, args.binary,
-                              log=lambda *a, **k: None)
+                              log=lambda *a, **k: None, periods=args.periods,
+                              steps_per_period=args.steps_per_period)
             results = [(k, v, e) for _, _, k, v, e in runs]
         else:
             results = sweep(args.scenario, args.parameter, args.a, args.b, args.count, out,

@@ -1,9 +1,18 @@
 #!/usr/bin/env bash
-# Seed 001 (pipe conveying pulsating fluid, FluidPipe N = 2) end to end, in one command:
+# Seed 001 (pipe conveying pulsating fluid) end to end, in one command:
 #   scripts/reproduce_seed001.sh [--quick] [--jobs N]
-# → results/seed001/report.md with its figures (Fig. 3, 4, 5, 6, 8, 10 of the seed, ours beside
-# the paper's statements) and results/seed001/toolkit_fig4a.txt (the same ω ∈ [40, 60] through
-# `drillcosim sweep` + `drillcosim analyze bifurcation`). About 10 min on 2 cores (--quick: ~3).
+# → results/seed001/report.md with its figures:
+#   1. the toolkit's diagrams by continuation: `drillcosim sweep --continuation both --periods
+#      400` over omega in [0.5, 120] (240 points) at the identified point, FluidPipe (N = 2) and
+#      FluidPipe_N4 beside it (truncation sensitivity), each through `drillcosim analyze
+#      bifurcation --angular-frequency --transient-periods 300` (verdicts per point and branch);
+#   2. the re-identification with a continuous objective, continuation and ensembles
+#      (scripts/seed001_identify.py: stage 1 (u0, mu, beta, alpha) on the ten named omega
+#      regimes, stage 2 (k_a/kappa, k_b/kappa, xi_a, xi_b) on Figs. 4b/6/8/10a) → identify.log,
+#      identify_FluidPipe.json;
+#   3. the figure-by-figure report of scripts/seed001_report.py (fixed initial state per point,
+#      its own 36-point grid) as before.
+# Long: about 1-2 h on 2 free cores (--quick: a few evaluations per stage, ~15 min).
 #
 # FINDINGS (FluidPipe N = 2; full run, 0.5-step omega grid; --quick gives the same named points):
 # - Unstated in the seed: u0, mu, beta, alpha, kappa, xi_a, xi_b of the omega sweep, and omega of
@@ -21,32 +30,58 @@
 #   +- 1e-6 (a 1 % change of mu or u0 moves it by >= 1e-4).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ -x target/release/drillcosim ] && [ -f dist/fmi2/FluidPipe.fmu ] || scripts/build_fmus.sh
+[ -x target/release/drillcosim ] && [ -f dist/fmi2/FluidPipe.fmu ] && [ -f dist/fmi2/FluidPipe_N4.fmu ] \
+    || scripts/build_fmus.sh
 [ -x .venv/bin/python ] || scripts/setup_venv.sh
 OUT=results/seed001
 mkdir -p "$OUT"
+QUICK=""
+JOBS=$(nproc)
+for a in "$@"; do
+    case "$a" in
+        --quick) QUICK=--quick ;;
+        --jobs) ;;
+        *) [[ "$a" =~ ^[0-9]+$ ]] && JOBS=$a ;;
+    esac
+done
+COUNT=240
+[ -n "$QUICK" ] && COUNT=60
 
-# 1. The toolkit path, as a cross-check (base point; output step 1e-3 ≤ period/100 up to ω = 60).
+# 1. The toolkit path: continuation up and down over omega, N = 2 and N = 4.
 TMP=$(mktemp -d)
-SW="$TMP/seed001_omega_sweep"
-./target/release/drillcosim sweep scenarios/seed001_omega_sweep.toml --parameter pipe.omega \
-    --from 40 --to 60 --count 21 --out "$SW" >/dev/null
-./target/release/drillcosim analyze bifurcation "$SW" -c pipe.eta_050 --angular-frequency \
-    --transient 100 --out "$OUT/toolkit" > "$OUT/toolkit_fig4a.txt"
+for model in FluidPipe FluidPipe_N4; do
+    sed "s|FluidPipe.fmu|$model.fmu|" scenarios/seed001_bench.toml > "scenarios/.seed001_$model.toml"
+    SW="$TMP/$model"
+    ./target/release/drillcosim sweep "scenarios/.seed001_$model.toml" --parameter pipe.omega \
+        --from 0.5 --to 120 --count $COUNT --continuation both --periods 400 \
+        --steps-per-period 50 --jobs "$JOBS" --out "$SW" >/dev/null
+    rm -f "scenarios/.seed001_$model.toml"
+    ./target/release/drillcosim analyze bifurcation "$SW" -c pipe.eta_050 --angular-frequency \
+        --transient-periods 300 --out "$OUT/toolkit_$model" > "$OUT/toolkit_omega_$model.txt"
+done
 rm -rf "$TMP"
+.venv/bin/python scripts/seed001_compare_n.py "$OUT/toolkit_omega_FluidPipe.txt" \
+    "$OUT/toolkit_omega_FluidPipe_N4.txt" > "$OUT/n2_vs_n4.md"
 
-# 2. Identification, sweeps, Poincaré maps and the report body (scripts/seed001_report.py).
-.venv/bin/python scripts/seed001_report.py --out "$OUT" "$@"
+# 2. Re-identification (continuous objective, continuation + ensembles).
+.venv/bin/python scripts/seed001_identify.py $QUICK --jobs "$JOBS" --out "$OUT"
+
+# 3. The figure-by-figure report (fixed initial state; see its docstring).
+.venv/bin/python scripts/seed001_report.py --out "$OUT" $QUICK --jobs "$JOBS"
 
 {
     cat "$OUT/report_body.md"
-    echo "## 6. Cross-check through the toolkit (base point, ω ∈ [40, 60], 21 runs)"
+    echo "## 6. Diagrams by continuation through the toolkit (identified point, N = 2 and N = 4)"
     echo
-    echo '`drillcosim sweep scenarios/seed001_omega_sweep.toml --parameter pipe.omega --from 40 --to 60 --count 21`'
-    echo '+ `drillcosim analyze bifurcation DIR -c pipe.eta_050 --angular-frequency --transient 100`:'
+    echo '`drillcosim sweep scenarios/seed001_bench.toml --parameter pipe.omega --from 0.5 --to 120 --count '"$COUNT"' --continuation both --periods 400 --steps-per-period 50`'
+    echo '+ `drillcosim analyze bifurcation DIR -c pipe.eta_050 --angular-frequency --transient-periods 300`:'
+    echo
+    cat "$OUT/n2_vs_n4.md"
+    echo
+    echo "## 7. Re-identification (scripts/seed001_identify.py)"
     echo
     echo '```'
-    cat "$OUT/toolkit_fig4a.txt"
+    grep -E '^(#|start|stage)' "$OUT/identify.log" | tail -8
     echo '```'
 } > "$OUT/report.md"
 rm -f "$OUT/report_body.md"

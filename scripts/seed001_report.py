@@ -16,7 +16,7 @@ period-n (n ≤ 32) when the points form n clusters visited cyclically (toleranc
 trajectory's extent, as drillcosim_analysis::signal::classify_motion), otherwise
 quasi-periodic or chaotic by the 0-1 test for chaos (Gottwald & Melbourne 2009, correlation
 form, median over 32 random c): K > 0.5 chaotic, else quasi-periodic. The toolkit's
-`classify_motion` only says "NonPeriodic"; it has no QP/chaos distinction.
+`analyze poincare` / `analyze bifurcation` now make the same QP/chaos call (the toolkit's 0-1 test).
 
 Usage: seed001_report.py [--quick] [--jobs N] [--out results/seed001]
 """

@@ -94,16 +94,17 @@ def test_bad_parameter_is_refused(short_seed000):
         dask_sweep.check_value("bit.z", ty, 3.5)
 
 
-@pytest.mark.parametrize("mode", ["continuation", "ensemble"])
+@pytest.mark.parametrize("mode", ["continuation", "ensemble", "periods"])
 def test_continuation_and_ensembles_match_drillcosim_sweep(tmp_path, mode):
-    """Continuation (both branches, 2 members) and a fixed ensemble on the Duffing FMU: the
-    Dask folder equals `drillcosim sweep`'s byte for byte (state passed through
-    `run --save-state`, draws by the same SplitMix64)."""
+    """Continuation (both branches, 2 members), a fixed ensemble, and a continuation with
+    per-period timing (`--periods`: each run 15 forcing periods of 30 steps) on the Duffing
+    FMU: the Dask folder equals `drillcosim sweep`'s byte for byte (state passed through
+    `run --save-state`, draws by the same SplitMix64, step and stop by the same operations)."""
     doc, _ = dask_sweep.prepare(ROOT / "scenarios" / "duffing_sweep.toml", "duffing.omega")
     doc["simulation"]["stop"] = 20.0
     scen = tmp_path / "duffing_short.toml"
     scen.write_text(dask_sweep.to_toml(doc))
-    cont = "both" if mode == "continuation" else "none"
+    cont = "none" if mode == "ensemble" else "both"
     members = 2 if mode == "continuation" else 3
     ranges = ["duffing.x=-2.5:2.5", "duffing.v=-2.5:2.5"]
     ref, dask = tmp_path / "ref", tmp_path / "dask"
@@ -112,10 +113,14 @@ def test_continuation_and_ensembles_match_drillcosim_sweep(tmp_path, mode):
            "--continuation", cont, "--ensemble", str(members), "--seed", "11"]
     for r in ranges:
         cmd += ["--perturb", r]
+    timing = {}
+    if mode == "periods":
+        cmd += ["--periods", "15", "--steps-per-period", "30"]
+        timing = dict(periods=15, steps_per_period=30)
     subprocess.run(cmd, check=True, capture_output=True)
     runs = dask_sweep.sweep_runs(scen, "duffing.omega", 1.5, 2.0, 4, dask, cont, members,
                                  [dask_sweep.parse_range(r) for r in ranges], 11, workers=2,
-                                 log=lambda *x, **k: None)
+                                 log=lambda *x, **k: None, **timing)
     assert all(e is None for *_, e in runs)
     names = sorted(p.name for p in ref.iterdir())
     expected = 1 + 4 * members * (2 if cont == "both" else 1)
