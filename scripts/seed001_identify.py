@@ -18,7 +18,7 @@ scored.
 
 The continuous score of one attractor for the wanted class (1 = a clear match, 0 = none):
 - period n: exp(−r_n / 1e-3) · (1 − exp(−r_{n/2} / 1e-3)) for even n, where r_m = median
-  |x_{k+m} − x_k| / range(x) over the section (the section's m-periodicity residual; 0 exactly
+  |x_{k+m} − x_k| / max(range(x), max |x|) over the section (its m-periodicity residual; 0 exactly
   for period m); so a period-n orbit scores 1 and a period-n/2 orbit 0;
 - chaotic: K of the 0–1 test (Gottwald & Melbourne; the same correlation form as
   drillcosim_analysis::chaos::zero_one_test) times the non-periodicity 1 − exp(−r_* / 1e-3),
@@ -91,10 +91,12 @@ variables = ["pipe.eta_050"]
 
 
 def residual(x, m):
+    """Median |x_{k+m} − x_k| relative to the section's scale: the larger of its range and its
+    largest |x| (a period-1 section has no range), as the clustering in `discrete`."""
     if len(x) <= m:
         return 1.0
-    rng = max(np.ptp(x), 1e-12)
-    return float(np.median(np.abs(x[m:] - x[:-m]))) / rng
+    scale = max(np.ptp(x), np.max(np.abs(x)), 1e-9)
+    return float(np.median(np.abs(x[m:] - x[:-m]))) / scale
 
 
 def zero_one_k(x):
@@ -221,6 +223,7 @@ def compass(f, x0, bounds, steps, budget, log, first=None):
     z = (np.array([x0[k] for k in keys]) - lo) / (hi - lo)
     to_x = lambda z: dict(zip(keys, lo + np.clip(z, 0, 1) * (hi - lo)))  # noqa: E731
     best, best_rows = first if first is not None else f(to_x(z))
+    seen = {tuple(np.round(z, 6)): best}
     evals = 1
     step = steps
     log(f"start {fmt(to_x(z))}: {best:.3f}")
@@ -232,9 +235,10 @@ def compass(f, x0, bounds, steps, budget, log, first=None):
                     break
                 zz = z.copy()
                 zz[k] = min(max(zz[k] + sgn * step, 0.0), 1.0)
-                if np.allclose(zz, z):
+                if np.allclose(zz, z) or tuple(np.round(zz, 6)) in seen:
                     continue
                 val, rows = f(to_x(zz))
+                seen[tuple(np.round(zz, 6))] = val
                 evals += 1
                 log(f"eval {evals}: {fmt(to_x(zz))}: {val:.3f} (best {best:.3f})")
                 if val > best + 1e-9:
@@ -272,9 +276,15 @@ def main():
     fmu = Path(args.fmu).resolve()
     log(f"# seed001_identify: fmu {fmu.name}, members {members}, budget {budget}")
     base = dict(kappa=KAPPA, xi_a=0.3, xi_b=0.7, k_a=0.0, k_b=0.0)
+    json_path = out / f"identify_{fmu.stem}.json"
     result = {"fmu": fmu.name, "members": members}
-
     stage1 = dict(START)
+    if args.stage == "2" and json_path.exists():
+        # Stage 2 alone continues from the stage-1 result of an earlier run.
+        result = json.loads(json_path.read_text())
+        if "stage1" in result:
+            stage1 = {k: float(v) for k, v in result["stage1"]["params"].items()}
+            log(f"stage 2 from the stage-1 result in {json_path.name}: {fmt(stage1)}")
     if args.stage in ("1", "both"):
         counter = [0]
 
@@ -322,8 +332,8 @@ def main():
         log(f"stage 2: {fmt(x2)} objective {v2:.3f}; named points matched by some attractor: "
             f"{sum(r['any'] for r in rows2)}/{len(rows2)}, plain upward sweep "
             f"{sum(r['plain'] for r in rows2)}/{len(rows2)}")
-    (out / f"identify_{fmu.stem}.json").write_text(json.dumps(result, indent=1, default=float))
-    log(f"wrote {out / f'identify_{fmu.stem}.json'}")
+    json_path.write_text(json.dumps(result, indent=1, default=float))
+    log(f"wrote {json_path}")
 
 
 if __name__ == "__main__":

@@ -224,7 +224,8 @@ fn positive(name: &str, v: f64) -> Result<f64, String> {
 /// for any number of section points.
 fn section_period(name: &str, period: f64, dt: f64, duration: f64) -> Result<f64, String> {
     positive(name, period)?;
-    if period < dt || period > duration {
+    // A record sampled once per period (stroboscopic rows) has dt = period up to rounding.
+    if period < dt * (1.0 - 1e-9) || period > duration * (1.0 + 1e-9) {
         return Err(format!(
             "{name} {period:?}: the section period must lie between the sample interval {dt:?} s and the record's duration {duration:?} s"
         ));

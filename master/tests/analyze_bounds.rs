@@ -103,6 +103,28 @@ fn section_periods_windows_and_spectrogram_settings_are_bounded() {
     refused(&poincare("0"), &["--period 0"]);
     refused(&poincare("NaN"), &["--period NaN"]);
     refused(&poincare("1e9"), &["--period 1000000000"]);
+    // One row per forcing period (a stroboscopic record): the period equals the sample
+    // interval up to rounding, and is accepted.
+    let strobe = dir.path().join("strobe.csv");
+    let p = std::f64::consts::TAU / 2.5;
+    let mut text = String::from("time,x\n");
+    for k in 0..400 {
+        text.push_str(&format!("{:?},{}\n", k as f64 * p, (k % 2) as f64));
+    }
+    std::fs::write(&strobe, text).unwrap();
+    let p_arg = format!("{p:?}");
+    let (code, err) = drillcosim(&[
+        "analyze",
+        "poincare",
+        strobe.to_str().unwrap(),
+        "-c",
+        "x",
+        "--out",
+        o,
+        "--period",
+        &p_arg,
+    ]);
+    assert_eq!(code, Some(0), "{err}");
     refused(
         &[
             "analyze", "poincare", c, "-c", "x", "--out", o, "--plane", "x=inf",
