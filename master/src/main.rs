@@ -45,10 +45,10 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         save_state: Option<PathBuf>,
         /// Stop time in place of the scenario's.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         stop: Option<f64>,
         /// Communication step in place of the scenario's.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         step: Option<f64>,
     },
     /// Run a scenario once per value of one start value, in parallel; one CSV per point plus

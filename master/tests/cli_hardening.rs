@@ -169,9 +169,39 @@ fn sweep_sizes_beyond_reason_are_refused() {
         (["--count", "1099511627776"], "--count"),
         (["--count", "0"], "--count"),
         (["--jobs", "20000"], "--jobs"),
+        (["--ensemble", "0"], "--ensemble"),
+        (["--ensemble", "20000"], "--ensemble"),
+        (["--periods", "0"], "--periods"),
+        (["--periods", "100000000"], "--periods"),
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_drillcosim"))
             .args(base)
+            .args(extra)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(
+            err.contains(needle) && !err.contains("panicked"),
+            "{extra:?}: {err}"
+        );
+    }
+}
+
+/// `run --stop/--step` replace the scenario's: the same bounds as a scenario's own step.
+#[test]
+fn run_stop_and_step_overrides_are_bounded() {
+    let dir = tempfile::tempdir().unwrap();
+    let scn = long_scenario(dir.path(), &dir.path().join("x.csv"));
+    let scn = scn.display().to_string();
+    for (extra, needle) in [
+        (["--step", "1e-300"], "steps"),
+        (["--step", "0"], "--step"),
+        (["--stop", "-1"], "--stop"),
+        (["--stop", "inf"], "--stop"),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_drillcosim"))
+            .args(["run", scn.as_str()])
             .args(extra)
             .output()
             .unwrap();
