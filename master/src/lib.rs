@@ -38,12 +38,48 @@ pub fn run_with(
     out: &Path,
     progress: &mut dyn FnMut(usize),
 ) -> Result<algorithm::Stats, String> {
+    run_with_end_state(plan, overrides, out, progress).map(|(stats, _)| stats)
+}
+
+/// As [`run_with`], and returns the end values of every instance's continuous states (the
+/// variables its `derivative` attributes name, i.e. the ModelStructure's states) as
+/// `("instance.variable", value)`: what a continuation sweep starts the next point from. Only
+/// the continuous states are carried: an FMU's other internal memory starts afresh.
+pub fn run_with_end_state(
+    plan: &Plan,
+    overrides: &[scenario::Override],
+    out: &Path,
+    progress: &mut dyn FnMut(usize),
+) -> Result<(algorithm::Stats, Vec<(String, f64)>), String> {
+    run_timed(plan, &plan.sim, overrides, out, progress)
+}
+
+/// As [`run_with_end_state`] with the simulation settings `sim` in place of the scenario's
+/// (a sweep point with its own step and stop time).
+pub fn run_timed(
+    plan: &Plan,
+    sim: &scenario::Simulation,
+    overrides: &[scenario::Override],
+    out: &Path,
+    progress: &mut dyn FnMut(usize),
+) -> Result<(algorithm::Stats, Vec<(String, f64)>), String> {
+    use slave::Unit;
     let mut units = instantiate(plan, overrides)?;
-    let stats = run_units(plan, &mut units, out, progress)?;
+    let stats = run_units(plan, sim, &mut units, out, progress)?;
+    let mut end = Vec::new();
+    for (inst, u) in plan.instances.iter().zip(units.iter_mut()) {
+        let vars = inst.fmu.md().state_variables();
+        let vrs: Vec<u32> = vars.iter().map(|v| v.value_reference).collect();
+        let mut x = vec![0.0; vrs.len()];
+        u.get(&vrs, &mut x)?;
+        for (v, x) in vars.iter().zip(x) {
+            end.push((format!("{}.{}", inst.name, v.name), x));
+        }
+    }
     for u in &mut units {
         u.terminate()?;
     }
-    Ok(stats)
+    Ok((stats, end))
 }
 
 /// Instantiates, sets up and initialises every FMU of the plan, then frees them: what
@@ -77,7 +113,7 @@ pub fn run_profiled(
         .into_iter()
         .map(Timed::new)
         .collect();
-    let stats = run_units(plan, &mut units, out, progress)?;
+    let stats = run_units(plan, &plan.sim, &mut units, out, progress)?;
     let busy = units.iter().map(|u| u.busy).sum();
     let calls = units.iter().map(|u| u.calls).sum();
     for u in &mut units {
@@ -106,6 +142,7 @@ fn instantiate(plan: &Plan, overrides: &[scenario::Override]) -> Result<Vec<Slav
 
 fn run_units<U: slave::Unit>(
     plan: &Plan,
+    sim: &scenario::Simulation,
     units: &mut [U],
     out: &Path,
     progress: &mut dyn FnMut(usize),
@@ -135,7 +172,7 @@ fn run_units<U: slave::Unit>(
     let coupling = algorithm::Coupling::new(units.len(), &elements);
     let names = |i: usize, vr: u32| plan.variable_name(i, vr);
     let result = algorithm::run(
-        units, &coupling, &plan.sim, plan.every, &mut csv, progress, &names,
+        units, &coupling, sim, plan.every, &mut csv, progress, &names,
     );
     // Keep what was written, whatever happened.
     let flushed = csv.finish();
