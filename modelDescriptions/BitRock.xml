@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BitRock" guid="{caca83fb-80d2-83f6-94d9-a844d8934486}" description="Bit-rock interaction: cutting + wear-flat friction with the regenerative depth of cut (seed 000 eqs 1-4, 6) or the Spanos torque law (seed 002 eqs 19-25)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BitRock" guid="{a2c97537-9df5-0de2-28eb-1174dcad22a6}" description="Bit-rock interaction: cutting + wear-flat friction with the regenerative depth of cut (seed 000 eqs 1-4, 6) or the Spanos torque law (seed 002 eqs 19-25)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="BitRock" completedIntegratorStepNotNeeded="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BitRock" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -81,6 +81,7 @@
     <!-- index 57 --><ScalarVariable name="x_bit" valueReference="56" description="Bit axial position used (the input x1, or the prescribed one)" causality="output" variability="continuous" initial="calculated"><Real unit="m"/></ScalarVariable>
     <!-- index 58 --><ScalarVariable name="v_bit" valueReference="57" description="Bit axial speed used (the input v1, or the prescribed one)" causality="output" variability="continuous" initial="calculated"><Real unit="m/s"/></ScalarVariable>
     <!-- index 59 --><ScalarVariable name="phi_bit" valueReference="58" description="Bit angle used (the input phi1, or the prescribed one)" causality="output" variability="continuous" initial="calculated"><Real unit="rad"/></ScalarVariable>
+    <!-- index 60 --><ScalarVariable name="friction_law" valueReference="59" description="Spanos friction curve below v_s (law 1): 0 = cubic onset s(|v|, 0, 0, v_s, mu_s), zero slope at 0 (a loaded bit creeps); 1 = stick step s(v, -v_s, mu_s, v_s, -mu_s) through the points of eq 24, slope 1.5 mu_s/v_s at 0 (a stop: static friction up to mu_s)" causality="parameter" variability="fixed"><Integer start="0" min="0" max="1"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
