@@ -38,7 +38,12 @@ def test_cs_matches_me_with_cvode(fmu):
     names = outputs(md)
     stop = COMPARE_STOP.get(md.modelName, float(md.defaultExperiment.stopTime))
     step = float(md.defaultExperiment.stepSize)
-    grid = dict(stop_time=stop, output_interval=step * 10, output=names)
+    # g_ddot = ẍ1 − ẍ2 − d(φ̈1 − φ̈2) of TwoMassTool is zero up to the drift control: a
+    # cancellation of accelerations, so its error is measured against their size (|ẍ1|), not
+    # its own range (~1e-8 m/s² with the stiff thread k1 = 1e9 N/m of issue #10).
+    terms = {"g_ddot": "der(v1)"}
+    extra = [terms[n] for n in names if n in terms and md.modelName == "TwoMassTool"]
+    grid = dict(stop_time=stop, output_interval=step * 10, output=names + extra)
     cs = fmpy.simulate_fmu(str(fmu), fmi_type="CoSimulation", **grid)
     me = fmpy.simulate_fmu(str(fmu), fmi_type="ModelExchange", relative_tolerance=1e-10, **grid)
     n = min(len(cs), len(me))
@@ -49,6 +54,8 @@ def test_cs_matches_me_with_cvode(fmu):
         # Relative to the signal's range, with an absolute floor for outputs that are zero up to
         # rounding (constraint residuals ~1e-17): there the ratio would compare noise with noise.
         span = max(np.ptp(b), np.abs(b).max())
+        if name in terms and terms[name] in extra:
+            span = max(span, np.abs(me[terms[name]][:n]).max())
         worst[name] = np.max(np.abs(a - b)) / max(span, ABS_FLOOR / 1e-4)
     # NOTES.md: ours should agree with ME + CVode to 1e-4 of the range or better (the Reference
     # FMUs' forward-Euler CS misses by ~2e-2). Both sides are tolerance-controlled (CS 1e-8, CVode
