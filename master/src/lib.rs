@@ -111,8 +111,28 @@ fn run_units<U: slave::Unit>(
     progress: &mut dyn FnMut(usize),
 ) -> Result<algorithm::Stats, String> {
     let headers: Vec<String> = plan.recorded.iter().map(|r| r.header.clone()).collect();
-    let mut csv = CsvRecorder::create(out, &headers)?;
-    let coupling = algorithm::Coupling::new(units.len(), &plan.elements());
+    let integer = plan
+        .recorded
+        .iter()
+        .map(|r| r.ty != model_description::Type::Real)
+        .collect();
+    let mut csv = CsvRecorder::create(out, &headers)?.integer_columns(integer);
+    // Parameters in constraint coefficients take their values from the FMUs, now that the
+    // start values and --set are applied (still in initialisation mode).
+    let constraints = plan
+        .constraints
+        .iter()
+        .map(|k| {
+            k.evaluated(&mut |u, vr| {
+                let mut x = [0.0];
+                units[u].get(&[vr], &mut x)?;
+                Ok(x[0])
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut elements = plan.elements();
+    elements.constraints = &constraints;
+    let coupling = algorithm::Coupling::new(units.len(), &elements);
     let names = |i: usize, vr: u32| plan.variable_name(i, vr);
     let result = algorithm::run(
         units, &coupling, &plan.sim, plan.every, &mut csv, progress, &names,

@@ -163,6 +163,8 @@ pub struct Instance {
 pub struct Connection {
     pub from: (usize, u32),
     pub to: (usize, u32),
+    /// FMI types of the output and the input (equal, or a discrete output into a Real input).
+    pub types: (Type, Type),
     pub gain: f64,
     pub offset: f64,
     pub label: String,
@@ -198,10 +200,46 @@ pub struct Constraint {
     /// (coefficient, unit, value reference, rate value reference).
     pub terms: Vec<(f64, usize, u32, Option<u32>)>,
     pub constant: f64,
+    /// Parameter factors (unit, value reference) of each term's coefficient, and parameter
+    /// products added to the constant: evaluated once the start values and `--set` are applied
+    /// ([`Constraint::evaluated`]).
+    pub factors: Vec<Vec<(usize, u32)>>,
+    pub constant_terms: Vec<(f64, Vec<(usize, u32)>)>,
     /// Multiplier inputs: (gain, unit, value reference); each receives gain · λ.
     pub multipliers: Vec<(f64, usize, u32)>,
     pub tolerance: f64,
     pub label: String,
+}
+
+impl Constraint {
+    /// The constraint with its parameter factors replaced by their values (`read` gives a Real
+    /// parameter's value in the initialised FMU).
+    pub fn evaluated(
+        &self,
+        read: &mut dyn FnMut(usize, u32) -> Result<f64, String>,
+    ) -> Result<Constraint, String> {
+        let mut product = |factors: &[(usize, u32)]| -> Result<f64, String> {
+            let mut p = 1.0;
+            for &(u, vr) in factors {
+                p *= read(u, vr)?;
+            }
+            if p.is_finite() {
+                Ok(p)
+            } else {
+                Err(format!("{}: a parameter factor is not finite", self.label))
+            }
+        };
+        let mut out = self.clone();
+        for (term, factors) in out.terms.iter_mut().zip(&self.factors) {
+            term.0 *= product(factors)?;
+        }
+        for (c, factors) in &self.constant_terms {
+            out.constant += c * product(factors)?;
+        }
+        out.factors = vec![Vec::new(); out.terms.len()];
+        out.constant_terms.clear();
+        Ok(out)
+    }
 }
 
 /// A start value set on top of the scenario's (a sweep's parameter point).
@@ -217,6 +255,7 @@ pub struct Override {
 pub struct Recorded {
     pub instance: usize,
     pub vr: u32,
+    pub ty: Type,
     pub header: String,
 }
 
@@ -269,6 +308,14 @@ impl Plan {
                 "{name} ({}) has no settable start value",
                 v.causality
             ));
+        }
+        if v.ty() == Type::String {
+            return Err(format!(
+                "{name} is a String: only numbers can be set this way"
+            ));
+        }
+        if v.ty() == Type::Boolean && value != 0.0 && value != 1.0 {
+            return Err(format!("{name} is a Boolean: give 0 or 1, not {value}"));
         }
         if v.ty() != Type::Real && value.fract() != 0.0 {
             return Err(format!(
@@ -461,13 +508,30 @@ pub fn load(path: &Path) -> Result<Plan, String> {
                 format!("{label}: {to} is a {}, not an input", tvar.causality),
             ));
         }
-        if fvar.ty() != Type::Real || tvar.ty() != Type::Real {
+        let types = (fvar.ty(), tvar.ty());
+        let discrete = |t: Type| matches!(t, Type::Integer | Type::Boolean | Type::Enumeration);
+        if types.0 == Type::String || types.1 == Type::String {
+            return Err(ctx.err(
+                &to_at,
+                format!("{label}: String variables cannot be connected by this master"),
+            ));
+        }
+        if types.0 != types.1 && !(discrete(types.0) && types.1 == Type::Real) {
             return Err(ctx.err(
                 &to_at,
                 format!(
-                    "{label}: type mismatch ({:?} -> {:?}); only Real connections are supported",
-                    fvar.ty(),
-                    tvar.ty()
+                    "{label}: type mismatch ({:?} -> {:?}); connect equal types, or an Integer, \
+                     Boolean or Enumeration output to a Real input",
+                    types.0, types.1
+                ),
+            ));
+        }
+        if types.1 != Type::Real && (gain.is_some_and(|g| g != 1.0) || offset != 0.0) {
+            return Err(ctx.err(
+                &to_at,
+                format!(
+                    "{label}: a {:?} input takes its source's value as it is (no gain or offset)",
+                    types.1
                 ),
             ));
         }
@@ -482,7 +546,10 @@ pub fn load(path: &Path) -> Result<Plan, String> {
             return Err(ctx.err(&to_at, format!("{label}: gain and offset must be finite")));
         }
         let to_key = (ti, tvar.value_reference);
-        if let Some(other) = connections.iter().find(|c: &&Connection| c.to == to_key) {
+        if let Some(other) = connections
+            .iter()
+            .find(|c: &&Connection| c.to == to_key && c.types.1 == types.1)
+        {
             return Err(ctx.err(
                 &to_at,
                 format!("{to} is driven twice: by {} and by {from}", other.label),
@@ -491,14 +558,17 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         connections.push(Connection {
             from: (fi, fvar.value_reference),
             to: to_key,
+            types,
             gain,
             offset,
             label,
         });
     }
 
+    // Inputs driven so far; delays and multipliers drive Real inputs only.
     let mut driven: Vec<((usize, u32), String)> = connections
         .iter()
+        .filter(|c| c.types.1 == Type::Real)
         .map(|c| (c.to, c.label.clone()))
         .collect();
     let mut drive = |key: (usize, u32), label: &str, near: &str| -> Result<(), String> {
@@ -594,18 +664,54 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         let (terms, constant) =
             crate::constraint::parse_linear(&expr).map_err(|e| ctx.err(&expr_at, e))?;
         let mut resolved = Vec::new();
-        for (c, name) in terms {
-            let (i, v) = resolve(&ctx, &instances, &name, &expr_at)?;
-            let var = variable(&instances, i, v);
-            if var.ty() != Type::Real || !matches!(var.causality.as_str(), "output" | "local") {
-                return Err(ctx.err(&expr_at, format!("{label}: {name} must be a Real output")));
+        let mut factors = Vec::new();
+        let mut constant_terms = Vec::new();
+        for (c, names) in terms {
+            // In each product: Real parameters (values taken after --set) and at most one
+            // variable, a Real output (or local) the constraint is linear in.
+            let mut params = Vec::new();
+            let mut var_of_term = None;
+            for name in &names {
+                let (i, v) = resolve(&ctx, &instances, name, &expr_at)?;
+                let var = variable(&instances, i, v);
+                let parameter =
+                    matches!(var.causality.as_str(), "parameter" | "calculatedParameter")
+                        || var.variability == "constant";
+                if var.ty() != Type::Real {
+                    return Err(ctx.err(&expr_at, format!("{label}: {name} is not a Real")));
+                }
+                if parameter {
+                    params.push((i, var.value_reference));
+                } else if !matches!(var.causality.as_str(), "output" | "local") {
+                    return Err(ctx.err(
+                        &expr_at,
+                        format!("{label}: {name} must be a Real output or a parameter"),
+                    ));
+                } else if var_of_term.replace((i, v)).is_some() {
+                    return Err(ctx.err(
+                        &expr_at,
+                        format!("{label}: {} multiplies two variables (the constraint must be linear in them)", names.join(" * ")),
+                    ));
+                }
             }
-            resolved.push((c, i, var.value_reference, rate_of(&instances, i, v)));
+            match var_of_term {
+                Some((i, v)) => {
+                    let var = variable(&instances, i, v);
+                    resolved.push((c, i, var.value_reference, rate_of(&instances, i, v)));
+                    factors.push(params);
+                }
+                None => constant_terms.push((c, params)),
+            }
+        }
+        if resolved.is_empty() {
+            return Err(ctx.err(&expr_at, format!("{label}: no output variable")));
         }
         let mut multipliers = Vec::new();
         for (m, m_at) in mults.iter().zip(&mult_at) {
             let (gain, name) = match crate::constraint::parse_linear(m) {
-                Ok((t, c)) if t.len() == 1 && c == 0.0 => t[0].clone(),
+                Ok((t, c)) if t.len() == 1 && t[0].1.len() == 1 && c == 0.0 => {
+                    (t[0].0, t[0].1[0].clone())
+                }
                 _ => {
                     return Err(ctx.err(
                         m_at,
@@ -634,6 +740,8 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         constraints.push(Constraint {
             terms: resolved,
             constant,
+            factors,
+            constant_terms,
             multipliers,
             tolerance,
             label,
@@ -666,8 +774,11 @@ pub fn load(path: &Path) -> Result<Plan, String> {
                 let at = format!("output.variables.{k}");
                 let (i, v) = resolve(&ctx, &instances, full, &at)?;
                 let var = &instances[i].fmu.md().model_variables.variables[v];
-                if var.ty() != Type::Real {
-                    return Err(ctx.err(&at, format!("output.variables: {full} is not a Real")));
+                if var.ty() == Type::String {
+                    return Err(ctx.err(
+                        &at,
+                        format!("output.variables: {full} is a String, which cannot be recorded"),
+                    ));
                 }
                 Ok(recorded(&instances[i].name, i, var))
             })
@@ -681,7 +792,7 @@ pub fn load(path: &Path) -> Result<Plan, String> {
                     .model_variables
                     .variables
                     .iter()
-                    .filter(|v| v.causality == "output" && v.ty() == Type::Real)
+                    .filter(|v| v.causality == "output" && v.ty() != Type::String)
                     .map(move |v| recorded(&inst.name, i, v))
             })
             .collect(),
@@ -697,7 +808,19 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         Some(f) => clean(&base.join(f)),
         None => PathBuf::from("results").join(format!("{stem}.csv")),
     };
-    let order = gauss_seidel_order(instances.len(), &connections);
+    // The constraint group (multiplier and term units) is stepped as one: one node in the order.
+    let mut group: Vec<usize> = constraints
+        .iter()
+        .flat_map(|k| {
+            k.multipliers
+                .iter()
+                .map(|m| m.1)
+                .chain(k.terms.iter().map(|t| t.1))
+        })
+        .collect();
+    group.sort_unstable();
+    group.dedup();
+    let order = gauss_seidel_order(instances.len(), &connections, &group);
     Ok(Plan {
         source: path.to_path_buf(),
         description: file.description,
@@ -753,6 +876,7 @@ fn recorded(instance: &str, i: usize, v: &ScalarVariable) -> Recorded {
     Recorded {
         instance: i,
         vr: v.value_reference,
+        ty: v.ty(),
         header: format!("{instance}.{} [{unit}]", v.name),
     }
 }
@@ -874,17 +998,24 @@ fn start_value(v: &ScalarVariable, val: &toml::Value) -> Result<f64, String> {
 }
 
 /// Kahn's topological order of the instance graph; ties and cycles broken by declaration order.
-pub fn gauss_seidel_order(n: usize, connections: &[Connection]) -> Vec<usize> {
+/// The units of `group` (stepped together by the constraint solver) are contracted to one node,
+/// their first member, and come out together: the group steps after the sources of all members.
+pub fn gauss_seidel_order(n: usize, connections: &[Connection], group: &[usize]) -> Vec<usize> {
+    let node = |i: usize| match group.first() {
+        Some(&first) if group.contains(&i) => first,
+        _ => i,
+    };
     let mut indeg = vec![0usize; n];
     let edges: Vec<(usize, usize)> = connections
         .iter()
-        .map(|c| (c.from.0, c.to.0))
+        .map(|c| (node(c.from.0), node(c.to.0)))
         .filter(|(a, b)| a != b)
         .collect();
     for &(_, b) in &edges {
         indeg[b] += 1;
     }
-    let mut done = vec![false; n];
+    // Contracted members other than the first are not nodes of their own.
+    let mut done: Vec<bool> = (0..n).map(|i| node(i) != i).collect();
     let mut order = Vec::with_capacity(n);
     while order.len() < n {
         let next = (0..n)
@@ -892,7 +1023,11 @@ pub fn gauss_seidel_order(n: usize, connections: &[Connection]) -> Vec<usize> {
             .or_else(|| (0..n).find(|&i| !done[i]))
             .unwrap_or(0);
         done[next] = true;
-        order.push(next);
+        if group.first() == Some(&next) {
+            order.extend_from_slice(group);
+        } else {
+            order.push(next);
+        }
         for &(a, b) in &edges {
             if a == next && !done[b] {
                 indeg[b] = indeg[b].saturating_sub(1);
@@ -910,6 +1045,7 @@ mod tests {
         Connection {
             from: (a, 0),
             to: (b, 0),
+            types: (Type::Real, Type::Real),
             gain: 1.0,
             offset: 0.0,
             label: String::new(),
@@ -920,16 +1056,32 @@ mod tests {
     fn gauss_seidel_order_follows_the_graph() {
         // 2 → 0 → 1: order 2, 0, 1.
         assert_eq!(
-            gauss_seidel_order(3, &[conn(2, 0), conn(0, 1)]),
+            gauss_seidel_order(3, &[conn(2, 0), conn(0, 1)], &[]),
             vec![2, 0, 1]
         );
         // A cycle 0 ⇄ 1 with 2 → 0: 2 first (ready), then the cycle by declaration order.
         assert_eq!(
-            gauss_seidel_order(3, &[conn(0, 1), conn(1, 0), conn(2, 0)]),
+            gauss_seidel_order(3, &[conn(0, 1), conn(1, 0), conn(2, 0)], &[]),
             vec![2, 0, 1]
         );
         // A pure cycle: declaration order.
-        assert_eq!(gauss_seidel_order(2, &[conn(1, 0), conn(0, 1)]), vec![0, 1]);
+        assert_eq!(
+            gauss_seidel_order(2, &[conn(1, 0), conn(0, 1)], &[]),
+            vec![0, 1]
+        );
+    }
+
+    #[test]
+    fn a_constraint_group_is_one_node_of_the_order() {
+        // Group {0, 2}, 1 → 2: unit 0 alone would be ready first and step the group before its
+        // member 2 has 1's new output; contracted, the group waits for 1.
+        assert_eq!(gauss_seidel_order(3, &[conn(1, 2)], &[]), vec![0, 1, 2]);
+        assert_eq!(gauss_seidel_order(3, &[conn(1, 2)], &[0, 2]), vec![1, 0, 2]);
+        // A group fed by 3 and feeding 1: 3, the group, then 1; edges inside the group vanish.
+        assert_eq!(
+            gauss_seidel_order(4, &[conn(3, 2), conn(0, 1), conn(2, 0)], &[0, 2]),
+            vec![3, 0, 2, 1]
+        );
     }
 
     #[test]
