@@ -14,18 +14,34 @@
 #      its own 36-point grid) as before.
 # Long: about 1-2 h on 2 free cores (--quick: a few evaluations per stage, ~15 min).
 #
-# FINDINGS (FluidPipe N = 2; full run, 0.5-step omega grid; --quick gives the same named points):
-# - Unstated in the seed: u0, mu, beta, alpha, kappa, xi_a, xi_b of the omega sweep, and omega of
-#   the mu/beta/u0 sweeps. FluidPipe's documented point (u0 4, mu 0.4, beta 0.06, alpha 0.005,
-#   kappa 5000) matches 2.25/10 of the named Fig. 5 regimes; a 36-point grid (u0, mu, beta, alpha)
-#   gives at best 5/10: u0 = 4, mu = 0.4, beta = 0.35, alpha = 0.002 (tie: mu 0.5, alpha 0.005).
-# - Matches (identified point): omega = 8 chaotic, 21 period-2, 47.5 period-4, 89.5 quasi-periodic;
-#   chaos on ~[6.5, 10.5]; period-2 plateau over (10.55, 33.1); period-4 band around 44-55.
-# - Does not match: 29.9 (period-2, paper QP), 35 (period-2, paper chaotic), 46.35 (period-4,
-#   paper period-8), 59.5 (QP, paper chaotic), 110 and 119 (period-1, paper chaotic/period-2):
-#   above omega ~ 95 no candidate leaves period-1 (the paper's large-amplitude band [66.25, 120]
-#   is QP/chaotic here on ~[58.5, 94.5] only). Fig. 4b (k_a 2.8e5, k_b 2e3) is mostly period-4, not the stated
-#   chaotic bands. mu/beta/u0 sweeps match 1/3, 1.5/3, 2.5/4 named points (omega picked per sweep).
+# FINDINGS, 2026-12-17 (FluidPipe N = 2 unless stated; figures from the full run's parts run so far):
+# - Earlier (fixed initial state q = (0.01, 0) per point, scripts/seed001_report.py): a 36-point
+#   grid over (u0, mu, beta, alpha) gave at best score 5/10 (partial credits; 4 exact matches:
+#   8 C, 21 P2, 47.5 P4, 89.5 QP) at u0 4, mu 0.4, beta 0.35, alpha 0.002.
+# - Re-identification, stage 1 (seed001_identify.py, continuous objective, each named omega
+#   approached by continuation from both sides over omega +- 0.5 with 2 ensemble members, so 4
+#   attractors per point; compass search, 9 evaluations, members 2): no neighbour of the grid
+#   optimum at step 0.25 of the box (u0 3.2-5, mu 0.2-0.7, beta 0.02-0.6, alpha 5e-4-1e-2) scores
+#   higher (objective 4.08/10 at the optimum; 2.4-4.0 around it). Named regimes matched by some
+#   attractor found: 4/10 (8 C, 21 P2, 47.5 P4, 110 C — at 8 and 110 only from the perturbed
+#   ensemble member, whose chain starts elsewhere; member 0, started at q = (0.01, 0), gives
+#   period-2 at 8 and period-1 at 110 from both sides); by the plain upward sweep alone 2/10
+#   (21, 47.5).
+# - What the evidence says for the six that do not match: 29.9 and 35 are period-2 on every
+#   attractor found (the period-2 plateau of 10.55-33.1 extends past 35 here; the paper's
+#   chaotic band 33.1-43.5 is absent); 46.35 is period-4 (the paper's period-8 at 46.35 is
+#   inside a period-4 band here; no period-8 on any attractor); 59.5 is QP or period-4, not
+#   chaotic; 89.5 is chaotic (0-1 test K > 0.5 on all four; the paper says quasi-periodic, and
+#   the fixed-start run called it QP: a torus-breakdown borderline); 119 is period-1 or chaotic,
+#   never period-2. Coexistence is everywhere above omega ~ 20: the 240-point continuation
+#   (toolkit path below) shows a large-amplitude period-2 branch on the way up from 20 to 113
+#   beside the small-amplitude structure (period-4 band 40-55, chaos 68-78, QP/chaos 82-95) on
+#   the way down.
+# - Truncation (FluidPipe_N4 beside FluidPipe, the same 480 continuation runs): the same class at
+#   85 % of the (omega, branch) points, the same verdict at 83 %; the large-amplitude upward
+#   branch is unchanged; the differences sit on the downward branch at 40-80 (N = 4: the
+#   chaotic window moves to 62-68, QP patches at 44-49, period-6 near 76) and at omega < 11.
+#   The unmatched named regimes are not rescued by N = 4 (47.5 becomes period-8 on the way down).
 # - Regression: master/tests/seed001_regression.rs, omega = 21 period-2 at |eta(0.5)| = 0.0269377
 #   +- 1e-6 (a 1 % change of mu or u0 moves it by >= 1e-4).
 set -euo pipefail
