@@ -23,9 +23,9 @@
 #   attractors per point; compass search, 9 evaluations, members 2): no neighbour of the grid
 #   optimum at step 0.25 of the box (u0 3.2-5, mu 0.2-0.7, beta 0.02-0.6, alpha 5e-4-1e-2) scores
 #   higher (objective 4.08/10 at the optimum; 2.4-4.0 around it). Named regimes matched by some
-#   attractor found: 4/10 (8 C, 21 P2, 47.5 P4, 110 C — at 8 and 110 only from the perturbed
-#   ensemble member, whose chain starts elsewhere; member 0, started at q = (0.01, 0), gives
-#   period-2 at 8 and period-1 at 110 from both sides); by the plain upward sweep alone 2/10
+#   attractor found: 4/10 (8 C, 21 P2, 47.5 P4, 110 C — at 8 three of the four attractors are
+#   chaotic, the upward member-0 one period-2; at 110 only the perturbed member's, member 0
+#   from q = (0.01, 0) gives period-1 from both sides); by the plain upward sweep alone 2/10
 #   (21, 47.5).
 # - What the evidence says for the six that do not match: 29.9 and 35 are period-2 on every
 #   attractor found (the period-2 plateau of 10.55-33.1 extends past 35 here; the paper's
