@@ -10,7 +10,8 @@ from fmpy.validation import validate_fmu
 
 # Horizon for the CS-vs-ME comparison where the default experiment is chaotic: shorter than the
 # Lyapunov time, so that a difference is numerical error and not physics (MODELS.md).
-COMPARE_STOP = {"FluidPipe": 4.0}  # default ω = 8 is chaotic: λ ≈ 1.2 per τ
+COMPARE_STOP = {"FluidPipe": 4.0,  # default ω = 8 is chaotic: λ ≈ 1.2 per τ
+                "FluidPipe_N4": 2.0}  # more so with four modes: CS 1e-8 vs CVode 1e-10 part by 1.9e-4 at τ = 4
 # Outputs whose every value is below this (SI units) are rounding noise, compared absolutely.
 ABS_FLOOR = 1e-10
 
