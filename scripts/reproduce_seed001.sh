@@ -27,6 +27,15 @@
 #   chaotic, the upward member-0 one period-2; at 110 only the perturbed member's, member 0
 #   from q = (0.01, 0) gives period-1 from both sides); by the plain upward sweep alone 2/10
 #   (21, 47.5).
+# - Stage 2 ((k_a, k_b) of Figs. 4b/6a/8a/10a scaled by 10^log_sa, 10^log_sb — with supports only
+#   k/kappa matters — and xi_a, xi_b; omega = 21 for the mu/beta/u0 sweeps, as their omega is not
+#   stated; 4 evaluations, members 2): best log_sa = -1 (every k_a ten times smaller than printed
+#   for kappa = 5000), log_sb = 0, xi 0.3/0.7: objective 3.02/13 (2.28 as printed). Named points
+#   matched: 3/13 (mu 0.576 P2, beta 0.218 P2, u0 4.018 periodic); every mu/beta/u0 point is
+#   period-2 at omega = 21 (inside the period-2 plateau), so the unstated omega of those sweeps,
+#   not the supports, is what stage 2 cannot fix; Fig. 4b's 40.6 QP, 45.2 and 53 chaotic come
+#   out period-4/period-2 (one chaotic attractor at 40.6). A longer run (--budget 40 --members 4,
+#   omega of those sweeps as a fifth unknown) is the next step.
 # - What the evidence says for the six that do not match: 29.9 and 35 are period-2 on every
 #   attractor found (the period-2 plateau of 10.55-33.1 extends past 35 here; the paper's
 #   chaotic band 33.1-43.5 is absent); 46.35 is period-4 (the paper's period-8 at 46.35 is
