@@ -799,6 +799,8 @@ fn bifurcation(
             let skip = t.partition_point(|&tt| tt < t0);
             let rec = &x[skip..];
             match c::analyze_lle(rec, Some(*dt)) {
+                Ok(l) if l.0.per_sample.is_nan() => line
+                    .push_str("; LLE undefined (neighbours coincide exactly: a repeating orbit)"),
                 Ok(l) => line.push_str(&format!(
                     "; LLE {:+.4} per unit time (τ = {}, m = {})",
                     l.0.per_second.unwrap_or(f64::NAN),

@@ -267,3 +267,62 @@ fn chaos_with_no_options_on_the_henon_map() {
     let svg = std::fs::read_to_string(out.join("henon_x_d2.svg")).unwrap();
     assert!(svg.contains("scaling region"), "no fit in the C(r) plot");
 }
+
+/// `analyze bifurcation --lle` on a sweep folder written here: a run of the logistic map at
+/// r = 4 (one sample per unit time, sampled at --period 1) is called chaotic by the 0–1 test and
+/// its LLE comes out near ln 2 per unit time; a period-2 run is called period-2.
+#[test]
+fn bifurcation_verdicts_and_lle_per_point() {
+    let dir = tempfile::tempdir().unwrap();
+    let sweep = dir.path().join("sweep");
+    std::fs::create_dir(&sweep).unwrap();
+    let mut logistic = String::from("time [s],x\n");
+    let mut x: f64 = 0.3;
+    for k in 0..3000 {
+        x = 4.0 * x * (1.0 - x);
+        logistic.push_str(&format!("{k},{x}\n"));
+    }
+    let mut p2 = String::from("time [s],x\n");
+    for k in 0..3000 {
+        p2.push_str(&format!("{k},{}\n", if k % 2 == 0 { 0.2 } else { 0.7 }));
+    }
+    std::fs::write(sweep.join("point_0000.csv"), logistic).unwrap();
+    std::fs::write(sweep.join("point_0001.csv"), p2).unwrap();
+    std::fs::write(
+        sweep.join("index.csv"),
+        "point,r,file,error\n0,4.0,point_0000.csv,\"\"\n1,3.2,point_0001.csv,\"\"\n",
+    )
+    .unwrap();
+    let out = dir.path().join("plots");
+    let (ok, stdout, stderr) = drillcosim(&[
+        "analyze",
+        "bifurcation",
+        sweep.to_str().unwrap(),
+        "-c",
+        "x",
+        "--period",
+        "1",
+        "--lle",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    let lines: Vec<&str> = stdout.lines().filter(|l| l.contains("r = ")).collect();
+    assert_eq!(lines.len(), 2, "{stdout}");
+    assert!(lines[0].contains("chaotic (0-1 test K = 1.00)"), "{stdout}");
+    assert!(
+        lines[1].contains("period-2") && lines[1].contains("LLE undefined"),
+        "{stdout}"
+    );
+    let lle: f64 = lines[0]
+        .split("LLE ")
+        .nth(1)
+        .and_then(|s| s.split_whitespace().next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("{stdout}"));
+    // The chaos defaults hold Rosenstein within 10 % of ln 2 on this map (chaos/tests.rs).
+    assert!(
+        (lle - std::f64::consts::LN_2).abs() < 0.1 * std::f64::consts::LN_2,
+        "{stdout}"
+    );
+}

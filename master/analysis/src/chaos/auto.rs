@@ -114,10 +114,21 @@ pub fn choose_delay(x: &[f64], max_lag: usize) -> Option<DelayChoice> {
 /// too short or too noisy) the line is fitted over the whole rising part.
 pub fn linear_region(curve: &[f64], half_width: usize, min_len: usize, rel_tol: f64) -> LineFit {
     let ks: Vec<f64> = (0..curve.len()).map(|k| k as f64).collect();
-    let first = curve
-        .iter()
-        .position(|v| v.is_finite())
-        .expect("no finite divergence values");
+    // No finite value (every neighbour pair coincides: an exactly repeating orbit) or a single
+    // one: no line, NaN slope.
+    let undefined = LineFit {
+        slope: f64::NAN,
+        intercept: f64::NAN,
+        rms_residual: f64::NAN,
+        lo: 0,
+        hi: 0,
+    };
+    let Some(first) = curve.iter().position(|v| v.is_finite()) else {
+        return undefined;
+    };
+    if curve.len() < 2 || first + 1 >= curve.len() {
+        return undefined;
+    }
     let last = first
         + curve[first..]
             .iter()
@@ -221,6 +232,9 @@ pub fn lyapunov_auto(
         l.fit = fit;
         l.per_sample = fit.slope;
         l.per_second = dt.map(|dt| fit.slope / dt);
+        if fit.slope.is_nan() {
+            return l;
+        }
         // Saturated: after the fit window the curve rises by less than a third of what the
         // line would predict over the rest of the horizon.
         let n = l.curve.len();

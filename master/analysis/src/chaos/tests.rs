@@ -460,3 +460,11 @@ fn zero_one_test_tells_chaos_from_quasi_periodic_and_periodic() {
     // A constant section (period 1): K = 0.
     assert_eq!(zero_one_test(&[0.3; 500], 32, 1).k, 0.0);
 }
+
+#[test]
+fn linear_region_of_a_curve_without_finite_values_is_undefined() {
+    // An exactly periodic series: every neighbour distance is 0, ln 0 = −∞ throughout.
+    let f = linear_region(&[f64::NEG_INFINITY; 40], 2, 4, 0.2);
+    assert!(f.slope.is_nan());
+    assert!(linear_region(&[0.5], 1, 4, 0.2).slope.is_nan());
+}
