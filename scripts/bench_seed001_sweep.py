@@ -24,6 +24,13 @@ the 100 stroboscopic points per lane; the numpy side keeps them in memory, drill
 480 CSV files.
 
     .venv/bin/python scripts/bench_seed001_sweep.py [--count 240] [--lo 0.5] [--hi 120] [--jobs 2]
+
+Measured 2026-12-17 on the shared 2-core machine under a load average of ~10 (three other
+engineers building and testing; both sides equally affected, neither had a free core):
+drillcosim 625 s (480 runs, 192 480 rows written), numpy 1385 s (1985 steps per period):
+2.2×. The ≥ 10× goal is not shown by that run; repeat on an idle machine before drawing
+conclusions, and profile the master's per-communication-step cost (50 steps per period,
+9.6 million communication steps in all) first.
 """
 import argparse
 import math
