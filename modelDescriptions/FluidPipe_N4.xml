@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FluidPipe_N4" guid="{4295843b-8e64-4d65-bd84-1833476f09ff}" description="Simply supported pipe conveying pulsating fluid, N-mode Galerkin model (seed 001, eqs 5-13). Dimensionless: time is tau = t sqrt(EI/(m_f + m_d))/l^2" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FluidPipe_N4" guid="{21955c30-c1db-bac1-69d2-4c74b3234da4}" description="Simply supported pipe conveying pulsating fluid, N-mode Galerkin model (seed 001, eqs 5-13). Dimensionless: time is tau = t sqrt(EI/(m_f + m_d))/l^2" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FluidPipe_N4" completedIntegratorStepNotNeeded="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FluidPipe_N4" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -11,7 +11,7 @@
     <Category name="logEvents" description="Initialisation and mode changes"/>
     <Category name="logCalls" description="Every FMI function call"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="20.0" tolerance="1e-8" stepSize="0.02"/>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" tolerance="1e-8" stepSize="0.005"/>
   <ModelVariables>
     <!-- index 1 --><ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent"><Real unit="s"/></ScalarVariable>
     <!-- index 2 --><ScalarVariable name="n_modes" valueReference="1" description="Number of Galerkin modes N (structural: fixed per binary, it sets the 2N states; build a variant FMU for another N). Seed 001 uses N = 2" causality="parameter" variability="fixed"><Integer start="4" min="4" max="4"/></ScalarVariable>

@@ -35,6 +35,17 @@ const fn max_step(n: usize) -> f64 {
     0.25 / ((n as f64 * PI) * (n as f64 * PI))
 }
 
+/// Default communication step: 0.02 for the seed's N = 2; for more modes small enough that an
+/// importer's fixed-step explicit ME integrator (RK4: stable for h·ω < 2.8) resolves the
+/// highest mode, ω_N ≈ (Nπ)² (N = 4: 158, h = 0.005 gives h·ω = 0.79).
+const fn default_step(n: usize) -> f64 {
+    if n <= 2 {
+        0.02
+    } else {
+        0.005
+    }
+}
+
 /// The structural constant of one binary: N, its modelIdentifier and its table.
 pub trait Modes: Clone + Send + Sync + std::fmt::Debug + 'static {
     const N: usize;
@@ -281,7 +292,7 @@ impl<S: Modes> Model for Pipe<S> {
         experiment: Experiment {
             start: 0.0,
             stop: 20.0,
-            step: 0.02,
+            step: default_step(S::N),
             tolerance: 1e-8,
         },
         max_step: max_step(S::N),
