@@ -539,42 +539,11 @@ fn roots(s0: &Sample, s1: &Sample, target: f64) -> Vec<f64> {
     out.into_iter().map(|s| s0.t + s * h).collect()
 }
 
-/// The latest time in [s0.t, s1.t] at which the Hermite angle equals `target`, if any.
+/// The latest time in [s0.t, s1.t] at which the Hermite angle equals `target`, if any: the
+/// last of [`roots`], which splits the cubic at its extrema (a scan of sub-intervals misses two
+/// crossings inside one of them).
 fn latest_root(s0: &Sample, s1: &Sample, target: f64) -> Option<f64> {
-    let f = |t: f64| interpolate(s0, s1, t, true).0 - target;
-    // The cubic has at most three roots: scan a few sub-intervals from the right.
-    const PARTS: usize = 6;
-    let h = s1.t - s0.t;
-    let mut hi = s1.t;
-    let mut f_hi = f(hi);
-    if f_hi == 0.0 {
-        return Some(hi);
-    }
-    for k in (0..PARTS).rev() {
-        let lo = s0.t + h * k as f64 / PARTS as f64;
-        let f_lo = f(lo);
-        if f_lo == 0.0 {
-            return Some(lo);
-        }
-        if (f_lo < 0.0) != (f_hi < 0.0) {
-            // Bisection to machine precision (60 halvings of at most one step).
-            let (mut a, mut b, mut fa) = (lo, hi, f_lo);
-            for _ in 0..60 {
-                let m = 0.5 * (a + b);
-                let fm = f(m);
-                if (fm < 0.0) == (fa < 0.0) {
-                    a = m;
-                    fa = fm;
-                } else {
-                    b = m;
-                }
-            }
-            return Some(0.5 * (a + b));
-        }
-        hi = lo;
-        f_hi = f_lo;
-    }
-    None
+    roots(s0, s1, target).last().copied()
 }
 
 #[cfg(test)]
@@ -849,7 +818,7 @@ mod tests {
     #[test]
     fn roots_finds_two_close_crossings() {
         // a(t) = (t − 0.5)² on [0, 1] from exact values and slopes: a = 0.01 at t = 0.4, 0.6,
-        // both inside one sixth of the segment (the latest-root scan sees no sign change).
+        // both inside one sixth of the segment (a sub-interval scan sees no sign change).
         let s0 = sample(0.0, 0.0, 0.0, 0.25, -1.0);
         let s1 = sample(1.0, 0.0, 0.0, 0.25, 1.0);
         let r = roots(&s0, &s1, 0.01);
@@ -857,6 +826,14 @@ mod tests {
         assert!(
             (r[0] - 0.4).abs() < 1e-12 && (r[1] - 0.6).abs() < 1e-12,
             "{r:?}"
+        );
+        // The latest crossing is the second one (a scan of six sub-intervals found none).
+        let latest = latest_root(&s0, &s1, 0.01).unwrap();
+        assert!((latest - 0.6).abs() < 1e-12, "{latest}");
+        assert_eq!(
+            latest_root(&s0, &s1, -0.01),
+            None,
+            "below the minimum: no crossing"
         );
     }
 
