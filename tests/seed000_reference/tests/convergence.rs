@@ -14,10 +14,12 @@ fn scenario(name: &str) -> PathBuf {
         .join(name)
 }
 
-fn out_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("seed000_reference_{tag}_{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A scratch directory, removed when the test ends.
+fn out_dir(tag: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("seed000_reference_{tag}_"))
+        .tempdir()
+        .unwrap()
 }
 
 fn print(tag: &str, points: &[Point]) {
@@ -78,25 +80,27 @@ fn cosimulation_converges_to_the_monolithic_reference() {
         "no torsional vibration: w1 in [{lo}, {hi}]"
     );
 
-    let dir = out_dir("internal");
+    let tmp = out_dir("internal");
+    let dir = tmp.path();
     let pi = convergence(
         &mut internal,
         &reference,
         &STEPS,
         STOP,
         DT_OUT,
-        &dir,
+        dir,
         "internal",
     )
     .unwrap();
-    let dir = out_dir("external");
+    let tmp = out_dir("external");
+    let dir = tmp.path();
     let pe = convergence(
         &mut external,
         &reference,
         &STEPS,
         STOP,
         DT_OUT,
-        &dir,
+        dir,
         "external",
     )
     .unwrap();

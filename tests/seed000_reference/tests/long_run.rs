@@ -193,10 +193,11 @@ fn worst_surface_violation(tb: &Table, from: f64) -> (f64, usize) {
 
 #[test]
 fn sixty_seconds_stay_physical_and_both_couplings_agree() {
-    let dir = tempfile_dir("long");
+    let tmp = tempfile_dir("long");
+    let dir = tmp.path();
     let mut stats = Vec::new();
     for name in ["seed000_internal.toml", "seed000_external.toml"] {
-        let tb = run(name, 60.0, 2e-4, 5, &[], &dir);
+        let tb = run(name, 60.0, 2e-4, 5, &[], dir);
         let c = Cols(&tb);
         let t = &tb.times;
         let (wob, tob, h, h_raw) = (
@@ -303,11 +304,12 @@ fn sixty_seconds_stay_physical_and_both_couplings_agree() {
 /// halving only from 2e-4 to 1e-4 s; asserted: below 3e-6 everywhere and falling overall.
 #[test]
 fn energy_balance_closes_at_the_coupling_order() {
-    let dir = tempfile_dir("energy");
+    let tmp = tempfile_dir("energy");
+    let dir = tmp.path();
     for name in ["seed000_internal.toml", "seed000_external.toml"] {
         let res: Vec<f64> = [4e-4, 2e-4, 1e-4]
             .iter()
-            .map(|&h| energy_residual(&run(name, 5.0, h, 1, &[], &dir)).0)
+            .map(|&h| energy_residual(&run(name, 5.0, h, 1, &[], dir)).0)
             .collect();
         let orders: Vec<f64> = res.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
         eprintln!("{name}: energy residual at h = 4e-4, 2e-4, 1e-4 s: {res:?}, orders {orders:?}");
@@ -330,7 +332,8 @@ fn energy_balance_closes_at_the_coupling_order() {
 /// and λ = −M/d, in both couplings; and λ = −(M + J1 φ̈1)/d holds at every point (eq 13 row 3).
 #[test]
 fn steady_state_of_stable_cutting_meets_the_closed_forms() {
-    let dir = tempfile_dir("steady");
+    let tmp = tempfile_dir("steady");
+    let dir = tmp.path();
     // BitRock's defaults (bit_rock::Params) and the scenarios' values.
     let (r, zeta, l, sigma, mu, xi) = (0.05, 0.6, 1e-4, 50e6, 0.6, 1.0);
     let eps = 0.5e6;
@@ -353,7 +356,7 @@ fn steady_state_of_stable_cutting_meets_the_closed_forms() {
         assert_eq!(regime, Regime::Stable, "rightmost root {s}");
     }
     for name in ["seed000_internal.toml", "seed000_external.toml"] {
-        let tb = run(name, 40.0, 2e-4, 5, &[("bit", "epsilon = 0.5e6")], &dir);
+        let tb = run(name, 40.0, 2e-4, 5, &[("bit", "epsilon = 0.5e6")], dir);
         let c = Cols(&tb);
         let t = &tb.times;
         let got = [
@@ -386,10 +389,12 @@ fn steady_state_of_stable_cutting_meets_the_closed_forms() {
     }
 }
 
-fn tempfile_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("seed000_{tag}_{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A scratch directory, removed when the test ends.
+fn tempfile_dir(tag: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("seed000_{tag}_"))
+        .tempdir()
+        .unwrap()
 }
 
 /// The full string (`scenarios/full_string.toml` as shipped: chain + RSS + tool + bit, delay
@@ -401,10 +406,11 @@ fn tempfile_dir(tag: &str) -> PathBuf {
 /// map says at 12 rad/s and 10 m/h), the BHA speed modulated by the RSS pads at 3× rotation.
 #[test]
 fn full_string_sixty_seconds_stay_physical() {
-    let dir = tempfile_dir("full_string");
+    let tmp = tempfile_dir("full_string");
+    let dir = tmp.path();
     let vars = r#"variables = ["chain.omega", "chain.phi_b", "tool.x1", "tool.v1", "tool.phi1",
   "tool.w1", "tool.phi2", "tool.lambda", "bit.WOB", "bit.TOB", "bit.h", "bit.h_raw", "bit.x_ref"]"#;
-    let tb = run_with("full_string.toml", 60.0, 2e-4, 5, &[], &dir, vars);
+    let tb = run_with("full_string.toml", 60.0, 2e-4, 5, &[], dir, vars);
     let c = Cols(&tb);
     let t = &tb.times;
     let (wob, tob, h, h_raw) = (
@@ -534,9 +540,10 @@ fn full_string_sixty_seconds_stay_physical() {
 #[test]
 #[ignore = "known open problem: full_string_stick_slip.toml, period-2 oscillation of w1 from ~3 s"]
 fn full_string_stick_slip_has_no_step_to_step_oscillation() {
-    let dir = tempfile_dir("full_string_kin");
+    let tmp = tempfile_dir("full_string_kin");
+    let dir = tmp.path();
     let vars = r#"variables = ["tool.w1"]"#;
-    let tb = run_with("full_string_stick_slip.toml", 4.0, 1e-4, 1, &[], &dir, vars);
+    let tb = run_with("full_string_stick_slip.toml", 4.0, 1e-4, 1, &[], dir, vars);
     let w1 = Cols(&tb).c("tool.w1");
     // Second difference over consecutive steps, ẅ1 h²: the tool's fastest mode (the thread,
     // 141 rad/s) at an amplitude of 1 rad/s gives 3e6 rad/s³ × 1e-8 s² = 0.03 rad/s; a

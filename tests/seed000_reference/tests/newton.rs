@@ -22,8 +22,11 @@ fn explicit_and_newton_errors(scenario: &str, tag: &str) -> (f64, f64) {
         ..Options::default()
     };
     let reference = solve(&setup, &opts, stop).unwrap();
-    let dir = std::env::temp_dir().join(format!("seed000_newton_{tag}_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp = tempfile::Builder::new()
+        .prefix(&format!("seed000_newton_{tag}_"))
+        .tempdir()
+        .unwrap();
+    let dir = tmp.path();
 
     plan.sim.algorithm = Algorithm::GaussSeidel;
     let explicit = cosimulate(&mut plan, h, stop, dt_out, &dir.join("gs.csv")).unwrap();

@@ -80,8 +80,11 @@ fn map_verdicts_match_co_simulation() {
         root.join("dist/fmi2/TwoMassTool.fmu").is_file(),
         "dist/fmi2 missing: run scripts/build_fmus.sh"
     );
-    let dir = std::env::temp_dir().join(format!("seed000_stability_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp = tempfile::Builder::new()
+        .prefix("seed000_stability_")
+        .tempdir()
+        .unwrap();
+    let dir = tmp.path();
     let cases = [
         (
             "seed000_external.toml",
@@ -117,7 +120,7 @@ fn map_verdicts_match_co_simulation() {
         let setup = Setup::from_plan(&plan).unwrap();
         let lin = Linear::new(&setup.tool, &setup.bit, v / 3600.0, w);
         let (regime, s) = lin.regime(24);
-        let m = measure(&scenario, &[], (w, v / 3600.0), (stop, window), &dir).unwrap();
+        let m = measure(&scenario, &[], (w, v / 3600.0), (stop, window), dir).unwrap();
         let f_root = s.im / std::f64::consts::TAU;
         eprintln!(
             "{name} at {w:.3} rad/s, {v} m/h: map {} (s = {s:.3}, {f_root:.3} Hz); co-sim {} (std w1/w3 {:.2e}, line {:.3} Hz, torsional share {:.2})",
