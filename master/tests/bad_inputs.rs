@@ -2,22 +2,13 @@
 //! run that fails keeps the results written so far. Needs dist/fmi2 (scripts/build_fmus.sh).
 
 use drillcosim::fmu_file::FmuFile;
+mod common;
+
+use common::dist_fmu;
 use drillcosim::scenario;
 use drillcosim::slave::Fmu;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-
-fn dist(name: &str) -> PathBuf {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../dist/fmi2")
-        .join(name);
-    assert!(
-        p.is_file(),
-        "{} missing: run scripts/build_fmus.sh",
-        p.display()
-    );
-    p
-}
 
 fn zip_with(path: &Path, entries: &[(&str, &[u8])]) {
     let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
@@ -46,7 +37,7 @@ fn model_description() -> Vec<u8> {
 #[test]
 fn a_truncated_fmu_is_not_a_valid_zip() {
     let dir = tempfile::tempdir().unwrap();
-    let bytes = std::fs::read(dist("TwoMassTool.fmu")).unwrap();
+    let bytes = std::fs::read(dist_fmu("TwoMassTool.fmu")).unwrap();
     let p = dir.path().join("cut.fmu");
     std::fs::write(&p, &bytes[..bytes.len() / 3]).unwrap();
     let e = err_of(FmuFile::open(&p));
@@ -122,8 +113,8 @@ fn a_missing_binary_for_this_platform_is_named() {
 fn scenario(dir: &Path, body: &str) -> PathBuf {
     let text = format!(
         "{body}\n[simulation]\nstop = 0.1\nstep = 0.01\n\n[fmus.chain]\npath = \"{}\"\n\n[fmus.bit]\npath = \"{}\"\n[fmus.bit.start]\nlaw = 1\nkinematics = 0\n",
-        dist("TorsionChain.fmu").display(),
-        dist("BitRock.fmu").display()
+        dist_fmu("TorsionChain.fmu").display(),
+        dist_fmu("BitRock.fmu").display()
     );
     let p = dir.join("s.toml");
     std::fs::write(&p, text).unwrap();
@@ -255,7 +246,7 @@ fn repacked(dir: &Path, name: &str, binary: &[u8], xml: Option<&str>) -> PathBuf
 #[test]
 fn a_truncated_or_foreign_binary_is_refused_before_loading() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = std::fs::read(dist("TwoMassTool.fmu")).unwrap();
+    let fmu = std::fs::read(dist_fmu("TwoMassTool.fmu")).unwrap();
     let mut z = zip::ZipArchive::new(std::io::Cursor::new(fmu)).unwrap();
     let mut so = Vec::new();
     std::io::Read::read_to_end(
@@ -409,7 +400,7 @@ fn errors_in_shipped_scenarios_name_the_exact_line_of_the_key() {
 #[test]
 fn start_values_outside_their_bounds_and_special_files_are_refused_at_load() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = dist("TwoMassTool.fmu");
+    let fmu = dist_fmu("TwoMassTool.fmu");
     let scn = dir.path().join("s.toml");
     std::fs::write(
         &scn,

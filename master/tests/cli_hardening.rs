@@ -1,21 +1,12 @@
 //! The command line under abuse: Ctrl-C mid-run, outputs that would overwrite inputs, FMUs
 //! whose GUID does not match their binary. Needs dist/fmi2 (scripts/build_fmus.sh).
 
+mod common;
+
+use common::dist_fmu;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-
-fn fmu(name: &str) -> String {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../dist/fmi2")
-        .join(name);
-    assert!(
-        p.is_file(),
-        "{} missing: run scripts/build_fmus.sh",
-        p.display()
-    );
-    p.display().to_string()
-}
 
 /// A TorsionChain run long enough to be interrupted (10^8 steps).
 fn long_scenario(dir: &Path, out: &Path) -> PathBuf {
@@ -24,7 +15,7 @@ fn long_scenario(dir: &Path, out: &Path) -> PathBuf {
         &p,
         format!(
             "[simulation]\nstop = 1e5\nstep = 1e-3\n[fmus.chain]\npath = {:?}\n[output]\nfile = {:?}\n",
-            fmu("TorsionChain.fmu"),
+            dist_fmu("TorsionChain.fmu").display(),
             out.display().to_string()
         ),
     )
@@ -108,7 +99,7 @@ fn a_results_path_that_is_not_a_csv_is_refused_and_the_file_kept() {
 #[test]
 fn validate_refuses_a_guid_that_differs_from_the_binary() {
     let dir = tempfile::tempdir().unwrap();
-    let src = std::fs::read(fmu("TorsionChain.fmu")).unwrap();
+    let src = std::fs::read(dist_fmu("TorsionChain.fmu")).unwrap();
     let mut z = zip::ZipArchive::new(std::io::Cursor::new(src)).unwrap();
     let p = dir.path().join("guid.fmu");
     let mut w = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());

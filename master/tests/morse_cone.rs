@@ -2,23 +2,14 @@
 //! against the FMU's own internal constraint, and the master's rollback: a step rejected and
 //! redone leaves exactly the result of one never rejected. Needs dist/fmi2.
 
+mod common;
+
+use common::dist_fmu;
 use drillcosim::algorithm::{run, Coupling};
 use drillcosim::recorder::Observer;
 use drillcosim::scenario;
 use drillcosim::slave::{Slave, Slot, Unit};
 use std::path::{Path, PathBuf};
-
-fn fmu(name: &str) -> PathBuf {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../dist/fmi2")
-        .join(name);
-    assert!(
-        p.is_file(),
-        "{} missing: run scripts/build_fmus.sh",
-        p.display()
-    );
-    p
-}
 
 struct Rows(Vec<Vec<f64>>);
 impl Observer for Rows {
@@ -46,7 +37,7 @@ fn tool_scenario(dir: &Path, external: bool, h: f64) -> PathBuf {
          [fmus.tool]\npath = \"{}\"\n[fmus.tool.start]\nconstraint = {}\nF_bit = -5000.0\nT_bit = -20.0\n\
          k1 = 2e7\nk2 = 5e5\nalpha1 = 5e3\nalpha2 = 2e3\nc_d = 0.0\n\
          [output]\nvariables = [\"tool.x1\", \"tool.w1\", \"tool.phi2\", \"tool.g\", \"tool.g_dot\"]\n",
-        fmu("TwoMassTool.fmu").display(),
+        dist_fmu("TwoMassTool.fmu").display(),
         external as i32
     );
     let p = dir.join(format!("tool_{external}_{h}.toml"));
@@ -209,7 +200,7 @@ fn a_parameter_in_the_constraint_follows_set() {
             "constraints = [\"{constraint} = 0 by tool.lambda_in\"]\n[simulation]\nstop = 0.5\nstep = 1e-3\nextrapolation = \"foh\"\n\
              [fmus.tool]\npath = \"{}\"\n[fmus.tool.start]\nconstraint = 1\nF_bit = -5000.0\nT_bit = -20.0\n\
              [output]\nvariables = [\"tool.g\", \"tool.phi1\", \"tool.phi2\"]\n",
-            fmu("TwoMassTool.fmu").display(),
+            dist_fmu("TwoMassTool.fmu").display(),
         );
         let p = dir.path().join("d.toml");
         std::fs::write(&p, text).unwrap();

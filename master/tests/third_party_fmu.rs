@@ -15,7 +15,7 @@
 
 mod common;
 
-use common::root;
+use common::{dist_fmu, root};
 use drillcosim::algorithm::Stats;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -35,16 +35,6 @@ fn python() -> PathBuf {
     assert!(
         p.is_file(),
         "{} missing: run scripts/setup_venv.sh",
-        p.display()
-    );
-    p
-}
-
-fn chain_fmu() -> PathBuf {
-    let p = root().join("dist/fmi2/TorsionChain.fmu");
-    assert!(
-        p.is_file(),
-        "{} missing: run scripts/build_fmus.sh",
         p.display()
     );
     p
@@ -101,7 +91,7 @@ n_sub = 8
 every = {every}
 variables = ["chain.Omega", "chain.omega", "chain.T_bit", "chain.P_in", "load.w", "load.T", "load.P"]
 "#,
-        chain = chain_fmu().display(),
+        chain = dist_fmu("TorsionChain.fmu").display(),
         load = load.display(),
     );
     let p = dir.join(format!("{name}.toml"));

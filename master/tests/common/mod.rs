@@ -10,6 +10,17 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
+/// `dist/fmi2/<name>`, built by scripts/build_fmus.sh.
+pub fn dist_fmu(name: &str) -> PathBuf {
+    let p = root().join("dist/fmi2").join(name);
+    assert!(
+        p.is_file(),
+        "{} missing: run scripts/build_fmus.sh",
+        p.display()
+    );
+    p
+}
+
 /// Compiles the hand-written C FMU `tests/<dir>/<c_file>` with its `modelDescription.xml` into
 /// `out/<identifier>.fmu` (linux64 binary). Warnings fail the test: the C is held to -Wall -Wextra.
 pub fn build_c_fmu(out: &Path, dir: &str, c_file: &str, identifier: &str) -> PathBuf {
