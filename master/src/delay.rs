@@ -350,14 +350,8 @@ impl DelayBuffer {
                         continue;
                     }
                     for t in roots(s0, s1, target) {
-                        let (y, dy) = interpolate(s0, s1, t, false);
+                        let (y, slope) = at_crossing(s0, s1, t, da_now);
                         if better(y, best.0) {
-                            let (_, da) = interpolate(s0, s1, t, true);
-                            let slope = if da.abs() > 1e-12 {
-                                dy * da_now / da
-                            } else {
-                                0.0
-                            };
                             best = (y, slope);
                         }
                     }
@@ -395,15 +389,7 @@ impl DelayBuffer {
                 continue;
             }
             if let Some(t) = latest_root(s0, s1, target) {
-                let (y, dy) = interpolate(s0, s1, t, false);
-                let (_, da) = interpolate(s0, s1, t, true);
-                // d/dt y(t*(t)) with a(t*) = a(t) − Δ: dt*/dt = a'(t)/a'(t*).
-                let slope = if da.abs() > 1e-12 {
-                    dy * da_now / da
-                } else {
-                    0.0
-                };
-                return (y, slope);
+                return at_crossing(s0, s1, t, da_now);
             }
         }
         // No crossing in the kept history: the angle has not yet come round one Δ since the
@@ -438,14 +424,8 @@ impl DelayBuffer {
                     continue;
                 }
                 for t in roots(s0, s1, a - k as f64 * delta) {
-                    let (y, dy) = interpolate(s0, s1, t, false);
+                    let (y, slope) = at_crossing(s0, s1, t, da_now);
                     if better(y, best.0) {
-                        let (_, da) = interpolate(s0, s1, t, true);
-                        let slope = if da.abs() > 1e-12 {
-                            dy * da_now / da
-                        } else {
-                            0.0
-                        };
                         best = (y, slope);
                     }
                 }
@@ -466,6 +446,19 @@ fn partition(mut lo: usize, mut hi: usize, pred: impl Fn(usize) -> bool) -> usiz
         }
     }
     lo
+}
+
+/// The delayed value at the crossing time t* in segment (s0, s1), and its rate in present
+/// time: d/dt y(t*(t)) with a(t*) = a(t) − Δ, so dt*/dt = a'(t)/a'(t*).
+fn at_crossing(s0: &Sample, s1: &Sample, t: f64, da_now: f64) -> (f64, f64) {
+    let (y, dy) = interpolate(s0, s1, t, false);
+    let (_, da) = interpolate(s0, s1, t, true);
+    let slope = if da.abs() > 1e-12 {
+        dy * da_now / da
+    } else {
+        0.0
+    };
+    (y, slope)
 }
 
 /// Every time in [s0.t, s1.t] at which the Hermite angle equals `target`, ascending. The cubic
