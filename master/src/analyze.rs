@@ -5,7 +5,7 @@ use clap::{Args, Subcommand};
 use drillcosim_analysis::csv_series::Series;
 use drillcosim_analysis::plot::{self, Figure};
 use drillcosim_analysis::signal::{
-    self, Band, Direction, Motion, Sampling, SpectrumOptions, Tolerance, Window,
+    self, Band, Direction, Sampling, SpectrumOptions, Tolerance, Window,
 };
 use std::path::{Path, PathBuf};
 
@@ -93,6 +93,10 @@ pub enum Analysis {
         /// Direction of the plane crossings: rising, falling or both.
         #[arg(long, default_value = "rising")]
         direction: String,
+        /// Period-n tolerance: section points closer than this fraction of the record's range
+        /// are one cluster (1e-3 suits clean simulated results).
+        #[arg(long, default_value_t = 1e-3)]
+        tolerance: f64,
     },
     /// Chaos identification as seed 002 does it: delay by mutual information, dimension by Cao,
     /// Rosenstein's largest Lyapunov exponent, Grassberger–Procaccia D2, Kaplan–Glass
@@ -100,13 +104,15 @@ pub enum Analysis {
     Chaos {
         #[command(flatten)]
         input: Input,
-        /// Delay τ in samples (default: first minimum of the mutual information).
+        /// Delay τ in samples (default: the smaller of the first mutual-information minimum
+        /// and the first lag with autocorrelation below 1/e; 1 on a map).
         #[arg(long)]
         tau: Option<usize>,
         /// Embedding dimension (default: Cao's method).
         #[arg(long)]
         m: Option<usize>,
-        /// Theiler window in samples (default: τ·m).
+        /// Theiler window in samples (default: the larger of the mean period and the 1/e
+        /// autocorrelation time).
         #[arg(long)]
         theiler: Option<usize>,
         /// Take every n-th sample first.
@@ -147,6 +153,19 @@ pub enum Analysis {
         /// Transient discarded at the start of every run, s.
         #[arg(long, default_value_t = 0.0)]
         transient: f64,
+        /// With --angular-frequency: the transient as a number of forcing periods 2π/ω of each
+        /// run (in place of --transient; a sweep with --periods has runs of unequal length).
+        #[arg(long, requires = "angular_frequency", conflicts_with = "transient")]
+        transient_periods: Option<f64>,
+        /// Period-n tolerance: section points closer than this fraction of the run's range of
+        /// the column are one cluster (1e-3 suits clean simulated results; raise it for
+        /// results with integration noise or slow drift).
+        #[arg(long, default_value_t = 1e-3)]
+        tolerance: f64,
+        /// Also the largest Lyapunov exponent of every run (Rosenstein, the defaults of
+        /// `analyze chaos`, on the column after the transient).
+        #[arg(long)]
+        lle: bool,
         #[arg(long)]
         out: Option<PathBuf>,
     },
@@ -181,7 +200,37 @@ fn detrend_of(name: &str) -> Result<signal::Detrend, String> {
 }
 
 fn read(input: &Input) -> Result<Series, String> {
-    Series::read(&input.csv).map_err(|e| format!("{}: {e}", input.csv.display()))
+    if input.from.is_nan() || input.to.is_nan() || input.from >= input.to {
+        return Err(format!(
+            "--from {} --to {}: need from < to",
+            input.from, input.to
+        ));
+    }
+    // Series::read names the file in its errors.
+    Series::read(&input.csv).map_err(|e| e.to_string())
+}
+
+/// A positive finite value, or an error naming the option.
+fn positive(name: &str, v: f64) -> Result<f64, String> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{name} {v:?}: must be a finite number > 0"))
+    }
+}
+
+/// A sampling period (stroboscopic section) of at least one sample interval `dt` and at most
+/// the record's duration: a shorter one would only interpolate between samples and could ask
+/// for any number of section points.
+fn section_period(name: &str, period: f64, dt: f64, duration: f64) -> Result<f64, String> {
+    positive(name, period)?;
+    // A record sampled once per period (stroboscopic rows) has dt = period up to rounding.
+    if period < dt * (1.0 - 1e-9) || period > duration * (1.0 + 1e-9) {
+        return Err(format!(
+            "{name} {period:?}: the section period must lie between the sample interval {dt:?} s and the record's duration {duration:?} s"
+        ));
+    }
+    Ok(period)
 }
 
 /// Time and values of a column within [from, to].
@@ -274,6 +323,9 @@ pub fn run(a: Analysis) -> Result<(), String> {
             detrend,
             fmax,
         } => {
+            if let Some(f) = fmax {
+                positive("--fmax", f)?;
+            }
             let s = read(&input)?;
             let (_, x, label) = window(&s, &input.column, input.from, input.to)?;
             let win =
@@ -319,8 +371,22 @@ pub fn run(a: Analysis) -> Result<(), String> {
             overlap,
             fmax,
         } => {
+            if let Some(f) = fmax {
+                positive("--fmax", f)?;
+            }
+            positive("--segment", segment)?;
+            if !(0.0..=0.95).contains(&overlap) {
+                return Err(format!("--overlap {overlap}: a fraction from 0 to 0.95"));
+            }
             let s = read(&input)?;
             let (t, x, label) = window(&s, &input.column, input.from, input.to)?;
+            let duration = t[t.len() - 1] - t[0];
+            if segment < 8.0 * s.dt || segment > duration {
+                return Err(format!(
+                    "--segment {segment}: between 8 samples ({} s) and the record's duration {duration} s",
+                    8.0 * s.dt
+                ));
+            }
             let opts = signal::SpectrogramOptions::seconds(segment, overlap, s.dt);
             let sg = signal::spectrogram(&x, t[0], s.dt, &opts)
                 .map_err(|e| format!("{}: {e}", input.column))?;
@@ -356,11 +422,18 @@ pub fn run(a: Analysis) -> Result<(), String> {
                     .map(|b| {
                         let p: Vec<&str> = b.split(':').collect();
                         match p.as_slice() {
-                            [n, lo, hi] => Ok(Band::new(
-                                n,
-                                lo.parse().map_err(|_| format!("--band {b}"))?,
-                                hi.parse().map_err(|_| format!("--band {b}"))?,
-                            )),
+                            [n, lo, hi] => {
+                                let lo: f64 =
+                                    lo.parse().map_err(|_| format!("--band {b}: bad low"))?;
+                                let hi: f64 =
+                                    hi.parse().map_err(|_| format!("--band {b}: bad high"))?;
+                                if !(lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo < hi) {
+                                    return Err(format!(
+                                        "--band {b}: need finite 0 ≤ low < high, Hz"
+                                    ));
+                                }
+                                Ok(Band::new(n, lo, hi))
+                            }
                             _ => Err(format!("--band {b}: expected name:low:high")),
                         }
                     })
@@ -414,7 +487,11 @@ pub fn run(a: Analysis) -> Result<(), String> {
             period,
             plane,
             direction,
+            tolerance,
         } => {
+            if !(tolerance > 0.0 && tolerance < 1.0) {
+                return Err(format!("--tolerance {tolerance}: a fraction in (0, 1)"));
+            }
             let s = read(&input)?;
             let (t, x, label) = window(&s, &input.column, input.from, input.to)?;
             let v = match &rate {
@@ -423,8 +500,11 @@ pub fn run(a: Analysis) -> Result<(), String> {
             };
             let section = match (period, &plane) {
                 // From one period in: the first sample's rate is a one-sided difference.
-                (Some(p), None) => signal::stroboscopic_section(&t, &x, &v, t[0] + p, p)
-                    .map_err(|e| e.to_string())?,
+                (Some(p), None) => {
+                    section_period("--period", p, s.dt, t[t.len() - 1] - t[0])?;
+                    signal::stroboscopic_section(&t, &x, &v, t[0] + p, p)
+                        .map_err(|e| e.to_string())?
+                }
                 (None, Some(pl)) => {
                     let (col, level) = pl
                         .split_once('=')
@@ -432,7 +512,11 @@ pub fn run(a: Analysis) -> Result<(), String> {
                     let level: f64 = level
                         .trim()
                         .parse()
-                        .map_err(|_| format!("--plane {pl}: bad level"))?;
+                        .ok()
+                        .filter(|l: &f64| l.is_finite())
+                        .ok_or_else(|| {
+                            format!("--plane {pl}: the level must be a finite number")
+                        })?;
                     let (_, sv, _) = window(&s, col.trim(), input.from, input.to)?;
                     let dir = match direction.as_str() {
                         "rising" => Direction::Rising,
@@ -449,15 +533,17 @@ pub fn run(a: Analysis) -> Result<(), String> {
                     )
                 }
             };
-            let tol = Tolerance::relative(1e-3, &x, &v);
-            match signal::classify_motion(&section.points, tol, 64) {
-                Motion::Periodic(n) => println!(
+            let tol = Tolerance::relative(tolerance, &x, &v);
+            let motion = signal::classify_motion(&section.points, tol, 64);
+            let first: Vec<f64> = section.points.iter().map(|p| p[0]).collect();
+            match signal::Verdict::of(motion, &first) {
+                signal::Verdict::Periodic(n) => println!(
                     "{}: {} section points, period-{n} motion",
                     input.column,
                     section.points.len()
                 ),
-                m => println!(
-                    "{}: {} section points, {m:?}",
+                verdict => println!(
+                    "{}: {} section points, {verdict} ({motion:?})",
                     input.column,
                     section.points.len()
                 ),
@@ -480,8 +566,23 @@ pub fn run(a: Analysis) -> Result<(), String> {
             period,
             angular_frequency,
             transient,
+            transient_periods,
+            tolerance,
+            lle,
             out,
-        } => bifurcation(&dir, &column, period, angular_frequency, transient, &out),
+        } => bifurcation(
+            &dir,
+            &column,
+            period,
+            angular_frequency,
+            Transient {
+                time: transient,
+                periods: transient_periods,
+            },
+            tolerance,
+            lle,
+            &out,
+        ),
         Analysis::Chaos {
             input,
             tau,
@@ -509,15 +610,25 @@ pub fn run(a: Analysis) -> Result<(), String> {
     }
 }
 
-fn bifurcation(
-    dir: &Path,
-    column: &str,
-    period: Option<f64>,
-    angular_frequency: bool,
-    transient: f64,
-    out: &Option<PathBuf>,
-) -> Result<(), String> {
+/// One run of a sweep folder: its index line.
+struct IndexRow {
+    value: f64,
+    /// `fixed`, `up` or `down` (`fixed` for the one-member layout).
+    branch: String,
+    member: usize,
+    file: String,
+}
+
+/// Reads a sweep folder's index.csv: `point,<parameter>,file,error` or
+/// `point,<parameter>,branch,member,file,error`. Failed runs are reported and skipped.
+fn read_index(dir: &Path) -> Result<(String, Vec<IndexRow>), String> {
     let index = dir.join("index.csv");
+    if !index.is_file() {
+        return Err(format!(
+            "{}: missing or not a regular file (a `drillcosim sweep` folder?)",
+            index.display()
+        ));
+    }
     let text = std::fs::read_to_string(&index)
         .map_err(|e| format!("{}: {e} (a `drillcosim sweep` folder?)", index.display()))?;
     let mut lines = text.lines();
@@ -525,37 +636,100 @@ fn bifurcation(
         .next()
         .ok_or_else(|| format!("{}: empty", index.display()))?;
     let parameter = header.split(',').nth(1).unwrap_or("parameter").to_string();
-    let mut runs = Vec::new();
+    let grouped = header.ends_with(",branch,member,file,error");
+    let cols = if grouped { 6 } else { 4 };
+    let mut rows = Vec::new();
     for (k, line) in lines.enumerate() {
-        let cells: Vec<&str> = line.splitn(4, ',').collect();
-        let (value, file) = match cells.as_slice() {
-            [_, v, f, err] if err.trim_matches('"').is_empty() => (
-                v.parse::<f64>()
-                    .map_err(|_| format!("{}:{}: bad value", index.display(), k + 2))?,
-                f.to_string(),
-            ),
-            [_, v, _, err] => {
-                eprintln!(
-                    "skipping {parameter} = {v}: the run failed ({})",
-                    err.trim_matches('"')
-                );
-                continue;
-            }
-            _ => return Err(format!("{}:{}: malformed line", index.display(), k + 2)),
+        let cells: Vec<&str> = line.splitn(cols, ',').collect();
+        if cells.len() != cols {
+            return Err(format!("{}:{}: malformed line", index.display(), k + 2));
+        }
+        let err = cells[cols - 1].trim_matches('"');
+        let v = cells[1];
+        if !err.is_empty() {
+            eprintln!("skipping {parameter} = {v}: the run failed ({err})");
+            continue;
+        }
+        let value = v
+            .parse::<f64>()
+            .map_err(|_| format!("{}:{}: bad value", index.display(), k + 2))?;
+        let (branch, member) = if grouped {
+            let m = cells[3]
+                .parse::<usize>()
+                .map_err(|_| format!("{}:{}: bad member", index.display(), k + 2))?;
+            (cells[2].to_string(), m)
+        } else {
+            ("fixed".to_string(), 0)
         };
-        let s = Series::read(dir.join(&file)).map_err(|e| format!("{file}: {e}"))?;
+        rows.push(IndexRow {
+            value,
+            branch,
+            member,
+            file: cells[cols - 2].to_string(),
+        });
+    }
+    Ok((parameter, rows))
+}
+
+/// The transient of every run of a bifurcation analysis: a time, or a number of forcing periods.
+struct Transient {
+    time: f64,
+    periods: Option<f64>,
+}
+
+#[allow(clippy::too_many_arguments)]
+fn bifurcation(
+    dir: &Path,
+    column: &str,
+    period: Option<f64>,
+    angular_frequency: bool,
+    transient: Transient,
+    tolerance: f64,
+    lle: bool,
+    out: &Option<PathBuf>,
+) -> Result<(), String> {
+    use drillcosim_analysis::chaos as c;
+    if !(tolerance > 0.0 && tolerance < 1.0) {
+        return Err(format!("--tolerance {tolerance}: a fraction in (0, 1)"));
+    }
+    if !(transient.time.is_finite() && transient.time >= 0.0) {
+        return Err(format!("--transient {}: a finite time ≥ 0", transient.time));
+    }
+    if let Some(n) = transient.periods {
+        if !(n.is_finite() && n >= 0.0) {
+            return Err(format!("--transient-periods {n}: a finite number ≥ 0"));
+        }
+    }
+    let (parameter, rows) = read_index(dir)?;
+    let mut runs = Vec::new();
+    for r in &rows {
+        let s = Series::read(dir.join(&r.file)).map_err(|e| e.to_string())?;
         let x = s
             .values(column)
-            .map_err(|e| format!("{file}: {e}"))?
+            .map_err(|e| format!("{}: {e}", r.file))?
             .to_vec();
-        runs.push((value, s.time.clone(), x));
+        runs.push((r.value, s.time.clone(), x, s.dt));
     }
-    if angular_frequency && runs.iter().any(|r| r.0 <= 0.0) {
-        return Err("--angular-frequency: every swept value must be > 0".into());
+    if angular_frequency && runs.iter().any(|r| !(r.0 > 0.0 && r.0.is_finite())) {
+        return Err("--angular-frequency: every swept value must be finite and > 0".into());
+    }
+    // Every run's section period between its sample interval and its duration.
+    for (r, (p, t, _, dt)) in rows.iter().zip(&runs) {
+        let duration = t.last().copied().unwrap_or(0.0) - t.first().copied().unwrap_or(0.0);
+        if angular_frequency {
+            section_period(
+                &format!("{}: {parameter} = {p} makes 2π/ω", r.file),
+                std::f64::consts::TAU / p,
+                *dt,
+                duration,
+            )?;
+        } else if let Some(period) = period {
+            section_period(&format!("{}: --period", r.file), period, *dt, duration)?;
+        }
     }
     let sweep: Vec<signal::SweepRun> = runs
         .iter()
-        .map(|(p, t, x)| signal::SweepRun {
+        .map(|(p, t, x, _)| signal::SweepRun {
             parameter: *p,
             t,
             x,
@@ -573,21 +747,77 @@ fn bifurcation(
     } else {
         Sampling::Maxima
     };
-    let opts = signal::BifurcationOptions {
-        transient,
-        ..Default::default()
+    // Each run's transient: the time given, or its own number of forcing periods.
+    let transient_of = |omega: f64| match transient.periods {
+        Some(n) => n * std::f64::consts::TAU / omega,
+        None => transient.time,
     };
-    let diagram =
-        signal::bifurcation_diagram(&sweep, sampling, &opts).map_err(|e| e.to_string())?;
-    for b in &diagram.branches {
-        println!("  {parameter} = {:<12.6} {:?}", b.parameter, b.motion);
+    let diagram = if transient.periods.is_some() {
+        let mut d = signal::BifurcationDiagram::default();
+        for run in &sweep {
+            let opts = signal::BifurcationOptions {
+                transient: transient_of(run.parameter),
+                tolerance,
+                ..Default::default()
+            };
+            d.branches.extend(
+                signal::bifurcation_diagram(std::slice::from_ref(run), sampling, &opts)
+                    .map_err(|e| e.to_string())?
+                    .branches,
+            );
+        }
+        d
+    } else {
+        let opts = signal::BifurcationOptions {
+            transient: transient.time,
+            tolerance,
+            ..Default::default()
+        };
+        signal::bifurcation_diagram(&sweep, sampling, &opts).map_err(|e| e.to_string())?
+    };
+    // Groups: one per (branch, member), in the index's order.
+    let mut groups: Vec<(String, Vec<usize>)> = Vec::new();
+    let several = rows.iter().any(|r| r.branch != "fixed" || r.member != 0);
+    for (i, (r, b)) in rows.iter().zip(&diagram.branches).enumerate() {
+        let name = if r.branch == "fixed" {
+            format!("member {}", r.member)
+        } else {
+            format!("{} (member {})", r.branch, r.member)
+        };
+        match groups.iter_mut().find(|g| g.0 == name) {
+            Some(g) => g.1.push(i),
+            None => groups.push((name.clone(), vec![i])),
+        }
+        let mut line = format!("  {parameter} = {:<12.6}", b.parameter);
+        if several {
+            line.push_str(&format!(" {:<16}", name));
+        }
+        line.push_str(&format!(" {}", b.verdict));
+        if lle {
+            let (p, t, x, dt) = &runs[i];
+            let t0 = t.first().copied().unwrap_or(0.0) + transient_of(*p);
+            let skip = t.partition_point(|&tt| tt < t0);
+            let rec = &x[skip..];
+            match c::analyze_lle(rec, Some(*dt)) {
+                Ok(l) if l.0.per_sample.is_nan() => line
+                    .push_str("; LLE undefined (neighbours coincide exactly: a repeating orbit)"),
+                Ok(l) => line.push_str(&format!(
+                    "; LLE {:+.4} per unit time (τ = {}, m = {})",
+                    l.0.per_second.unwrap_or(f64::NAN),
+                    l.1,
+                    l.2
+                )),
+                Err(e) => line.push_str(&format!("; LLE: {e}")),
+            }
+        }
+        println!("{line}");
     }
-    let fig = plot::bifurcation_figure(
-        &format!("bifurcation of {column}"),
-        &diagram,
-        &parameter,
-        column,
-    );
+    let title = format!("bifurcation of {column}");
+    let fig = if several {
+        plot::bifurcation_figure_grouped(&title, &diagram, &groups, &parameter, column)
+    } else {
+        plot::bifurcation_figure(&title, &diagram, &parameter, column)
+    };
     save(
         &fig,
         &out_dir(out)?,
@@ -603,80 +833,107 @@ fn chaos(
     every: usize,
 ) -> Result<(), String> {
     use drillcosim_analysis::chaos as c;
+    if every == 0 {
+        return Err("--every 0: take every n-th sample with n ≥ 1".into());
+    }
     let s = read(input)?;
     let (_, x, label) = window(&s, &input.column, input.from, input.to)?;
-    let x: Vec<f64> = x.into_iter().step_by(every.max(1)).collect();
-    let dt = s.dt * every.max(1) as f64;
-    let tau = match tau {
-        Some(t) => t,
-        None => c::delay_by_mutual_information(&x, 200.min(x.len() / 10).max(2), 64)
-            .ok_or("no first minimum of the mutual information within 200 lags: give --tau")?,
-    };
-    let m = match m {
-        Some(m) => m,
-        None => c::cao(&x, tau, 12, tau, 0.05)
-            .m
-            .ok_or("Cao's E1 does not settle up to m = 12: give --m")?,
-    };
-    let theiler = theiler.unwrap_or(tau * m);
-    let traj_len = 10 * tau.max(2);
-    // The estimators need enough embedded vectors beyond the Theiler window and the divergence
-    // horizon: refuse clearly rather than fail inside them.
-    let vectors = x.len().saturating_sub((m - 1) * tau);
-    let needed = 2 * theiler + traj_len + 2;
-    if m == 0 || vectors < needed.max(50) {
+    if every > x.len() / 500 {
         return Err(format!(
-            "{}: {} samples give {vectors} delay vectors (m = {m}, τ = {tau}); the estimators need at least {} (Theiler window {theiler}, divergence horizon {traj_len}): use a longer record, --every to thin a finely sampled one, or smaller --tau/--m/--theiler",
-            input.column,
-            x.len(),
-            needed.max(50)
+            "--every {every}: {} samples thinned by {every} leave fewer than the 500 the chaos metrics need",
+            x.len()
         ));
     }
-    println!("{label}: {} samples at dt = {dt} s; delay τ = {tau} samples, embedding m = {m}, Theiler window {theiler}", x.len());
-    let lle = c::largest_lyapunov(
+    let x: Vec<f64> = x.into_iter().step_by(every).collect();
+    let dt = s.dt * every as f64;
+    check_embedding(x.len(), tau, m)?;
+    if let Some(w) = theiler.filter(|&w| w >= x.len() / 4) {
+        return Err(format!(
+            "--theiler {w}: below a quarter of the {} samples analysed",
+            x.len()
+        ));
+    }
+    let r = c::analyze(
         &x,
-        Some(dt),
-        &c::LyapParams {
-            m,
+        &c::AutoOptions {
             tau,
+            m,
             theiler,
-            traj_len,
-            ..Default::default()
+            dt: Some(dt),
         },
-    );
+    )
+    .map_err(|e| {
+        format!(
+            "{}: {e} (--every thins a finely sampled record)",
+            input.column
+        )
+    })?;
+    let why_tau = match &r.delay {
+        Some(d) => format!(
+            " (smaller of the first mutual-information minimum {} and the 1/e autocorrelation lag {})",
+            d.mi_minimum.map_or("–".into(), |v| v.to_string()),
+            d.acf_lag.map_or("–".into(), |v| v.to_string())
+        ),
+        None => String::new(),
+    };
+    let why_m = if m.is_some() {
+        ""
+    } else if r.cao_settled {
+        " (Cao)"
+    } else {
+        " (Cao's E1 does not settle up to 10: fallback 10, noise-like)"
+    };
     println!(
-        "  largest Lyapunov exponent (Rosenstein): {:.6} per sample, {:.6} per s (fit over steps {}–{}, {} reference points)",
+        "{label}: {} samples at dt = {dt} s; delay τ = {}{why_tau}, embedding m = {}{why_m}, Theiler window {} (mean period {:.1} samples)",
+        x.len(),
+        r.tau,
+        r.m,
+        r.theiler,
+        r.mean_period
+    );
+    let lle = &r.lyapunov;
+    println!(
+        "  largest Lyapunov exponent (Rosenstein): {:.6} per sample, {:.6} per s (linear region: steps {}–{} of {}, {} reference points)",
         lle.per_sample,
         lle.per_second.unwrap_or(f64::NAN),
         lle.fit.lo,
         lle.fit.hi,
+        lle.curve.len(),
         lle.refs
     );
-    let d2 = c::correlation_dimension(
-        &x,
-        &c::D2Params {
-            m,
-            tau,
-            theiler,
-            ..Default::default()
-        },
-    );
-    match &d2.scaling {
-        Some(f) => println!("  correlation dimension D2 = {:.4} (scaling region r = {:.4e} … {:.4e})", f.slope, d2.radii[f.lo], d2.radii[f.hi]),
-        None => println!("  correlation dimension: no scaling region (no finite D2 plateau: noise-like at this m)"),
-    }
-    let kg = c::kaplan_glass_test(&x, m.min(4), tau, 8, 1);
-    println!("  Kaplan–Glass determinism κ = {:.3} (shuffled surrogate {:.3}; excess {:.3}: ≈0 random, →1 deterministic)", kg.data.kappa, kg.surrogate.kappa, kg.excess);
-    let cp = c::cross_prediction(&x, m, tau, 5, 4, 1, theiler);
+    let d2_line = |d: &c::CorrelationDimension, m: usize| match &d.scaling {
+        Some(f) => format!(
+            "D2 = {:.4} at m = {m} (scaling region r = {:.4e} … {:.4e})",
+            f.slope, d.radii[f.lo], d.radii[f.hi]
+        ),
+        None => format!("no scaling region at m = {m}"),
+    };
     println!(
-        "  cross-prediction over 5 segments: mean δ {:.4}, max {:.4} → {}",
+        "  correlation dimension: {}; {}: {}",
+        d2_line(&r.d2, r.m),
+        d2_line(&r.d2_check, r.m + 2),
+        if r.low_dimensional {
+            "saturates with m: low-dimensional"
+        } else {
+            "does not saturate with m: not low-dimensional (noise-like)"
+        }
+    );
+    let kg = c::kaplan_glass_test(&x, r.m.min(4), r.tau, 8, 1);
+    println!("  Kaplan–Glass determinism κ = {:.3} (shuffled surrogate {:.3}; excess {:.3}: ≈0 random, →1 deterministic)", kg.data.kappa, kg.surrogate.kappa, kg.excess);
+    let cp = &r.stationarity;
+    println!(
+        "  cross-prediction over {} segments ({} steps ahead): mean δ {:.4}, max {:.4}; largest segment interaction ×{:.2} → {} (seed 002's max < 2 × mean: {})",
+        cp.segments,
+        r.tau,
         cp.mean,
         cp.max,
+        cp.interaction.exp(),
         if cp.stationary {
-            "stationary (max < 2 × mean)"
+            "stationary (< ×2)"
         } else {
             "not stationary"
-        }
+        },
+        if cp.seed_criterion { "yes" } else { "no" }
     );
     let dir = out_dir(&input.out)?;
     let name = input.tag();
@@ -684,32 +941,72 @@ fn chaos(
         .curve
         .iter()
         .enumerate()
+        .filter(|(_, y)| y.is_finite())
         .map(|(k, y)| (k as f64 * dt, *y))
         .collect();
+    let f = lle.fit;
+    let fitted: Vec<(f64, f64)> = [f.lo, f.hi]
+        .iter()
+        .map(|&k| (k as f64 * dt, f.intercept + f.slope * k as f64))
+        .collect();
     save(
-        &plot::line_figure(
+        &Figure::new(
             &format!("{label} — mean log divergence (Rosenstein)"),
             "time [s]",
             "<ln d(t)>",
-            &curve,
+        )
+        .line(Some("<ln d>"), curve)
+        .line(
+            Some(&format!(
+                "fit over the linear region: λ = {:.4} /s",
+                lle.per_second.unwrap_or(f64::NAN)
+            )),
+            fitted,
         ),
         &dir,
         &format!("{name}_lle"),
     )?;
-    let cr: Vec<(f64, f64)> = d2
-        .radii
-        .iter()
-        .zip(&d2.c)
-        .filter(|(_, c)| **c > 0.0)
-        .map(|(r, c)| (*r, *c))
-        .collect();
-    save(
-        &plot::scatter_figure(&format!("{label} — correlation sum"), "r", "C(r)", &cr)
-            .log_x()
-            .log_y(),
-        &dir,
-        &format!("{name}_d2"),
-    )
+    let cr = |d: &c::CorrelationDimension| -> Vec<(f64, f64)> {
+        d.radii
+            .iter()
+            .zip(&d.c)
+            .filter(|(_, c)| **c > 0.0)
+            .map(|(r, c)| (*r, *c))
+            .collect()
+    };
+    let mut fig = Figure::new(&format!("{label} — correlation sum"), "r", "C(r)")
+        .points(Some(&format!("m = {}", r.m)), cr(&r.d2), 2)
+        .points(Some(&format!("m = {}", r.m + 2)), cr(&r.d2_check), 2);
+    for (d, m) in [(&r.d2, r.m), (&r.d2_check, r.m + 2)] {
+        if let Some(f) = d.scaling {
+            let line: Vec<(f64, f64)> = [f.lo, f.hi]
+                .iter()
+                .map(|&k| (d.radii[k], (f.intercept + f.slope * d.radii[k].ln()).exp()))
+                .collect();
+            fig = fig.line(
+                Some(&format!("scaling region, m = {m}: D2 = {:.3}", f.slope)),
+                line,
+            );
+        }
+    }
+    save(&fig.log_x().log_y(), &dir, &format!("{name}_d2"))
+}
+
+/// --tau within 1 … n/20 and --m within 1 … MAX_EMBEDDING for a record of n samples.
+fn check_embedding(n: usize, tau: Option<usize>, m: Option<usize>) -> Result<(), String> {
+    let max_tau = (n / 20).max(1);
+    if let Some(t) = tau.filter(|&t| t == 0 || t > max_tau) {
+        return Err(format!(
+            "--tau {t}: the delay is between 1 and {max_tau} samples here (a twentieth of the {n} samples analysed)"
+        ));
+    }
+    let max_m = drillcosim_analysis::chaos::MAX_EMBEDDING;
+    if let Some(m) = m.filter(|&m| m == 0 || m > max_m) {
+        return Err(format!(
+            "--m {m}: the embedding dimension is between 1 and {max_m}"
+        ));
+    }
+    Ok(())
 }
 
 fn risk(
@@ -725,6 +1022,14 @@ fn risk(
     }
     let s = read(input)?;
     let (t, x, label) = window(&s, &input.column, input.from, input.to)?;
+    if sets > x.len() / 500 {
+        return Err(format!(
+            "--sets {sets}: {} samples make at most {} data sets of the 500 samples each needs",
+            x.len(),
+            x.len() / 500
+        ));
+    }
+    check_embedding(x.len() / sets, tau, m)?;
     let a = match accel {
         Some(name) => window(&s, name, input.from, input.to)?.1,
         None => signal::derivative(&t, &x).map_err(|e| e.to_string())?,

@@ -12,6 +12,15 @@
 //! When the angle history is not monotonic (stick-slip, back-rotation) the latest crossing is
 //! used; a buffer keeps `reach` radians of angle below the furthest angle reached minus Δ, so
 //! back-rotation deeper than that is resolved against the oldest kept sample.
+//!
+//! The angle kind has a second rule, [`Rule::Extremum`]: the angle is a coordinate of period Δ
+//! and the delayed value is the largest (or smallest) y of **every earlier pass** at the
+//! present coordinate, y(t*) over all past t* with a(t*) = a(t) − kΔ for any integer k (k = 0
+//! only for passes before the present monotone run of a, so the present pass never counts),
+//! and never beyond the held first value. Samples trimmed from the exact history are folded
+//! into a fixed-size table over one period (`bins` cells, linear between cell centres) that
+//! keeps the extremum seen at each coordinate, so memory stays bounded and nothing once reached
+//! is forgotten.
 
 use std::collections::VecDeque;
 
@@ -28,7 +37,30 @@ pub struct Sample {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Kind {
     Fixed { tau: f64 },
-    Angle { delta: f64, reach: f64 },
+    Angle { delta: f64, reach: f64, rule: Rule },
+}
+
+/// Which past passes define the delayed value of an angle delay.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Rule {
+    /// y at the latest past time at which a was a(t) − Δ.
+    #[default]
+    Latest,
+    /// The extremum of y over every earlier pass at a(t) modulo Δ (module docs); `max` picks
+    /// the largest, else the smallest; `bins` cells per period hold the folded old history.
+    Extremum { max: bool, bins: usize },
+}
+
+/// A maximal run of segments whose sample angles are monotone (non-strictly) in one direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Run {
+    /// Absolute index of the run's first sample.
+    start: u64,
+    /// −1, 0 (no angle change yet), +1.
+    dir: i8,
+    /// Largest Hermite spread (4/27)(|a'0| + |a'1|)·Δt of its segments: a segment's angle stays
+    /// within its end values widened by its spread. Never lowered, so always an upper bound.
+    spread: f64,
 }
 
 #[derive(Clone, Debug)]
@@ -40,6 +72,13 @@ pub struct DelayBuffer {
     cap: usize,
     /// Samples dropped by the hard cap although a lookup might still have needed them.
     pub truncated: bool,
+    /// Monotone runs of a over the kept segments, oldest first (the last is the present pass):
+    /// inside a run the sample angles are sorted, so lookups bisect instead of scanning.
+    runs: VecDeque<Run>,
+    /// Samples dropped from the front so far (absolute index of `samples[0]`).
+    popped: u64,
+    /// Extremum rule: the folded old history, one cell per Δ/bins of the coordinate.
+    folded: Vec<Option<f64>>,
 }
 
 /// Cubic Hermite on [0, 1] with end values p0, p1 and end slopes m0, m1 (already × h).
@@ -85,6 +124,15 @@ impl DelayBuffer {
             a_max: first.a,
             cap: Self::CAP,
             truncated: false,
+            runs: VecDeque::new(),
+            popped: 0,
+            folded: match kind {
+                Kind::Angle {
+                    rule: Rule::Extremum { bins, .. },
+                    ..
+                } => vec![None; bins.max(2)],
+                _ => Vec::new(),
+            },
         }
     }
 
@@ -109,6 +157,20 @@ impl DelayBuffer {
                 return;
             }
         }
+        if let Some(last) = self.samples.back() {
+            let dir = (s.a - last.a).partial_cmp(&0.0).map_or(0, |o| o as i8);
+            let spread = 4.0 / 27.0 * (last.da.abs() + s.da.abs()) * (s.t - last.t);
+            let start = self.popped + self.samples.len() as u64 - 1;
+            match self.runs.back_mut() {
+                Some(r) if dir == 0 || r.dir == 0 || r.dir == dir => {
+                    if r.dir == 0 {
+                        r.dir = dir;
+                    }
+                    r.spread = r.spread.max(spread);
+                }
+                _ => self.runs.push_back(Run { start, dir, spread }),
+            }
+        }
         self.a_max = self.a_max.max(s.a);
         self.samples.push_back(s);
         match self.kind {
@@ -117,19 +179,115 @@ impl DelayBuffer {
                     self.samples.pop_front();
                 }
             }
-            Kind::Angle { delta, reach } => {
+            Kind::Angle { delta, reach, .. } => {
                 let floor = self.a_max - delta - reach;
                 while self.samples.len() > 2
                     && self.samples[0].a < floor
                     && self.samples[1].a < floor
                 {
-                    self.samples.pop_front();
+                    self.drop_front();
                 }
             }
         }
         if self.samples.len() > self.cap {
-            self.samples.pop_front();
+            self.drop_front();
             self.truncated = true;
+        }
+    }
+
+    /// Drops the oldest sample; with the extremum rule its segment is folded first.
+    fn drop_front(&mut self) {
+        if let (
+            Kind::Angle {
+                delta,
+                rule: Rule::Extremum { max, .. },
+                ..
+            },
+            Some(s0),
+            Some(s1),
+        ) = (self.kind, self.samples.front(), self.samples.get(1))
+        {
+            let (s0, s1) = (*s0, *s1);
+            self.fold(&s0, &s1, delta, max);
+        }
+        self.samples.pop_front();
+        self.popped += 1;
+        while self.runs.len() > 1 && self.runs[1].start <= self.popped {
+            self.runs.pop_front();
+        }
+    }
+
+    /// Segment range [first, end) of run `r` among the kept samples.
+    fn run_segments(&self, r: usize) -> (usize, usize) {
+        let last = self.samples.len() - 1;
+        let first = self.runs[r].start.saturating_sub(self.popped) as usize;
+        let end = self
+            .runs
+            .get(r + 1)
+            .map_or(last, |n| (n.start - self.popped) as usize);
+        (first.min(last), end.min(last))
+    }
+
+    /// Segments [lo, hi) of run `r` whose Hermite angle may take `target`: those whose end
+    /// values come within the run's spread of it (sorted inside the run, so by bisection).
+    fn candidates(&self, r: usize, target: f64) -> (usize, usize) {
+        let (first, end) = self.run_segments(r);
+        if first >= end {
+            return (first, first);
+        }
+        let run = &self.runs[r];
+        let sgn = if run.dir < 0 { -1.0 } else { 1.0 };
+        let eps = 1e-12 * (1.0 + target.abs());
+        let key = |j: usize| sgn * self.samples[j].a;
+        let lo_v = sgn * target - run.spread - eps;
+        let hi_v = sgn * target + run.spread + eps;
+        let lo = partition(first + 1, end + 1, |j| key(j) < lo_v) - 1;
+        let hi = partition(first, end, |j| key(j) <= hi_v);
+        (lo, hi.max(lo))
+    }
+
+    /// Folds the segment s0 → s1 into the table: every cell centre (j + ½)·Δ/bins crossed by
+    /// a (the chord, linear in a) takes y interpolated linearly in a, if more extreme. At most
+    /// 4 periods of a jump are folded (a table over one period holds no more).
+    fn fold(&mut self, s0: &Sample, s1: &Sample, delta: f64, max: bool) {
+        let da = s1.a - s0.a;
+        if da == 0.0 || !da.is_finite() {
+            return;
+        }
+        let n = self.folded.len() as i64;
+        let w = delta / n as f64;
+        let (lo, hi) = (s0.a.min(s1.a), s0.a.max(s1.a));
+        let j_first = (lo / w - 0.5).ceil() as i64;
+        let j_last = (hi / w - 0.5).ceil() as i64 - 1;
+        let j_first = j_first.max(j_last - 4 * n + 1);
+        for j in j_first..=j_last {
+            let u = (j as f64 + 0.5) * w;
+            let y = s0.y + (u - s0.a) / da * (s1.y - s0.y);
+            let cell = &mut self.folded[j.rem_euclid(n) as usize];
+            *cell = Some(match *cell {
+                Some(c) if max => c.max(y),
+                Some(c) => c.min(y),
+                None => y,
+            });
+        }
+    }
+
+    /// The folded table at coordinate a (any unwrapped value), linear between cell centres.
+    fn folded_at(&self, a: f64, delta: f64) -> Option<f64> {
+        let n = self.folded.len() as i64;
+        if n == 0 {
+            return None;
+        }
+        let y = a / (delta / n as f64) - 0.5;
+        let j0 = y.floor();
+        let f = y - j0;
+        let j0 = j0 as i64;
+        let v0 = self.folded[j0.rem_euclid(n) as usize];
+        let v1 = self.folded[(j0 + 1).rem_euclid(n) as usize];
+        match (v0, v1) {
+            (Some(a), Some(b)) => Some(a + f * (b - a)),
+            (Some(a), None) | (None, Some(a)) => Some(a),
+            (None, None) => None,
         }
     }
 
@@ -138,8 +296,69 @@ impl DelayBuffer {
     pub fn value(&self, now: &Sample) -> (f64, f64) {
         match self.kind {
             Kind::Fixed { tau } => self.at_time(now.t - tau),
-            Kind::Angle { delta, .. } => self.at_angle(now.a - delta, now.da),
+            Kind::Angle {
+                delta,
+                rule: Rule::Latest,
+                ..
+            } => self.at_angle(now.a - delta, now.da),
+            Kind::Angle {
+                delta,
+                rule: Rule::Extremum { max, .. },
+                ..
+            } => self.extremum(now.a, now.da, delta, max),
         }
+    }
+
+    /// The extremum of y over every earlier pass at coordinate `a` modulo Δ (module docs),
+    /// with its slope: the winning crossing's dy·da_now/da, 0 for the held first value and the
+    /// folded table. Each segment is solved only for the images a − kΔ its Hermite angle can
+    /// reach (the end values widened by (4/27)(|m0| + |m1|), an exact bound).
+    fn extremum(&self, a: f64, da_now: f64, delta: f64, max: bool) -> (f64, f64) {
+        let better = |y: f64, best: f64| if max { y > best } else { y < best };
+        let mut best = (self.first.y, 0.0);
+        if let Some(y) = self.folded_at(a, delta) {
+            if better(y, best.0) {
+                best = (y, 0.0);
+            }
+        }
+        let last_run = self.runs.len().saturating_sub(1);
+        for r in 0..self.runs.len() {
+            let (first, end) = self.run_segments(r);
+            if first >= end {
+                continue;
+            }
+            let sp = self.runs[r].spread;
+            let (a0, a1) = (self.samples[first].a, self.samples[end].a);
+            let eps = 1e-12 * (1.0 + a.abs());
+            let lo = a0.min(a1) - sp - eps;
+            let hi = a0.max(a1) + sp + eps;
+            let k_min = ((a - hi) / delta).ceil() as i64;
+            let k_max = ((a - lo) / delta).floor() as i64;
+            // A run spanning more than 64 periods holds a jump: its 64 nearest only.
+            for k in k_min.max(k_max - 64)..=k_max {
+                if k == 0 && r == last_run {
+                    continue;
+                }
+                let target = a - k as f64 * delta;
+                let (i0, i1) = self.candidates(r, target);
+                for i in i0..i1 {
+                    let (s0, s1) = (&self.samples[i], &self.samples[i + 1]);
+                    let spread = 4.0 / 27.0 * (s0.da.abs() + s1.da.abs()) * (s1.t - s0.t);
+                    if target < s0.a.min(s1.a) - spread - eps
+                        || target > s0.a.max(s1.a) + spread + eps
+                    {
+                        continue;
+                    }
+                    for t in roots(s0, s1, target) {
+                        let (y, slope) = at_crossing(s0, s1, t, da_now);
+                        if better(y, best.0) {
+                            best = (y, slope);
+                        }
+                    }
+                }
+            }
+        }
+        best
     }
 
     fn at_time(&self, t: f64) -> (f64, f64) {
@@ -170,15 +389,7 @@ impl DelayBuffer {
                 continue;
             }
             if let Some(t) = latest_root(s0, s1, target) {
-                let (y, dy) = interpolate(s0, s1, t, false);
-                let (_, da) = interpolate(s0, s1, t, true);
-                // d/dt y(t*(t)) with a(t*) = a(t) − Δ: dt*/dt = a'(t)/a'(t*).
-                let slope = if da.abs() > 1e-12 {
-                    dy * da_now / da
-                } else {
-                    0.0
-                };
-                return (y, slope);
+                return at_crossing(s0, s1, t, da_now);
             }
         }
         // No crossing in the kept history: the angle has not yet come round one Δ since the
@@ -192,42 +403,140 @@ impl DelayBuffer {
     }
 }
 
-/// The latest time in [s0.t, s1.t] at which the Hermite angle equals `target`, if any.
-fn latest_root(s0: &Sample, s1: &Sample, target: f64) -> Option<f64> {
-    let f = |t: f64| interpolate(s0, s1, t, true).0 - target;
-    // The cubic has at most three roots: scan a few sub-intervals from the right.
-    const PARTS: usize = 6;
-    let h = s1.t - s0.t;
-    let mut hi = s1.t;
-    let mut f_hi = f(hi);
-    if f_hi == 0.0 {
-        return Some(hi);
-    }
-    for k in (0..PARTS).rev() {
-        let lo = s0.t + h * k as f64 / PARTS as f64;
-        let f_lo = f(lo);
-        if f_lo == 0.0 {
-            return Some(lo);
+#[cfg(test)]
+impl DelayBuffer {
+    /// `extremum` by a plain scan of every segment (no run index): the tests' check that the
+    /// index skips no crossing.
+    fn extremum_brute(&self, a: f64, da_now: f64, delta: f64, max: bool) -> (f64, f64) {
+        let better = |y: f64, best: f64| if max { y > best } else { y < best };
+        let mut best = (self.first.y, 0.0);
+        if let Some(y) = self.folded_at(a, delta) {
+            if better(y, best.0) {
+                best = (y, 0.0);
+            }
         }
-        if (f_lo < 0.0) != (f_hi < 0.0) {
-            // Bisection to machine precision (60 halvings of at most one step).
-            let (mut a, mut b, mut fa) = (lo, hi, f_lo);
-            for _ in 0..60 {
-                let m = 0.5 * (a + b);
-                let fm = f(m);
-                if (fm < 0.0) == (fa < 0.0) {
-                    a = m;
-                    fa = fm;
-                } else {
-                    b = m;
+        let present = self.runs.back().map_or(u64::MAX, |r| r.start);
+        for i in 1..self.samples.len() {
+            let (s0, s1) = (&self.samples[i - 1], &self.samples[i]);
+            let in_present = self.popped + (i as u64 - 1) >= present;
+            for k in -20i64..=20 {
+                if k == 0 && in_present {
+                    continue;
+                }
+                for t in roots(s0, s1, a - k as f64 * delta) {
+                    let (y, slope) = at_crossing(s0, s1, t, da_now);
+                    if better(y, best.0) {
+                        best = (y, slope);
+                    }
                 }
             }
-            return Some(0.5 * (a + b));
         }
-        hi = lo;
-        f_hi = f_lo;
+        best
     }
-    None
+}
+
+/// The first j in [lo, hi) with `pred(j)` false, given `pred` true then false over the range.
+fn partition(mut lo: usize, mut hi: usize, pred: impl Fn(usize) -> bool) -> usize {
+    while lo < hi {
+        let mid = lo + (hi - lo) / 2;
+        if pred(mid) {
+            lo = mid + 1;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
+}
+
+/// The delayed value at the crossing time t* in segment (s0, s1), and its rate in present
+/// time: d/dt y(t*(t)) with a(t*) = a(t) − Δ, so dt*/dt = a'(t)/a'(t*).
+fn at_crossing(s0: &Sample, s1: &Sample, t: f64, da_now: f64) -> (f64, f64) {
+    let (y, dy) = interpolate(s0, s1, t, false);
+    let (_, da) = interpolate(s0, s1, t, true);
+    let slope = if da.abs() > 1e-12 {
+        dy * da_now / da
+    } else {
+        0.0
+    };
+    (y, slope)
+}
+
+/// Every time in [s0.t, s1.t] at which the Hermite angle equals `target`, ascending. The cubic
+/// is split at its stationary points into monotone pieces and each piece holding a sign change
+/// is bisected to machine precision, so no crossing is missed (two crossings close together
+/// included).
+fn roots(s0: &Sample, s1: &Sample, target: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    let h = s1.t - s0.t;
+    if h <= 0.0 {
+        return out;
+    }
+    // a(s) = c0 + c1 s + c2 s² + c3 s³ on s ∈ [0, 1].
+    let (p0, m0, p1, m1) = (s0.a, s0.da * h, s1.a, s1.da * h);
+    let c = [
+        p0 - target,
+        m0,
+        -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1,
+        2.0 * p0 + m0 - 2.0 * p1 + m1,
+    ];
+    let f = |s: f64| c[0] + s * (c[1] + s * (c[2] + s * c[3]));
+    // Stationary points: 3 c3 s² + 2 c2 s + c1 = 0.
+    let mut knots = vec![0.0];
+    let (qa, qb, qc) = (3.0 * c[3], 2.0 * c[2], c[1]);
+    let scale = qa.abs().max(qb.abs()).max(qc.abs());
+    let mut keep = |s: f64| {
+        if s > 0.0 && s < 1.0 {
+            knots.push(s);
+        }
+    };
+    if scale > 0.0 {
+        if qa.abs() <= 1e-14 * scale {
+            if qb != 0.0 {
+                keep(-qc / qb);
+            }
+        } else {
+            let disc = qb * qb - 4.0 * qa * qc;
+            if disc >= 0.0 {
+                let q = -0.5 * (qb + qb.signum() * disc.sqrt());
+                if q != 0.0 {
+                    keep(q / qa);
+                    keep(qc / q);
+                }
+            }
+        }
+    }
+    knots.push(1.0);
+    knots.sort_by(f64::total_cmp);
+    for w in knots.windows(2) {
+        let (mut a, mut b) = (w[0], w[1]);
+        let (fa, fb) = (f(a), f(b));
+        if fa == 0.0 && out.last().is_none_or(|&l: &f64| l < a) {
+            out.push(a);
+        }
+        if fa * fb < 0.0 {
+            let rising = fb > 0.0;
+            for _ in 0..60 {
+                let m = 0.5 * (a + b);
+                if (f(m) > 0.0) == rising {
+                    b = m;
+                } else {
+                    a = m;
+                }
+            }
+            out.push(0.5 * (a + b));
+        }
+    }
+    if f(1.0) == 0.0 && out.last().is_none_or(|&l| l < 1.0) {
+        out.push(1.0);
+    }
+    out.into_iter().map(|s| s0.t + s * h).collect()
+}
+
+/// The latest time in [s0.t, s1.t] at which the Hermite angle equals `target`, if any: the
+/// last of [`roots`], which splits the cubic at its extrema (a scan of sub-intervals misses two
+/// crossings inside one of them).
+fn latest_root(s0: &Sample, s1: &Sample, target: f64) -> Option<f64> {
+    roots(s0, s1, target).last().copied()
 }
 
 #[cfg(test)]
@@ -283,6 +592,8 @@ mod tests {
             Kind::Angle {
                 delta,
                 reach: delta,
+
+                rule: Rule::Latest,
             },
             sample(0.0, 0.0, v, 0.0, w),
         );
@@ -301,6 +612,8 @@ mod tests {
             Kind::Angle {
                 delta,
                 reach: delta,
+
+                rule: Rule::Latest,
             },
             sample(0.0, 0.3, v, 0.0, w),
         );
@@ -337,6 +650,8 @@ mod tests {
                 Kind::Angle {
                     delta: 0.5,
                     reach: 5.0,
+
+                    rule: Rule::Latest,
                 },
                 sample(0.0, 0.0, 1.0, 0.0, 1.0),
             );
@@ -364,6 +679,8 @@ mod tests {
             Kind::Angle {
                 delta: 1.0,
                 reach: 1.0,
+
+                rule: Rule::Latest,
             },
             sample(0.0, 0.0, 0.0, 0.0, 0.0),
         )
@@ -372,5 +689,208 @@ mod tests {
             b.push(sample(k as f64, 0.0, 0.0, 5.0, 0.0));
         }
         assert!(b.len() <= 1000 && b.truncated);
+    }
+
+    fn extremum(delta: f64, reach: f64) -> Kind {
+        Kind::Angle {
+            delta,
+            reach,
+            rule: Rule::Extremum {
+                max: true,
+                bins: 512,
+            },
+        }
+    }
+
+    #[test]
+    fn extremum_equals_latest_for_a_monotone_source_and_stays_bounded() {
+        // x = v t, φ = ω t: x increases, so the largest earlier pass is the latest one,
+        // x(t) − v Δ/ω, for 1e5 samples; memory stays at about Δ + reach of angle.
+        let (v, w, delta) = (1e-3, 10.0, std::f64::consts::TAU / 4.0);
+        let mut b = DelayBuffer::new(extremum(delta, delta), sample(0.0, 0.0, v, 0.0, w));
+        for k in 1..=100_000 {
+            let t = k as f64 * 1e-3;
+            b.push(sample(t, v * t, v, w * t, w));
+            assert!(b.len() < 400, "{}", b.len());
+        }
+        let t = 100.0;
+        let (x, slope) = b.value(&sample(t, v * t, v, w * t, w));
+        // Hermite is exact on the line; rounding of x ~ 0.1 m: 1e-15.
+        assert!((x - (v * t - v * delta / w)).abs() < 1e-15, "{x}");
+        assert!((slope - v).abs() < 1e-12, "{slope}");
+    }
+
+    #[test]
+    fn extremum_keeps_the_deepest_pass_through_a_bounce() {
+        // One period Δ takes tp = Δ/ω. y rises by 2 over the first period, falls to 0.2 within
+        // a quarter period, hovers, then rises at 1 per period from 2 tp.
+        let (w, delta) = (10.0, std::f64::consts::TAU / 4.0);
+        let tp = delta / w;
+        let y = move |t: f64| {
+            if t <= tp {
+                2.0 * t / tp
+            } else if t <= 1.25 * tp {
+                2.0 - 1.8 * (t - tp) / (0.25 * tp)
+            } else if t <= 2.0 * tp {
+                0.2
+            } else {
+                0.2 + (t - 2.0 * tp) / tp
+            }
+        };
+        let dy = move |t: f64| {
+            if t <= tp {
+                2.0 / tp
+            } else if t <= 1.25 * tp {
+                -1.8 / (0.25 * tp)
+            } else if t <= 2.0 * tp {
+                0.0
+            } else {
+                1.0 / tp
+            }
+        };
+        let dt = tp / 100.0; // the kinks fall on samples
+        let mut b = DelayBuffer::new(extremum(delta, delta), sample(0.0, 0.0, dy(0.0), 0.0, w));
+        let mut l = DelayBuffer::new(
+            Kind::Angle {
+                delta,
+                reach: delta,
+                rule: Rule::Latest,
+            },
+            sample(0.0, 0.0, dy(0.0), 0.0, w),
+        );
+        for k in 1..=250 {
+            let t = k as f64 * dt;
+            b.push(sample(t, y(t), dy(t), w * t, w));
+            l.push(sample(t, y(t), dy(t), w * t, w));
+        }
+        let t = 2.5 * tp;
+        let now = sample(t, y(t), dy(t), w * t, w);
+        // Latest: one period back the source hovered at 0.2. Extremum: two periods back it
+        // reached 1.0 at this coordinate (the crossings are ≥ 25 samples from the kinks, so
+        // Hermite is exact up to rounding: 1e-12).
+        assert!((l.value(&now).0 - 0.2).abs() < 1e-12);
+        let (x, _) = b.value(&now);
+        assert!((x - y(t - 2.0 * tp)).abs() < 1e-12, "{x}");
+    }
+
+    #[test]
+    fn extremum_counts_earlier_passes_of_the_same_angle_not_the_present_one() {
+        // φ rises to 3, falls back to 1, rises again; y = t (a time stamp), Δ = 10 (no other
+        // image in range): only the k = 0 passes matter.
+        let phi = |t: f64| {
+            if t < 3.0 {
+                t
+            } else if t < 5.0 {
+                6.0 - t
+            } else {
+                t - 4.0
+            }
+        };
+        let dphi = |t: f64| if (3.0..5.0).contains(&t) { -1.0 } else { 1.0 };
+        let run_to = |end: f64| {
+            let mut b = DelayBuffer::new(extremum(10.0, 10.0), sample(0.0, 0.0, 1.0, 0.0, 1.0));
+            let mut k = 0;
+            while (k as f64) * 0.01 < end - 1e-9 {
+                k += 1;
+                let t = k as f64 * 0.01;
+                b.push(sample(t, t, 1.0, phi(t), dphi(t)));
+            }
+            b
+        };
+        // Forward, first pass at t = 2.5: no earlier pass at φ = 2.5, the held first value.
+        assert_eq!(run_to(2.5).value(&sample(2.5, 2.5, 1.0, 2.5, 1.0)).0, 0.0);
+        // Back-rotating at t = 4.5 (φ = 1.5): the forward pass at t = 1.5 counts, the present
+        // backward pass does not.
+        let (x, _) = run_to(4.5).value(&sample(4.5, 4.5, 1.0, 1.5, -1.0));
+        assert!((x - 1.5).abs() < 1e-9, "{x}");
+        // Forward again at t = 6 (φ = 2): passes at t = 2 and 4; the largest y is 4.
+        let (x, _) = run_to(6.0).value(&sample(6.0, 6.0, 1.0, 2.0, 1.0));
+        assert!((x - 4.0).abs() < 1e-9, "{x}");
+    }
+
+    #[test]
+    fn roots_finds_two_close_crossings() {
+        // a(t) = (t − 0.5)² on [0, 1] from exact values and slopes: a = 0.01 at t = 0.4, 0.6,
+        // both inside one sixth of the segment (a sub-interval scan sees no sign change).
+        let s0 = sample(0.0, 0.0, 0.0, 0.25, -1.0);
+        let s1 = sample(1.0, 0.0, 0.0, 0.25, 1.0);
+        let r = roots(&s0, &s1, 0.01);
+        assert_eq!(r.len(), 2, "{r:?}");
+        assert!(
+            (r[0] - 0.4).abs() < 1e-12 && (r[1] - 0.6).abs() < 1e-12,
+            "{r:?}"
+        );
+        // The latest crossing is the second one (a scan of six sub-intervals found none).
+        let latest = latest_root(&s0, &s1, 0.01).unwrap();
+        assert!((latest - 0.6).abs() < 1e-12, "{latest}");
+        assert_eq!(
+            latest_root(&s0, &s1, -0.01),
+            None,
+            "below the minimum: no crossing"
+        );
+    }
+
+    #[test]
+    fn extremum_folds_old_history_and_the_cap_bounds_a_stall() {
+        // Turning at ω for 1 s, then stalled for 1e4 samples: the cap drops the exact history,
+        // the folded table still holds the passes (y = 2 + sin of the angle, linear in the
+        // angle between cell centres to 1e-4 at 512 cells of Δ/512).
+        let (w, delta) = (10.0, 1.0);
+        let yf = |a: f64| 2.0 + (std::f64::consts::TAU * a / delta).sin() * 1e-3;
+        let mut b = DelayBuffer::new(extremum(delta, delta), sample(0.0, yf(0.0), 0.0, 0.0, w))
+            .with_cap(100);
+        for k in 1..=1000 {
+            let t = k as f64 * 1e-3;
+            let a = w * t;
+            b.push(sample(t, yf(a), 0.0, a, w));
+        }
+        for k in 1..=10_000 {
+            let t = 1.0 + k as f64 * 1e-3;
+            b.push(sample(t, 0.0, 0.0, w, 0.0));
+            assert!(b.len() <= 100);
+        }
+        assert!(b.truncated);
+        let (x, _) = b.value(&sample(12.0, 0.0, 0.0, w + 0.3, 0.0));
+        assert!((x - yf(0.3)).abs() < 1e-6, "{x} vs {}", yf(0.3));
+    }
+
+    #[test]
+    fn run_index_equals_a_full_scan() {
+        // Stick-slip with reversals (speed 6 ± 9 rad/s at 1.5 Hz) and a bouncing source: the
+        // indexed extremum equals a scan of every segment bit for bit.
+        let delta = std::f64::consts::FRAC_PI_2;
+        let m = |t: f64| {
+            let w = std::f64::consts::TAU * 1.5;
+            let c = std::f64::consts::TAU * 19.0;
+            (
+                6.0 * t + 9.0 / w * (w * t).sin(),
+                6.0 + 9.0 * (w * t).cos(),
+                1e-3 * t + 3e-4 * (c * t).sin(),
+                1e-3 + 3e-4 * c * (c * t).cos(),
+            )
+        };
+        let at = |t: f64| {
+            let (a, da, y, dy) = m(t);
+            sample(t, y, dy, a, da)
+        };
+        let mut b = DelayBuffer::new(extremum(delta, delta), at(0.0));
+        let mut checked = 0;
+        for k in 1..=6000 {
+            let t = k as f64 * 7e-4;
+            b.push(at(t));
+            if k % 7 == 0 {
+                let now = at(t + 2e-4);
+                for da in [0.0, 0.4, -0.9] {
+                    let probe = now.a + da;
+                    assert_eq!(
+                        b.extremum(probe, now.da, delta, true),
+                        b.extremum_brute(probe, now.da, delta, true),
+                        "t = {t}"
+                    );
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 2000);
     }
 }

@@ -39,6 +39,17 @@ enum Command {
         /// Override a start value: instance.variable=value (repeatable).
         #[arg(long = "set", value_name = "INSTANCE.VARIABLE=VALUE")]
         set: Vec<String>,
+        /// Write the end values of the continuous states to this file, one
+        /// `instance.variable=value` per line (exact digits): `--set` arguments for the next run
+        /// of a continuation (scripts/dask_sweep.py).
+        #[arg(long, value_name = "FILE")]
+        save_state: Option<PathBuf>,
+        /// Stop time in place of the scenario's.
+        #[arg(long, allow_negative_numbers = true)]
+        stop: Option<f64>,
+        /// Communication step in place of the scenario's.
+        #[arg(long, allow_negative_numbers = true)]
+        step: Option<f64>,
     },
     /// Run a scenario once per value of one start value, in parallel; one CSV per point plus
     /// index.csv in the output folder.
@@ -60,6 +71,33 @@ enum Command {
         /// Parallel runs (default: all cores).
         #[arg(long)]
         jobs: Option<usize>,
+        /// Continuation: none (every point from the initial state), up, down or both (each
+        /// point from the previous point's end state; branches up and down show hysteresis).
+        #[arg(long, default_value = "none")]
+        continuation: drillcosim::sweep::Continuation,
+        /// Initial states per point (per branch with --continuation): member 0 the scenario's,
+        /// the others drawn from the --perturb ranges (seeded, reproducible).
+        #[arg(long, default_value_t = 1)]
+        ensemble: usize,
+        /// A start value drawn uniformly for ensemble members ≥ 1: instance.variable=lo:hi
+        /// (repeatable).
+        #[arg(
+            long,
+            value_name = "INSTANCE.VARIABLE=LO:HI",
+            allow_hyphen_values = true
+        )]
+        perturb: Vec<String>,
+        /// Seed of the ensemble draws.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// The swept parameter is an angular frequency ω: run each point for this many forcing
+        /// periods 2π/ω (ending at forcing phase 0, so a continuation starts in phase), with
+        /// --steps-per-period steps each, in place of the scenario's stop and step.
+        #[arg(long)]
+        periods: Option<usize>,
+        /// Communication steps per forcing period with --periods.
+        #[arg(long, default_value_t = 50, requires = "periods")]
+        steps_per_period: usize,
     },
     /// Analyse a results CSV or a sweep folder: spectra, spectrograms, bands, phase portraits,
     /// Poincaré sections, bifurcation diagrams (PNG + SVG plots).
@@ -113,8 +151,36 @@ fn run(cli: Cli) -> Result<(), Failure> {
             quiet,
             profile,
             set,
+            save_state,
+            stop,
+            step,
         } => {
-            let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            let mut plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            if let Some(x) = stop {
+                plan.sim.stop = x;
+            }
+            if let Some(x) = step {
+                plan.sim.step = x;
+            }
+            let sim = &plan.sim;
+            if !(sim.stop.is_finite()
+                && sim.step.is_finite()
+                && sim.step > 0.0
+                && sim.stop > sim.start
+                && sim.step <= sim.stop - sim.start)
+            {
+                return Err(Failure::Input(format!(
+                    "--stop {} / --step {}: need finite values, step > 0, stop > start ({}) and step ≤ stop − start",
+                    sim.stop, sim.step, sim.start
+                )));
+            }
+            let steps = (sim.stop - sim.start) / sim.step;
+            if steps > scenario::MAX_STEPS {
+                return Err(Failure::Input(format!(
+                    "--stop/--step: {steps:.3e} steps, more than the {:e} a run may take",
+                    scenario::MAX_STEPS
+                )));
+            }
             let overrides = set
                 .iter()
                 .map(|kv| {
@@ -167,11 +233,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     drillcosim::run_profiled(&plan, &out, &mut tick).map_err(Failure::Run)?;
                 (s, Some(b))
             } else {
-                (
-                    drillcosim::run_with(&plan, &overrides, &out, &mut tick)
-                        .map_err(Failure::Run)?,
-                    None,
-                )
+                let (s, end) = drillcosim::run_with_end_state(&plan, &overrides, &out, &mut tick)
+                    .map_err(Failure::Run)?;
+                if let Some(path) = &save_state {
+                    let text: String = end.iter().map(|(k, v)| format!("{k}={v:?}\n")).collect();
+                    std::fs::write(path, text)
+                        .map_err(|e| Failure::Run(format!("{}: {e}", path.display())))?;
+                }
+                (s, None)
             };
             let total = start.elapsed().as_secs_f64();
             bar.finish_and_clear();
@@ -183,6 +252,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     stats.rows + 1,
                     out.display()
                 )));
+            }
+            if let Some((instance, at)) = &stats.stopped {
+                eprintln!(
+                    "{instance} ended the simulation at t = {at} s (fmi2Discard with \
+                     fmi2Terminated); {} rows in {}",
+                    stats.rows + 1,
+                    out.display()
+                );
             }
             if let Some(p) = busy {
                 let busy = p.busy.as_secs_f64();
@@ -233,16 +310,48 @@ fn run(cli: Cli) -> Result<(), Failure> {
             count,
             out,
             jobs,
+            continuation,
+            ensemble,
+            perturb,
+            seed,
+            periods,
+            steps_per_period,
         } => {
             check_sweep_size(count, jobs).map_err(Failure::Input)?;
+            check_sweep_runs(count, ensemble, periods, steps_per_period).map_err(Failure::Input)?;
+            let timing = periods.map(|periods| drillcosim::sweep::PeriodTiming {
+                periods,
+                steps_per_period,
+            });
             let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            let ensemble = drillcosim::sweep::Ensemble {
+                members: ensemble.max(1),
+                ranges: perturb
+                    .iter()
+                    .map(|p| drillcosim::sweep::parse_range(p))
+                    .collect::<Result<_, _>>()
+                    .map_err(Failure::Input)?,
+                seed,
+            };
+            if ensemble.members > 1 && ensemble.ranges.is_empty() {
+                return Err(Failure::Input(
+                    "--ensemble > 1 needs at least one --perturb range".into(),
+                ));
+            }
             let stem = scenario
                 .file_stem()
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_default();
             let dir = out.unwrap_or_else(|| PathBuf::from("results").join(format!("{stem}_sweep")));
             let values = drillcosim::sweep::linspace(from, to, count);
-            let bar = indicatif::ProgressBar::new(values.len() as u64);
+            let runs = values.len()
+                * ensemble.members
+                * if continuation == drillcosim::sweep::Continuation::Both {
+                    2
+                } else {
+                    1
+                };
+            let bar = indicatif::ProgressBar::new(runs as u64);
             bar.set_style(
                 indicatif::ProgressStyle::with_template(
                     "{bar:40} {pos}/{len} runs, {elapsed} (eta {eta})",
@@ -257,9 +366,16 @@ fn run(cli: Cli) -> Result<(), Failure> {
             drillcosim::interrupt::install();
             let results = pool
                 .install(|| {
-                    drillcosim::sweep::run(&plan, &parameter, &values, &dir, &|k| {
-                        bar.set_position(k as u64)
-                    })
+                    drillcosim::sweep::run_sweep(
+                        &plan,
+                        &parameter,
+                        &values,
+                        continuation,
+                        &ensemble,
+                        timing,
+                        &dir,
+                        &|k| bar.set_position(k as u64),
+                    )
                 })
                 .map_err(Failure::Input)?;
             bar.finish_and_clear();
@@ -326,12 +442,19 @@ fn run(cli: Cli) -> Result<(), Failure> {
             for d in &plan.delays {
                 let how = match &d.kind {
                     scenario::DelayKind::Time(tau) => format!("fixed delay {tau} s"),
-                    scenario::DelayKind::Angle { var, delta, .. } => {
-                        format!(
+                    scenario::DelayKind::Angle {
+                        var, delta, rule, ..
+                    } => match rule {
+                        drillcosim::delay::Rule::Latest => format!(
                             "latest time {} was {delta} rad behind",
                             plan.variable_name(var.0, var.1)
-                        )
-                    }
+                        ),
+                        drillcosim::delay::Rule::Extremum { max, .. } => format!(
+                            "{} over every earlier pass of {} at the same angle modulo {delta} rad",
+                            if *max { "maximum" } else { "minimum" },
+                            plan.variable_name(var.0, var.1)
+                        ),
+                    },
                 };
                 println!("  {} ({how})", d.label);
             }
@@ -368,6 +491,41 @@ fn check_sweep_size(count: usize, jobs: Option<usize>) -> Result<(), String> {
         return Err(format!(
             "--jobs {j}: between 1 and {MAX_JOBS} parallel runs"
         ));
+    }
+    Ok(())
+}
+
+/// Most initial states per point.
+const MAX_ENSEMBLE: usize = 10_000;
+
+/// Ensemble size, total runs and --periods × --steps-per-period within bounds.
+fn check_sweep_runs(
+    count: usize,
+    ensemble: usize,
+    periods: Option<usize>,
+    steps_per_period: usize,
+) -> Result<(), String> {
+    if !(1..=MAX_ENSEMBLE).contains(&ensemble) {
+        return Err(format!(
+            "--ensemble {ensemble}: 1 to {MAX_ENSEMBLE} initial states per point"
+        ));
+    }
+    if count.saturating_mul(ensemble) > MAX_SWEEP_POINTS {
+        return Err(format!(
+            "--count {count} × --ensemble {ensemble}: a sweep has at most {MAX_SWEEP_POINTS} runs per branch"
+        ));
+    }
+    if let Some(p) = periods {
+        if p == 0 || steps_per_period == 0 {
+            return Err("--periods and --steps-per-period must be at least 1".into());
+        }
+        let steps = p as f64 * steps_per_period as f64;
+        if steps > drillcosim::scenario::MAX_STEPS {
+            return Err(format!(
+                "--periods {p} × --steps-per-period {steps_per_period} = {steps:.3e} steps, more than the {:e} a run may take",
+                drillcosim::scenario::MAX_STEPS
+            ));
+        }
     }
     Ok(())
 }

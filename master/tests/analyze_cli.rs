@@ -170,6 +170,24 @@ fn chaos_metrics_of_the_logistic_map_and_the_risk_index() {
         "3000",
     ]);
     assert!(
+        !ok && stderr.contains("--tau 500") && !stderr.contains("panicked"),
+        "{stderr}"
+    );
+    // Each within its bound, together too long for the record: the estimators' own message.
+    let (ok, _, stderr) = drillcosim(&[
+        "analyze",
+        "chaos",
+        csv.to_str().unwrap(),
+        "-c",
+        "x",
+        "--tau",
+        "140",
+        "--m",
+        "25",
+        "--to",
+        "3000",
+    ]);
+    assert!(
         !ok && stderr.contains("delay vectors") && !stderr.contains("panicked"),
         "{stderr}"
     );
@@ -190,4 +208,121 @@ fn chaos_metrics_of_the_logistic_map_and_the_risk_index() {
     ]);
     assert!(ok, "{stderr}");
     assert!(stdout.contains("risk index F_r ="), "{stdout}");
+}
+
+#[test]
+fn chaos_with_no_options_on_the_henon_map() {
+    // The case: the old default delay (first MI minimum) was τ = 25 here, LLE 7.7e-4.
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("henon.csv");
+    let mut text = String::from("time [s],x [1]\n");
+    let (mut x, mut y) = (0.1f64, 0.1f64);
+    for n in 0..11_000 {
+        let xn = 1.0 - 1.4 * x * x + y;
+        y = 0.3 * x;
+        x = xn;
+        if n >= 1000 {
+            text.push_str(&format!("{},{x}\n", n - 1000));
+        }
+    }
+    std::fs::write(&csv, text).unwrap();
+    let out = dir.path().join("plots");
+    let (ok, stdout, stderr) = drillcosim(&[
+        "analyze",
+        "chaos",
+        csv.to_str().unwrap(),
+        "-c",
+        "x",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.contains("delay τ = 1 "), "{stdout}");
+    let num_after = |key: &str| -> f64 {
+        let l = stdout.lines().find(|l| l.contains(key)).unwrap();
+        let rest = &l[l.find(key).unwrap() + key.len()..];
+        rest.trim_start_matches([':', ' ', '='])
+            .split_whitespace()
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    // Literature: LLE 0.4189 per iteration, D2 1.21; the goal tolerances (10 %, 0.15).
+    let lle = num_after("exponent (Rosenstein)");
+    let d2 = num_after("D2 =");
+    assert!((lle - 0.4189).abs() < 0.1 * 0.4189, "{stdout}");
+    assert!((d2 - 1.21).abs() < 0.15, "{stdout}");
+    assert!(
+        stdout.contains("low-dimensional") && stdout.contains("→ stationary"),
+        "{stdout}"
+    );
+    assert!(out.join("henon_x_lle.svg").is_file() && out.join("henon_x_d2.png").is_file());
+    // The plots carry the fitted line and the scaling region.
+    let svg = std::fs::read_to_string(out.join("henon_x_lle.svg")).unwrap();
+    assert!(
+        svg.contains("linear region"),
+        "no fit in the divergence plot"
+    );
+    let svg = std::fs::read_to_string(out.join("henon_x_d2.svg")).unwrap();
+    assert!(svg.contains("scaling region"), "no fit in the C(r) plot");
+}
+
+/// `analyze bifurcation --lle` on a sweep folder written here: a run of the logistic map at
+/// r = 4 (one sample per unit time, sampled at --period 1) is called chaotic by the 0–1 test and
+/// its LLE comes out near ln 2 per unit time; a period-2 run is called period-2.
+#[test]
+fn bifurcation_verdicts_and_lle_per_point() {
+    let dir = tempfile::tempdir().unwrap();
+    let sweep = dir.path().join("sweep");
+    std::fs::create_dir(&sweep).unwrap();
+    let mut logistic = String::from("time [s],x\n");
+    let mut x: f64 = 0.3;
+    for k in 0..3000 {
+        x = 4.0 * x * (1.0 - x);
+        logistic.push_str(&format!("{k},{x}\n"));
+    }
+    let mut p2 = String::from("time [s],x\n");
+    for k in 0..3000 {
+        p2.push_str(&format!("{k},{}\n", if k % 2 == 0 { 0.2 } else { 0.7 }));
+    }
+    std::fs::write(sweep.join("point_0000.csv"), logistic).unwrap();
+    std::fs::write(sweep.join("point_0001.csv"), p2).unwrap();
+    std::fs::write(
+        sweep.join("index.csv"),
+        "point,r,file,error\n0,4.0,point_0000.csv,\"\"\n1,3.2,point_0001.csv,\"\"\n",
+    )
+    .unwrap();
+    let out = dir.path().join("plots");
+    let (ok, stdout, stderr) = drillcosim(&[
+        "analyze",
+        "bifurcation",
+        sweep.to_str().unwrap(),
+        "-c",
+        "x",
+        "--period",
+        "1",
+        "--lle",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    let lines: Vec<&str> = stdout.lines().filter(|l| l.contains("r = ")).collect();
+    assert_eq!(lines.len(), 2, "{stdout}");
+    assert!(lines[0].contains("chaotic (0-1 test K = 1.00)"), "{stdout}");
+    assert!(
+        lines[1].contains("period-2") && lines[1].contains("LLE undefined"),
+        "{stdout}"
+    );
+    let lle: f64 = lines[0]
+        .split("LLE ")
+        .nth(1)
+        .and_then(|s| s.split_whitespace().next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("{stdout}"));
+    // The chaos defaults hold Rosenstein within 10 % of ln 2 on this map (chaos/tests.rs).
+    assert!(
+        (lle - std::f64::consts::LN_2).abs() < 0.1 * std::f64::consts::LN_2,
+        "{stdout}"
+    );
 }

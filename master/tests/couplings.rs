@@ -114,6 +114,7 @@ fn rec(instance: usize, vr: u32) -> Recorded {
     Recorded {
         instance,
         vr,
+        ty: drillcosim::model_description::Type::Real,
         header: String::new(),
     }
 }
@@ -272,6 +273,7 @@ fn state_dependent_error(h: f64, reference: &dyn Fn(f64) -> f64) -> f64 {
             rate: Some(1),
             delta: 1.5,
             reach: 1.5,
+            rule: drillcosim::delay::Rule::Latest,
         },
         gain: -1.0,
         offset: 0.0,
@@ -335,6 +337,8 @@ fn a_constraint_between_two_units_moves_them_as_one_body() {
     let constraints = [Constraint {
         terms: vec![(1.0, 0, 0, Some(1)), (-1.0, 1, 0, Some(1))],
         constant: 0.0,
+        factors: vec![Vec::new(); 2],
+        constant_terms: Vec::new(),
         multipliers: vec![(1.0, 0, 3), (-1.0, 1, 3)],
         tolerance: 1e-12,
         label: "xA - xB = 0".into(),

@@ -2,23 +2,14 @@
 //! against the FMU's own internal constraint, and the master's rollback: a step rejected and
 //! redone leaves exactly the result of one never rejected. Needs dist/fmi2.
 
+mod common;
+
+use common::dist_fmu;
 use drillcosim::algorithm::{run, Coupling};
 use drillcosim::recorder::Observer;
 use drillcosim::scenario;
 use drillcosim::slave::{Slave, Slot, Unit};
 use std::path::{Path, PathBuf};
-
-fn fmu(name: &str) -> PathBuf {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../dist/fmi2")
-        .join(name);
-    assert!(
-        p.is_file(),
-        "{} missing: run scripts/build_fmus.sh",
-        p.display()
-    );
-    p
-}
 
 struct Rows(Vec<Vec<f64>>);
 impl Observer for Rows {
@@ -31,6 +22,10 @@ impl Observer for Rows {
 }
 
 /// The tool alone under constant bit loads, constraint internal or external, step h.
+/// The tool alone under constant loads, the Morse cone internal or through the master. The
+/// paper's stiffness set (TwoMassTool `Params::paper`): the coupling's order is measured where
+/// h = 0.5…2 ms resolves the free bit's axial mode (√(k1/m1) = 1155 rad/s); with the default
+/// k1 = 1e9 (8165 rad/s) these steps are outside the asymptotic range (measured order 3.0).
 fn tool_scenario(dir: &Path, external: bool, h: f64) -> PathBuf {
     let constraint = if external {
         "constraints = [\"tool.x1 - tool.x2 - 1e-3 * tool.phi1 + 1e-3 * tool.phi2 = 0 by tool.lambda_in\"]\n"
@@ -40,8 +35,9 @@ fn tool_scenario(dir: &Path, external: bool, h: f64) -> PathBuf {
     let text = format!(
         "{constraint}[simulation]\nstop = 2.0\nstep = {h}\nextrapolation = \"foh\"\n\
          [fmus.tool]\npath = \"{}\"\n[fmus.tool.start]\nconstraint = {}\nF_bit = -5000.0\nT_bit = -20.0\n\
+         k1 = 2e7\nk2 = 5e5\nalpha1 = 5e3\nalpha2 = 2e3\nc_d = 0.0\n\
          [output]\nvariables = [\"tool.x1\", \"tool.w1\", \"tool.phi2\", \"tool.g\", \"tool.g_dot\"]\n",
-        fmu("TwoMassTool.fmu").display(),
+        dist_fmu("TwoMassTool.fmu").display(),
         external as i32
     );
     let p = dir.join(format!("tool_{external}_{h}.toml"));
@@ -191,5 +187,48 @@ fn a_rejected_and_redone_step_equals_one_never_rejected() {
     assert_eq!(
         plain, flaky,
         "a rejected and redone step changed the result"
+    );
+}
+
+/// The constraint line names the FMU's own parameter (`tool.d`), so `--set tool.d=…` keeps the
+/// master's constraint and the FMU's model consistent; a hard-coded d does not.
+#[test]
+fn a_parameter_in_the_constraint_follows_set() {
+    let dir = tempfile::tempdir().unwrap();
+    let max_g = |constraint: &str| {
+        let text = format!(
+            "constraints = [\"{constraint} = 0 by tool.lambda_in\"]\n[simulation]\nstop = 0.5\nstep = 1e-3\nextrapolation = \"foh\"\n\
+             [fmus.tool]\npath = \"{}\"\n[fmus.tool.start]\nconstraint = 1\nF_bit = -5000.0\nT_bit = -20.0\n\
+             [output]\nvariables = [\"tool.g\", \"tool.phi1\", \"tool.phi2\"]\n",
+            dist_fmu("TwoMassTool.fmu").display(),
+        );
+        let p = dir.path().join("d.toml");
+        std::fs::write(&p, text).unwrap();
+        let plan = scenario::load(&p).unwrap();
+        let set = plan.override_start("tool.d", 0.01).unwrap();
+        let out = dir.path().join("d.csv");
+        drillcosim::run_with(&plan, &[set], &out, &mut |_| {}).unwrap();
+        let text = std::fs::read_to_string(&out).unwrap();
+        let rows: Vec<Vec<f64>> = text
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+            .collect();
+        let twist = rows.iter().map(|r| (r[3] - r[2]).abs()).fold(0.0, f64::max);
+        (rows.iter().map(|r| r[1].abs()).fold(0.0, f64::max), twist)
+    };
+    let (g_param, twist) = max_g("tool.x1 - tool.x2 - tool.d * tool.phi1 + tool.d * tool.phi2");
+    let (g_fixed, twist_fixed) = max_g("tool.x1 - tool.x2 - 1e-3 * tool.phi1 + 1e-3 * tool.phi2");
+    eprintln!(
+        "d = 0.01 by --set: max |g| {g_param:e} m with tool.d (twist {twist:e} rad), \
+         {g_fixed:e} m with 1e-3 (twist {twist_fixed:e} rad)"
+    );
+    // The FMU's residual g = x1 − x2 + d (φ2 − φ1) with its own d: of the order of the
+    // constraint tolerance (1e-10) with tool.d; with the hard-coded 1e-3 the master enforces
+    // another cone and g = (0.01 − 1e-3)(φ2 − φ1), so max |g| = 9e-3 × max twist.
+    assert!(g_param < 1e-9, "{g_param:e}");
+    assert!(
+        (g_fixed - 9e-3 * twist_fixed).abs() < 1e-6 * g_fixed,
+        "{g_fixed:e} vs 9e-3 × {twist_fixed:e}"
     );
 }

@@ -27,13 +27,29 @@ pub enum DelaySource {
 /// Which past cutter passage defines the rock surface ahead of the cutter.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum DepthRule {
-    /// x1 at the latest time φ1 had the value φ1(t) − 2π/z (MODELS.md decision; matches the
-    /// master's delay buffer).
-    #[default]
+    /// x1 at the latest time φ1 had the value φ1(t) − 2π/z (the paper's eq 6 read literally;
+    /// the master's `[[delay]]` with `rule = "latest"`). Kept for comparison with the paper:
+    /// it takes the rock surface from the previous pass even when that pass was in the air.
     Latest,
     /// The deepest x1 of every earlier passage at this angle modulo 2π/z: rock removed once
-    /// stays removed, so bit bounce and back-rotation do not cut air.
+    /// stays removed, so bit bounce and back-rotation do not cut air (the default; the
+    /// master's `[[delay]]` with `rule = "extremum"`, `extremum = "max"`).
+    #[default]
     Deepest,
+}
+
+/// Shape of the Spanos friction curve μ(v) below the stiction speed v_s (eqs 22–25).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FrictionLaw {
+    /// MODELS.md's first reading: m(x) = s(x, 0, 0, v_s, μ_s) below v_s. Zero slope at v = 0,
+    /// so a loaded BHA creeps (at up to ~0.8 v_s) instead of stopping.
+    #[default]
+    CubicOnset,
+    /// One cubic step of eq 25 across zero, μ(v) = s(v, −v_s, μ_s, v_s, −μ_s) for |v| < v_s,
+    /// through every point eq 24 fixes (μ(0) = 0, μ(∓v_s) = ±μ_s). Its slope at 0 is
+    /// −1.5 μ_s/v_s: a stiff viscous stop that holds any torque below the static limit at a
+    /// speed below (2/3) v_s·(torque/static limit), i.e. a stick phase, not a creep.
+    StickStep,
 }
 
 /// All parameters, SI units.
@@ -106,6 +122,9 @@ pub struct Params {
     pub v_d: f64,
     /// Below this top speed Ω the cut depth δ_c of eq 20 is taken as 0, rad/s. Default 1e-3.
     pub omega_min: f64,
+    /// Shape of μ(v) below v_s. Default `CubicOnset` (the earlier law; seed-002 scenarios
+    /// select `StickStep`).
+    pub friction_law: FrictionLaw,
 }
 
 impl Default for Params {
@@ -124,7 +143,7 @@ impl Default for Params {
             omega_eps: 0.1,
             h_contact: 1e-5,
             delay_source: DelaySource::ProfileAngle,
-            depth_rule: DepthRule::Latest,
+            depth_rule: DepthRule::Deepest,
             t_delay: 2.0 * std::f64::consts::PI / (4.0 * 10.0),
             profile_bins: 512,
             back_reach: std::f64::consts::FRAC_PI_2,
@@ -138,6 +157,7 @@ impl Default for Params {
             v_s: 0.1,
             v_d: 1.0,
             omega_min: 1e-3,
+            friction_law: FrictionLaw::CubicOnset,
         }
     }
 }

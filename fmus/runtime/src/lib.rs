@@ -17,6 +17,7 @@ pub mod description;
 pub mod description3;
 pub mod ffi;
 pub mod ffi3;
+pub mod handles;
 pub mod instance;
 pub mod integrator;
 mod exports3;
