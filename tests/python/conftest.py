@@ -3,15 +3,13 @@ import pathlib
 import pytest
 
 DIST = pathlib.Path(__file__).resolve().parents[2] / "dist" / "fmi2"
-
-
-def fmus():
-    return sorted(DIST.glob("*.fmu"))
+DIST3 = DIST.parent / "fmi3"
 
 
 def pytest_generate_tests(metafunc):
-    if "fmu" in metafunc.fixturenames:
-        paths = fmus()
-        if not paths:
-            raise pytest.UsageError(f"no FMUs in {DIST}: run scripts/build_fmus.sh")
-        metafunc.parametrize("fmu", paths, ids=[p.stem for p in paths])
+    for fixture, folder in (("fmu", DIST), ("fmu3", DIST3)):
+        if fixture in metafunc.fixturenames:
+            paths = sorted(folder.glob("*.fmu"))
+            if not paths:
+                raise pytest.UsageError(f"no FMUs in {folder}: run scripts/build_fmus.sh")
+            metafunc.parametrize(fixture, paths, ids=[p.stem for p in paths])

@@ -1,12 +1,15 @@
-//! Packages every FMU: `dist/fmi2/<Model>.fmu` with modelDescription.xml,
-//! binaries/linux64/<Model>.so and documentation/index.html. Run through
-//! `scripts/build_fmus.sh`, which builds the shared libraries first.
+//! Packages every FMU twice from one shared library: `dist/fmi2/<Model>.fmu` (FMI 2.0,
+//! `binaries/linux64/<Model>.so`) and `dist/fmi3/<Model>.fmu` (FMI 3.0,
+//! `binaries/x86_64-linux/<Model>.so`), each with its modelDescription.xml and
+//! documentation/index.html. Run through `scripts/build_fmus.sh`, which builds the shared
+//! libraries first.
 //!
 //! The FMUs are the crates `fmus/<model>/fmu/`. Each shared library reports the
-//! modelDescription.xml generated from its own variable table (`drillcosim_model_description`),
-//! which must equal the committed `modelDescriptions/<Model>.xml`: `--write-descriptions`
-//! regenerates those files, any other run fails on a difference. So the XML shipped, the XML
-//! committed and the binary can never disagree.
+//! modelDescription.xml of each version generated from its own variable table
+//! (`drillcosim_model_description`, `drillcosim_model_description_fmi3`), which must equal the
+//! committed `modelDescriptions/<Model>.xml` and `modelDescriptions/fmi3/<Model>.xml`:
+//! `--write-descriptions` regenerates those files, any other run fails on a difference. So the
+//! XML shipped, the XML committed and the binary can never disagree.
 
 use std::ffi::{c_char, CStr};
 use std::io::Write;
@@ -78,8 +81,32 @@ fn discover(lib_dir: &Path) -> Result<Vec<Fmu>, String> {
     Ok(out)
 }
 
+/// One FMI version's packaging: the library's description symbol, where the committed
+/// descriptions live, the output folder and the binaries folder inside the archive.
+struct Version {
+    symbol: &'static [u8],
+    committed: &'static str,
+    dist: &'static str,
+    platform: &'static str,
+}
+
+const VERSIONS: [Version; 2] = [
+    Version {
+        symbol: b"drillcosim_model_description",
+        committed: "modelDescriptions",
+        dist: "dist/fmi2",
+        platform: "linux64",
+    },
+    Version {
+        symbol: b"drillcosim_model_description_fmi3",
+        committed: "modelDescriptions/fmi3",
+        dist: "dist/fmi3",
+        platform: "x86_64-linux",
+    },
+];
+
 /// The modelDescription the library generates from its variable table.
-fn description_of(library: &Path) -> Result<String, String> {
+fn description_of(library: &Path, symbol: &[u8]) -> Result<String, String> {
     // SAFETY: our own FMU library; loading runs no initialisers beyond Rust's std.
     unsafe {
         let lib = libloading::Library::new(library).map_err(|e| {
@@ -89,7 +116,7 @@ fn description_of(library: &Path) -> Result<String, String> {
             )
         })?;
         let f: libloading::Symbol<unsafe extern "C" fn() -> *const c_char> = lib
-            .get(b"drillcosim_model_description")
+            .get(symbol)
             .map_err(|e| format!("{}: {e}", library.display()))?;
         Ok(CStr::from_ptr(f()).to_string_lossy().into_owned())
     }
@@ -119,7 +146,13 @@ td,th{{border:1px solid #999;padding:2px 6px}}</style></head><body>\n{body}</bod
     )
 }
 
-fn package(name: &str, fmu: &Fmu, xml: &str, out_dir: &Path) -> Result<PathBuf, String> {
+fn package(
+    name: &str,
+    fmu: &Fmu,
+    xml: &str,
+    version: &Version,
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
     let binary =
         std::fs::read(&fmu.library).map_err(|e| format!("{}: {e}", fmu.library.display()))?;
     let readme = fmu.doc.join("README.md");
@@ -134,7 +167,7 @@ fn package(name: &str, fmu: &Fmu, xml: &str, out_dir: &Path) -> Result<PathBuf, 
         .unix_permissions(0o644);
     let mut entries: Vec<(String, &[u8])> = vec![
         ("modelDescription.xml".into(), xml.as_bytes()),
-        (format!("binaries/linux64/{name}.so"), &binary),
+        (format!("binaries/{}/{name}.so", version.platform), &binary),
         ("documentation/index.html".into(), html.as_bytes()),
     ];
     if !plot.is_empty() {
@@ -160,28 +193,32 @@ fn run() -> Result<(), String> {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root().join("target"));
-    let out_dir = root().join("dist/fmi2");
+    let out_dir = root().join(VERSIONS[0].dist);
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let mut stale = Vec::new();
     let mut index = String::new();
     for fmu in discover(&target.join(profile))? {
-        let xml = description_of(&fmu.library)?;
-        let name = model_identifier(&xml)?;
-        let committed = root().join(format!("modelDescriptions/{name}.xml"));
-        if fmu.main {
-            index.push_str(&format!("{name}\t{}\n", fmu.doc.display()));
-        }
-        if write {
-            std::fs::write(&committed, &xml)
-                .map_err(|e| format!("{}: {e}", committed.display()))?;
-            println!("wrote {}", committed.display());
-        } else if std::fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
-            stale.push(committed.display().to_string());
-        } else {
-            println!(
-                "packaged {}",
-                package(&name, &fmu, &xml, &out_dir)?.display()
-            );
+        for (k, version) in VERSIONS.iter().enumerate() {
+            let xml = description_of(&fmu.library, version.symbol)?;
+            let name = model_identifier(&xml)?;
+            let dir = root().join(version.committed);
+            let committed = dir.join(format!("{name}.xml"));
+            if fmu.main && k == 0 {
+                index.push_str(&format!("{name}\t{}\n", fmu.doc.display()));
+            }
+            if write {
+                std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+                std::fs::write(&committed, &xml)
+                    .map_err(|e| format!("{}: {e}", committed.display()))?;
+                println!("wrote {}", committed.display());
+            } else if std::fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
+                stale.push(committed.display().to_string());
+            } else {
+                let out = root().join(version.dist);
+                std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+                let fmu_path = package(&name, &fmu, &xml, version, &out)?;
+                println!("packaged {}", fmu_path.display());
+            }
         }
     }
     // Model name → crate folder of the main binaries, for scripts (e.g. document_fmus.sh,

@@ -216,7 +216,10 @@ fn body(info: &ModelInfo) -> String {
     }
     for (i, v) in vars.iter().enumerate() {
         if v.derivative_of.is_some() {
-            let _ = writeln!(x, r#"    <ContinuousStateDerivative valueReference="{i}"/>"#);
+            let _ = writeln!(
+                x,
+                r#"    <ContinuousStateDerivative valueReference="{i}"/>"#
+            );
         }
     }
     // Initial unknowns, as in FMI 2.0: outputs, states and derivatives computed at

@@ -181,7 +181,7 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
 }
 
 /// The snapshot behind an FMU state this library handed out for model `M`.
-unsafe fn snapshot<'a, M: Model>(
+pub(crate) unsafe fn snapshot<'a, M: Model>(
     function: &str,
     state: fmi2FMUstate,
 ) -> Outcome<&'a mut Snapshot<M>> {
@@ -191,8 +191,8 @@ unsafe fn snapshot<'a, M: Model>(
         )))
     } else if !handles::is_live(state as *const Snapshot<M>) {
         Err(Fail::Refused(format!(
-            "{function}: FMUstate {state:p} was not made by this FMU's fmi2GetFMUstate or \
-             fmi2DeSerializeFMUstate, or has been freed"
+            "{function}: FMU state {state:p} was not made by this FMU's get or deserialize \
+             FMU state function, or has been freed"
         )))
     } else {
         Ok(&mut *(state as *mut Snapshot<M>))
@@ -200,7 +200,11 @@ unsafe fn snapshot<'a, M: Model>(
 }
 
 /// Stores `snap` in `*state`: into the existing FMU state if one is passed, else a new one.
-unsafe fn store<M: Model>(function: &str, state: *mut fmi2FMUstate, snap: Snapshot<M>) -> Outcome {
+pub(crate) unsafe fn store<M: Model>(
+    function: &str,
+    state: *mut fmi2FMUstate,
+    snap: Snapshot<M>,
+) -> Outcome {
     if (*state).is_null() {
         *state = handles::register(snap) as fmi2FMUstate;
     } else {

@@ -10,9 +10,13 @@
 //! Co-Simulation, intermediate update, adjoint derivatives, the integer and float types other
 //! than Int32 and Float64, strings and binaries) are refused with a message naming the call.
 
+// The functions mirror fmi3Functions.h, whose signatures have many arguments.
+#![allow(clippy::too_many_arguments)]
+
 use crate::abi::{FMI2_CO_SIMULATION, FMI2_MODEL_EXCHANGE};
 use crate::abi3::*;
-use crate::ffi::{cstr, guarded, slice, slice_mut, with};
+use crate::ffi::{cstr, guarded, slice, slice_mut, snapshot, store, with};
+use crate::handles;
 use crate::instance::{Callbacks, Fail, Fmi, Instance, Outcome, Snapshot};
 use crate::variables::{Causality, VarType};
 use crate::Model;
@@ -76,7 +80,9 @@ unsafe fn instantiate<M: Model>(
         );
         let expected = Instance::<M>::token(Fmi::V3);
         let problem = if name.is_empty() {
-            Some(format!("{function}: instanceName must be a non-empty string"))
+            Some(format!(
+                "{function}: instanceName must be a non-empty string"
+            ))
         } else if cstr(token).as_deref() != Some(expected.as_str()) {
             Some(format!(
                 "{function}: instantiationToken {:?} does not match this binary's {expected}",
@@ -89,7 +95,7 @@ unsafe fn instantiate<M: Model>(
             inst.log(FMI3_ERROR, 0, &msg);
             return std::ptr::null_mut();
         }
-        Box::into_raw(Box::new(inst)) as fmi3Instance
+        handles::register(inst) as fmi3Instance
     });
     r.unwrap_or(std::ptr::null_mut())
 }
@@ -119,7 +125,6 @@ pub unsafe fn instantiate_model_exchange<M: Model>(
 
 /// # Safety
 /// FMI 3.0 argument contract.
-#[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate_co_simulation<M: Model>(
     name: fmi3String,
     token: fmi3String,
@@ -386,16 +391,9 @@ pub unsafe fn set_boolean<M: Model>(
     v: *const fmi3Boolean,
     nv: usize,
 ) -> fmi3Status {
-    set_as::<M, u8>(
-        c,
-        "fmi3SetBoolean",
-        VarType::Boolean,
-        vr,
-        nvr,
-        v,
-        nv,
-        |x| (x != 0) as i32 as f64,
-    )
+    set_as::<M, u8>(c, "fmi3SetBoolean", VarType::Boolean, vr, nvr, v, nv, |x| {
+        (x != 0) as i32 as f64
+    })
 }
 
 /// A type none of the models' variables has: any value reference is refused, an empty call
@@ -422,40 +420,38 @@ pub unsafe fn no_such_type<M: Model>(
 /// # Safety
 /// FMI 3.0 argument contract.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    with::<M>(c, "fmi3GetFMUState", |i| {
+    let name = "fmi3GetFMUState";
+    with::<M>(c, name, |i| {
         if state.is_null() {
-            return refuse("fmi3GetFMUState: FMUState is a null pointer".into());
+            return refuse(format!("{name}: FMUState is a null pointer"));
         }
-        let snap = i.snapshot();
-        if (*state).is_null() {
-            *state = Box::into_raw(Box::new(snap)) as fmi3FMUState;
-        } else {
-            *(*state as *mut Snapshot<M>) = snap;
-        }
-        Ok(())
+        store(name, state, i.snapshot())
     })
 }
 
 /// # Safety
 /// FMI 3.0 argument contract; `state` from this model's fmi3GetFMUState.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
-    with::<M>(c, "fmi3SetFMUState", |i| {
-        if state.is_null() {
-            return refuse("fmi3SetFMUState: FMUState is a null pointer".into());
-        }
-        i.restore(&*(state as *const Snapshot<M>))
-    })
+    let name = "fmi3SetFMUState";
+    with::<M>(c, name, |i| i.restore(snapshot::<M>(name, state)?))
 }
 
 /// # Safety
 /// FMI 3.0 argument contract.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    with::<M>(c, "fmi3FreeFMUState", |_| {
-        if !state.is_null() && !(*state).is_null() {
-            drop(Box::from_raw(*state as *mut Snapshot<M>));
-            *state = std::ptr::null_mut();
+    let name = "fmi3FreeFMUState";
+    with::<M>(c, name, |_| {
+        if state.is_null() || (*state).is_null() {
+            return Ok(());
         }
-        Ok(())
+        match handles::release(*state as *mut Snapshot<M>) {
+            Some(snap) => {
+                drop(snap);
+                *state = std::ptr::null_mut();
+                Ok(())
+            }
+            None => snapshot::<M>(name, *state).map(|_| ()),
+        }
     })
 }
 
@@ -467,10 +463,11 @@ pub unsafe fn serialized_size<M: Model>(
     size: *mut usize,
 ) -> fmi3Status {
     with::<M>(c, "fmi3SerializedFMUStateSize", |_| {
-        if state.is_null() || size.is_null() {
-            return refuse("fmi3SerializedFMUStateSize: null pointer".into());
+        if size.is_null() {
+            return refuse("fmi3SerializedFMUStateSize: size is a null pointer".into());
         }
-        *size = Instance::<M>::serialize_as(Fmi::V3, &*(state as *const Snapshot<M>))?.len();
+        let snap = snapshot::<M>("fmi3SerializedFMUStateSize", state)?;
+        *size = Instance::<M>::serialize_as(Fmi::V3, snap)?.len();
         Ok(())
     })
 }
@@ -484,10 +481,8 @@ pub unsafe fn serialize<M: Model>(
     size: usize,
 ) -> fmi3Status {
     with::<M>(c, "fmi3SerializeFMUState", |_| {
-        if state.is_null() {
-            return refuse("fmi3SerializeFMUState: FMUState is a null pointer".into());
-        }
-        let bytes = Instance::<M>::serialize_as(Fmi::V3, &*(state as *const Snapshot<M>))?;
+        let snap = snapshot::<M>("fmi3SerializeFMUState", state)?;
+        let bytes = Instance::<M>::serialize_as(Fmi::V3, snap)?;
         if bytes.len() > size {
             return refuse(format!(
                 "fmi3SerializeFMUState: buffer of {size} bytes, {} needed",
@@ -514,18 +509,12 @@ pub unsafe fn deserialize<M: Model>(
         }
         let bytes = slice("serializedState", buf, size)?;
         let snap = Instance::<M>::deserialize_as(Fmi::V3, bytes)?;
-        if (*state).is_null() {
-            *state = Box::into_raw(Box::new(snap)) as fmi3FMUState;
-        } else {
-            *(*state as *mut Snapshot<M>) = snap;
-        }
-        Ok(())
+        store("fmi3DeserializeFMUState", state, snap)
     })
 }
 
 /// # Safety
 /// FMI 3.0 argument contract.
-#[allow(clippy::too_many_arguments)]
 pub unsafe fn directional_derivative<M: Model>(
     c: fmi3Instance,
     unknowns: *const u32,
@@ -554,7 +543,6 @@ pub unsafe fn directional_derivative<M: Model>(
 
 /// # Safety
 /// FMI 3.0 argument contract.
-#[allow(clippy::too_many_arguments)]
 pub unsafe fn update_discrete_states<M: Model>(
     c: fmi3Instance,
     needs_update: *mut fmi3Boolean,
@@ -565,7 +553,13 @@ pub unsafe fn update_discrete_states<M: Model>(
     next_time: *mut f64,
 ) -> fmi3Status {
     with::<M>(c, "fmi3UpdateDiscreteStates", |i| {
-        let outs = [needs_update, terminate, nominals_changed, values_changed, next_defined];
+        let outs = [
+            needs_update,
+            terminate,
+            nominals_changed,
+            values_changed,
+            next_defined,
+        ];
         if outs.iter().any(|p| p.is_null()) || next_time.is_null() {
             return refuse("fmi3UpdateDiscreteStates: null pointer".into());
         }
@@ -706,15 +700,16 @@ pub unsafe fn get_output_derivatives<M: Model>(
     _vr: *const u32,
     n: usize,
 ) -> fmi3Status {
-    with::<M>(c, "fmi3GetOutputDerivatives", |_| match n {
+    with::<M>(c, "fmi3GetOutputDerivatives", |_| {
+        match n {
         0 => Ok(()),
         _ => refuse("fmi3GetOutputDerivatives: output derivatives are not provided (maxOutputDerivativeOrder = 0)".into()),
+    }
     })
 }
 
 /// # Safety
 /// FMI 3.0 argument contract.
-#[allow(clippy::too_many_arguments)]
 pub unsafe fn do_step<M: Model>(
     c: fmi3Instance,
     t: f64,
@@ -726,7 +721,11 @@ pub unsafe fn do_step<M: Model>(
     last_time: *mut f64,
 ) -> fmi3Status {
     with::<M>(c, "fmi3DoStep", |i| {
-        if event_needed.is_null() || terminate.is_null() || early_return.is_null() || last_time.is_null() {
+        if event_needed.is_null()
+            || terminate.is_null()
+            || early_return.is_null()
+            || last_time.is_null()
+        {
             return refuse("fmi3DoStep: null pointer".into());
         }
         i.do_step(t, h)?;

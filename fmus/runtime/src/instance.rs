@@ -539,13 +539,15 @@ impl<M: Model> Instance<M> {
                 ));
             }
             if o < 1 {
-                return refuse(format!(
-                    "{f}: order {o} must be ≥ 1"
-                ));
+                return refuse(format!("{f}: order {o} must be ≥ 1"));
             }
             if o > 1 {
                 // Inputs are interpolated linearly: higher derivatives are accepted and unused.
-                self.log(FMI2_WARNING, 1, &format!("{f}: order {o} ignored (inputs are interpolated linearly)"));
+                self.log(
+                    FMI2_WARNING,
+                    1,
+                    &format!("{f}: order {o} ignored (inputs are interpolated linearly)"),
+                );
                 continue;
             }
             if !x.is_finite() {
@@ -568,9 +570,7 @@ impl<M: Model> Instance<M> {
             ));
         }
         if h.is_nan() || h <= 0.0 || !h.is_finite() {
-            return refuse(format!(
-                "{f}: communication step size {h} must be > 0"
-            ));
+            return refuse(format!("{f}: communication step size {h} must be > 0"));
         }
         let tol = 1e-9 * h.max(t.abs() * 1e-3).max(1e-12);
         if (t - self.s.time).abs() > tol.max(1e-9 * self.s.time.abs()) {
@@ -583,7 +583,9 @@ impl<M: Model> Instance<M> {
         if let Some(stop) = self.stop_time {
             if t1 > stop + tol.max(1e-9 * stop.abs()) {
                 let by = self.n("fmi2SetupExperiment", "fmi3EnterInitializationMode");
-                return refuse(format!("{f}: the step to t = {t1} s passes the stop time {stop} s set by {by}"));
+                return refuse(format!(
+                    "{f}: the step to t = {t1} s passes the stop time {stop} s set by {by}"
+                ));
             }
         }
         let model = self

@@ -1,0 +1,89 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="FluidPipe" instantiationToken="{1fa5c95e-f083-34d8-918e-21c1ef9495dd}" description="Simply supported pipe conveying pulsating fluid, N-mode Galerkin model (seed 001, eqs 5-13). Dimensionless: time is tau = t sqrt(EI/(m_f + m_d))/l^2" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="FluidPipe" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
+  <CoSimulation modelIdentifier="FluidPipe" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false" providesIntermediateUpdate="false" recommendedIntermediateInputSmoothness="1" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
+  <UnitDefinitions>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: illegal calls, bad values, solver failures"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logEvents" description="Initialisation and mode changes"/>
+    <Category name="logCalls" description="Every FMI function call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" tolerance="1e-8" stepSize="0.02"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Int32 name="n_modes" valueReference="1" description="Number of Galerkin modes N (structural: fixed per binary, it sets the 2N states; build a variant FMU for another N). Seed 001 uses N = 2" causality="parameter" variability="fixed" start="2" min="2" max="2"/>
+    <Float64 name="beta" valueReference="2" description="Mass ratio beta = m_f/(m_f + m_d) (eq 4). Default 0.06: seed Table 1 densities with d_in = 76.8 mm, d_out = 127 mm (the table prints d1 &gt; d2)" causality="parameter" variability="fixed" start="0.06" min="0.0" max="1.0"/>
+    <Float64 name="alpha" valueReference="3" description="Dimensionless Kelvin-Voigt damping alpha (eq 4). Default 0.005: chosen, the seed gives no value" causality="parameter" variability="fixed" start="0.005" min="0.0" max="1.0"/>
+    <Float64 name="kappa" valueReference="4" description="Mid-plane stretching nonlinearity kappa = A l^2/(2 I) (eq 4). Default 5000: chosen (Table 1 section, span l = 3.7 m)" causality="parameter" variability="fixed" start="5000.0" min="0.0" max="100000000.0"/>
+    <Float64 name="xi_a" valueReference="5" description="Position xi_a = x_a/l of cubic constraint a (eqs 2-3). Default 0.3: chosen, the seed gives none" causality="parameter" variability="fixed" start="0.3" min="0.0" max="1.0"/>
+    <Float64 name="xi_b" valueReference="6" description="Position xi_b = x_b/l of cubic constraint b (eqs 2-3). Default 0.7: chosen, the seed gives none" causality="parameter" variability="fixed" start="0.7" min="0.0" max="1.0"/>
+    <Float64 name="k_a" valueReference="7" description="Cubic stiffness k_a = K_a l^5/(EI) of constraint a (eq 4). Default 0 as seed Figs 3, 4a, 10b" causality="parameter" variability="fixed" start="0.0" min="0.0" max="1000000000.0"/>
+    <Float64 name="k_b" valueReference="8" description="Cubic stiffness k_b = K_b l^5/(EI) of constraint b (eq 4). Default 0 as seed Figs 3, 4a, 10b" causality="parameter" variability="fixed" start="0.0" min="0.0" max="1000000000.0"/>
+    <Int32 name="flow_mode" valueReference="9" description="Flow source: 0 = pulsating, u = u0 (1 + mu sin(omega tau)) from the inputs u0, mu, omega (seed 001 eq 6); 1 = direct, u and du/dtau from the inputs u_in, u_dot_in" causality="parameter" variability="fixed" start="0" min="0" max="1"/>
+    <Float64 name="u0" valueReference="10" description="Mean dimensionless flow speed u0 (eq 6; flow_mode = 0). Default 4, above the divergence speed pi (seed Fig. 10 range 1.5-4.5)" causality="input" variability="continuous" start="4.0"/>
+    <Float64 name="mu" valueReference="11" description="Pulsation amplitude mu (eq 6; flow_mode = 0). Default 0.4 (seed Fig. 6 range 0.2-0.6)" causality="input" variability="continuous" start="0.4"/>
+    <Float64 name="omega" valueReference="12" description="Pulsation frequency omega per unit tau (eq 6; flow_mode = 0; the phase is omega*tau with the current omega). Default 8: chaotic, seed Fig. 5a" causality="input" variability="continuous" start="8.0"/>
+    <Float64 name="u_in" valueReference="13" description="Flow speed u (flow_mode = 1)" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="u_dot_in" valueReference="14" description="Flow rate du/dtau (flow_mode = 1; enters through the (1 - xi) du/dtau term of eq 5)" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="eta_025" valueReference="15" description="Displacement eta = y/l at xi = 0.25" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="eta_050" valueReference="16" description="Midspan displacement eta at xi = 0.5 (the seed's bifurcation diagrams)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="eta_075" valueReference="17" description="Displacement eta at xi = 0.75" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="eta_dot_050" valueReference="18" description="Midspan velocity d(eta)/dtau at xi = 0.5 (the seed's phase diagrams)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="eta_a" valueReference="19" description="Displacement eta at constraint a (xi = xi_a)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="eta_b" valueReference="20" description="Displacement eta at constraint b (xi = xi_b)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="u" valueReference="21" description="Flow speed u in use (from u0, mu, omega or from u_in)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="u_dot" valueReference="22" description="Flow rate du/dtau in use" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="E" valueReference="23" description="Mechanical energy: kinetic + bending + stretching + constraints - u^2 S/2 with the current u (conserved for steady flow and alpha = 0)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="P_diss" valueReference="24" description="Power dissipated by Kelvin-Voigt damping (dE/dtau = -P_diss for steady flow)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="q[1]" valueReference="25" description="Modal coordinate q_1 of mode phi_1 = sqrt(2) sin(1 pi xi) (eq 7)" causality="output" variability="continuous" initial="exact" start="0.01"/>
+    <Float64 name="q[2]" valueReference="26" description="Modal coordinate q_2 of mode phi_2 = sqrt(2) sin(2 pi xi) (eq 7)" causality="output" variability="continuous" initial="exact" start="0.0"/>
+    <Float64 name="q_dot[1]" valueReference="27" description="Modal velocity dq_1/dtau" causality="output" variability="continuous" initial="exact" start="0.0"/>
+    <Float64 name="q_dot[2]" valueReference="28" description="Modal velocity dq_2/dtau" causality="output" variability="continuous" initial="exact" start="0.0"/>
+    <Float64 name="der(q[1])" valueReference="29" description="dq_1/dtau" causality="local" variability="continuous" initial="calculated" derivative="25"/>
+    <Float64 name="der(q[2])" valueReference="30" description="dq_2/dtau" causality="local" variability="continuous" initial="calculated" derivative="26"/>
+    <Float64 name="der(q_dot[1])" valueReference="31" description="Modal acceleration d2q_1/dtau2 (eq 8)" causality="local" variability="continuous" initial="calculated" derivative="27"/>
+    <Float64 name="der(q_dot[2])" valueReference="32" description="Modal acceleration d2q_2/dtau2 (eq 8)" causality="local" variability="continuous" initial="calculated" derivative="28"/>
+    <Float64 name="der(u0)" valueReference="33" description="Time derivative of u0 over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="10"/>
+    <Float64 name="der(mu)" valueReference="34" description="Time derivative of mu over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="11"/>
+    <Float64 name="der(omega)" valueReference="35" description="Time derivative of omega over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="12"/>
+    <Float64 name="der(u_in)" valueReference="36" description="Time derivative of u_in over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="13"/>
+    <Float64 name="der(u_dot_in)" valueReference="37" description="Time derivative of u_dot_in over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="14"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="15"/>
+    <Output valueReference="16"/>
+    <Output valueReference="17"/>
+    <Output valueReference="18"/>
+    <Output valueReference="19"/>
+    <Output valueReference="20"/>
+    <Output valueReference="21"/>
+    <Output valueReference="22"/>
+    <Output valueReference="23"/>
+    <Output valueReference="24"/>
+    <Output valueReference="25"/>
+    <Output valueReference="26"/>
+    <Output valueReference="27"/>
+    <Output valueReference="28"/>
+    <ContinuousStateDerivative valueReference="29"/>
+    <ContinuousStateDerivative valueReference="30"/>
+    <ContinuousStateDerivative valueReference="31"/>
+    <ContinuousStateDerivative valueReference="32"/>
+    <InitialUnknown valueReference="15"/>
+    <InitialUnknown valueReference="16"/>
+    <InitialUnknown valueReference="17"/>
+    <InitialUnknown valueReference="18"/>
+    <InitialUnknown valueReference="19"/>
+    <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
+    <InitialUnknown valueReference="22"/>
+    <InitialUnknown valueReference="23"/>
+    <InitialUnknown valueReference="24"/>
+    <InitialUnknown valueReference="29"/>
+    <InitialUnknown valueReference="30"/>
+    <InitialUnknown valueReference="31"/>
+    <InitialUnknown valueReference="32"/>
+  </ModelStructure>
+</fmiModelDescription>
