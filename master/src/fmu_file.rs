@@ -105,13 +105,16 @@ impl FmuFile {
     }
 
     /// The shared library for this platform of the given interface's modelIdentifier.
+    /// The folder is FMI 2.0's (`linux64`) or FMI 3.0's platform tuple (`x86_64-linux`).
     pub fn binary(&self, model_identifier: &str) -> Result<PathBuf, String> {
-        let platform = if cfg!(all(target_os = "linux", target_pointer_width = "64")) {
-            "linux64"
-        } else if cfg!(target_os = "macos") {
-            "darwin64"
-        } else {
-            "win64"
+        let fmi3 = self.description.fmi_version.starts_with('3');
+        let os = std::env::consts::OS;
+        let platform = match (fmi3, os) {
+            (false, "linux") => "linux64".to_string(),
+            (false, "macos") => "darwin64".to_string(),
+            (false, _) => "win64".to_string(),
+            (true, "macos") => format!("{}-darwin", std::env::consts::ARCH),
+            (true, os) => format!("{}-{os}", std::env::consts::ARCH),
         };
         let ext = if cfg!(target_os = "linux") {
             "so"

@@ -1,5 +1,6 @@
-//! Typed FMI 2.0 modelDescription.xml (the parts an importer needs), parsed with serde +
-//! quick-xml. Errors name the file and what is wrong.
+//! Typed modelDescription.xml (the parts an importer needs), parsed with serde + quick-xml: FMI
+//! 2.0 here, FMI 3.0 in [`crate::model_description3`], both into this version-neutral shape.
+//! Errors name the file and what is wrong.
 
 use serde::Deserialize;
 use std::path::Path;
@@ -22,6 +23,9 @@ pub struct ModelDescription {
     pub default_experiment: Option<DefaultExperiment>,
     #[serde(rename = "ModelVariables")]
     pub model_variables: ModelVariables,
+    /// FMI 3.0 variables of types this master does not read, described for error messages.
+    #[serde(skip)]
+    pub unsupported: Vec<String>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -78,6 +82,10 @@ pub struct ScalarVariable {
     pub string: Option<TypeAttrs>,
     #[serde(rename = "Enumeration")]
     pub enumeration: Option<TypeAttrs>,
+    /// FMI 3.0: the element (row-major, 0-based) of the array variable `value_reference` that
+    /// this scalar is; `None` for a scalar variable.
+    #[serde(skip)]
+    pub element: Option<usize>,
 }
 
 fn local() -> String {
@@ -151,8 +159,9 @@ impl ScalarVariable {
     }
 }
 
-const CAUSALITIES: [&str; 6] = [
+const CAUSALITIES: [&str; 7] = [
     "parameter",
+    "structuralParameter",
     "calculatedParameter",
     "input",
     "output",
@@ -173,19 +182,29 @@ pub fn is_c_identifier(s: &str) -> bool {
 impl ModelDescription {
     /// Parses description text; `origin` names the file in errors.
     pub fn parse(xml: &str, origin: &str) -> Result<Self, String> {
+        #[derive(Deserialize)]
+        struct Version {
+            #[serde(rename = "@fmiVersion")]
+            fmi_version: String,
+        }
+        let version: Version = quick_xml::de::from_str(xml)
+            .map_err(|e| format!("{origin}: invalid modelDescription.xml: {e}"))?;
+        let md = match version.fmi_version.as_str() {
+            "2.0" => Self::parse2(xml, origin)?,
+            v if v.starts_with("3.") => crate::model_description3::parse(xml, origin)?,
+            v => {
+                return Err(format!(
+                    "{origin}: fmiVersion=\"{v}\" is not supported (FMI 2.0 and 3.0)"
+                ))
+            }
+        };
+        md.validate(origin)?;
+        Ok(md)
+    }
+
+    fn parse2(xml: &str, origin: &str) -> Result<Self, String> {
         let md: ModelDescription = quick_xml::de::from_str(xml)
             .map_err(|e| format!("{origin}: invalid modelDescription.xml: {e}"))?;
-        if md.fmi_version != "2.0" {
-            return Err(format!(
-                "{origin}: fmiVersion=\"{}\" is not supported (FMI 2.0 only)",
-                md.fmi_version
-            ));
-        }
-        if md.co_simulation.is_none() && md.model_exchange.is_none() {
-            return Err(format!(
-                "{origin}: neither <CoSimulation> nor <ModelExchange> is declared"
-            ));
-        }
         // serde fills a missing element with its default: ask whether it was there at all.
         #[derive(Deserialize)]
         struct Presence {
@@ -197,8 +216,21 @@ impl ModelDescription {
         if presence.model_variables.is_none() {
             return Err(format!("{origin}: no <ModelVariables> element"));
         }
+        Ok(md)
+    }
+
+    /// The checks common to both versions, on the neutral form.
+    fn validate(&self, origin: &str) -> Result<(), String> {
+        let md = self;
+        if md.co_simulation.is_none() && md.model_exchange.is_none() {
+            return Err(format!(
+                "{origin}: neither <CoSimulation> nor <ModelExchange> is declared"
+            ));
+        }
         if md.guid.trim().is_empty() {
-            return Err(format!("{origin}: the guid attribute is empty"));
+            return Err(format!(
+                "{origin}: the guid (FMI 3.0: instantiationToken) attribute is empty"
+            ));
         }
         for (tag, i) in [
             ("CoSimulation", &md.co_simulation),
@@ -262,7 +294,7 @@ impl ModelDescription {
                 }
             }
         }
-        Ok(md)
+        Ok(())
     }
 
     pub fn read(path: &Path) -> Result<Self, String> {

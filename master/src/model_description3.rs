@@ -1,0 +1,380 @@
+//! FMI 3.0 modelDescription.xml, read into the master's version-neutral [`ModelDescription`]:
+//! the master works on scalars, so an array variable becomes one scalar per element, named as
+//! FMI 3.0's structured naming convention does (`x[1]`, `x[2]`, …, row-major, 1-based), each
+//! carrying the array's value reference and its element index. The FMI 3.0 importer reads and
+//! writes whole arrays and picks the elements.
+//!
+//! Float64, Int32, Boolean and String map to the FMI 2.0 types Real, Integer, Boolean, String;
+//! an Enumeration (Int64-valued in FMI 3.0) to Enumeration. The other FMI 3.0 types (Float32, the
+//! 8/16/64-bit and unsigned integers, Binary, Clock) are listed in
+//! [`ModelDescription::unsupported`] and left out of the variables, so a scenario that names one
+//! gets an error that says why.
+
+use crate::model_description::{
+    DefaultExperiment, Interface, ModelDescription, ModelVariables, ScalarVariable, TypeAttrs,
+};
+use serde::Deserialize;
+use std::collections::HashMap;
+
+#[derive(Debug, Deserialize)]
+struct Md3 {
+    #[serde(rename = "@modelName")]
+    model_name: String,
+    #[serde(rename = "@instantiationToken")]
+    token: String,
+    #[serde(rename = "@description", default)]
+    description: String,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: Option<Interface3>,
+    #[serde(rename = "ModelExchange")]
+    model_exchange: Option<Interface3>,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: Option<DefaultExperiment>,
+    #[serde(rename = "ModelVariables")]
+    model_variables: Option<Vars3>,
+}
+
+#[derive(Debug, Deserialize)]
+struct Interface3 {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: String,
+    #[serde(rename = "@canGetAndSetFMUState", default)]
+    can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUState", default)]
+    can_serialize_fmu_state: bool,
+}
+
+#[derive(Debug, Default, Deserialize)]
+struct Vars3 {
+    #[serde(rename = "$value", default)]
+    list: Vec<Var3>,
+}
+
+/// One typed variable element; the element name is the type.
+#[derive(Debug, Deserialize)]
+enum Var3 {
+    Float64(Attrs3),
+    Int32(Attrs3),
+    Boolean(Attrs3),
+    String(Attrs3),
+    Enumeration(Attrs3),
+    #[serde(other)]
+    Other,
+}
+
+#[derive(Debug, Deserialize)]
+struct Attrs3 {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    value_reference: u32,
+    #[serde(rename = "@description", default)]
+    description: String,
+    #[serde(rename = "@causality", default = "local")]
+    causality: String,
+    #[serde(rename = "@variability")]
+    variability: Option<String>,
+    #[serde(rename = "@initial")]
+    initial: Option<String>,
+    #[serde(rename = "@start")]
+    start: Option<String>,
+    #[serde(rename = "@unit")]
+    unit: Option<String>,
+    #[serde(rename = "@min")]
+    min: Option<f64>,
+    #[serde(rename = "@max")]
+    max: Option<f64>,
+    #[serde(rename = "@derivative")]
+    derivative: Option<u32>,
+    #[serde(rename = "Dimension", default)]
+    dimensions: Vec<Dimension>,
+    /// A String variable's start is a child element in FMI 3.0.
+    #[serde(rename = "Start", default)]
+    string_start: Vec<StringStart>,
+}
+
+#[derive(Debug, Deserialize)]
+struct Dimension {
+    #[serde(rename = "@start")]
+    start: Option<u64>,
+    #[serde(rename = "@valueReference")]
+    value_reference: Option<u32>,
+}
+
+#[derive(Debug, Deserialize)]
+struct StringStart {
+    #[serde(rename = "@value", default)]
+    value: String,
+}
+
+fn local() -> String {
+    "local".into()
+}
+
+/// The largest array the master flattens (elements per variable): beyond it a description is
+/// more likely corrupt than meant for connection by name.
+pub const MAX_ELEMENTS: u64 = 1 << 20;
+
+/// The row-major element names of an array of the given extents, 1-based: `x[1,2]`.
+fn element_names(name: &str, extents: &[u64]) -> Vec<String> {
+    let total: u64 = extents.iter().product();
+    (0..total)
+        .map(|mut k| {
+            let mut idx = vec![0; extents.len()];
+            for (d, &n) in extents.iter().enumerate().rev() {
+                idx[d] = k % n + 1;
+                k /= n;
+            }
+            let list: Vec<String> = idx.iter().map(u64::to_string).collect();
+            format!("{name}[{}]", list.join(","))
+        })
+        .collect()
+}
+
+pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
+    let md: Md3 = quick_xml::de::from_str(xml)
+        .map_err(|e| format!("{origin}: invalid FMI 3.0 modelDescription.xml: {e}"))?;
+    let vars = md
+        .model_variables
+        .ok_or_else(|| format!("{origin}: no <ModelVariables> element"))?;
+    // Sizes set by structural parameters: their start values (the master does not enter
+    // configuration mode, so the sizes stay as described).
+    let mut structural: HashMap<u32, u64> = HashMap::new();
+    for v in &vars.list {
+        if let Var3::Int32(a) | Var3::Float64(a) = v {
+            if a.causality == "structuralParameter" {
+                if let Some(s) = a
+                    .start
+                    .as_deref()
+                    .and_then(|s| s.trim().parse::<f64>().ok())
+                {
+                    structural.insert(a.value_reference, s as u64);
+                }
+            }
+        }
+    }
+    let mut out = Vec::new();
+    let mut unsupported = Vec::new();
+    // (value reference, element) → 1-based index in `out`, for the derivative attributes.
+    let mut index: HashMap<(u32, usize), usize> = HashMap::new();
+    let mut pending_derivatives = Vec::new();
+    for v in vars.list {
+        let (slot, a) = match v {
+            Var3::Float64(a) => (0, a),
+            Var3::Int32(a) => (1, a),
+            Var3::Boolean(a) => (2, a),
+            Var3::String(a) => (3, a),
+            Var3::Enumeration(a) => (4, a),
+            Var3::Other => {
+                unsupported.push("a variable of a type this master does not read (Float32, Int8/16/64, UInt8/16/32/64, Binary or Clock)".to_string());
+                continue;
+            }
+        };
+        let at = format!("{origin}: variable {:?}", a.name);
+        let mut extents = Vec::new();
+        for d in &a.dimensions {
+            let n = match (d.start, d.value_reference) {
+                (Some(n), None) => n,
+                (None, Some(vr)) => *structural.get(&vr).ok_or_else(|| {
+                    format!("{at}: <Dimension valueReference=\"{vr}\"> names no structural parameter with a start value")
+                })?,
+                _ => return Err(format!("{at}: a <Dimension> needs exactly one of start and valueReference")),
+            };
+            extents.push(n);
+        }
+        let total: u64 = extents.iter().product();
+        if total > MAX_ELEMENTS {
+            return Err(format!(
+                "{at}: {total} elements, more than this master flattens ({MAX_ELEMENTS})"
+            ));
+        }
+        let starts: Vec<String> = if slot == 3 {
+            a.string_start.iter().map(|s| s.value.clone()).collect()
+        } else {
+            a.start
+                .as_deref()
+                .map(|s| s.split_whitespace().map(str::to_owned).collect())
+                .unwrap_or_default()
+        };
+        let names = if extents.is_empty() {
+            vec![a.name.clone()]
+        } else {
+            element_names(&a.name, &extents)
+        };
+        if !starts.is_empty() && starts.len() != 1 && starts.len() != names.len() {
+            return Err(format!(
+                "{at}: {} start values for {} elements",
+                starts.len(),
+                names.len()
+            ));
+        }
+        let variability = a.variability.clone().unwrap_or_else(|| {
+            // FMI 3.0's default: continuous for Float64, discrete for the others.
+            if slot == 0 { "continuous" } else { "discrete" }.to_string()
+        });
+        for (k, name) in names.into_iter().enumerate() {
+            let start = starts.get(k).or(starts.first()).cloned();
+            let attrs = TypeAttrs {
+                start,
+                unit: a.unit.clone(),
+                min: a.min,
+                max: a.max,
+                derivative: None,
+            };
+            let mut sv = ScalarVariable {
+                name,
+                value_reference: a.value_reference,
+                description: a.description.clone(),
+                causality: a.causality.clone(),
+                variability: variability.clone(),
+                initial: a.initial.clone(),
+                real: None,
+                integer: None,
+                boolean: None,
+                string: None,
+                enumeration: None,
+                element: (!extents.is_empty()).then_some(k),
+            };
+            *[
+                &mut sv.real,
+                &mut sv.integer,
+                &mut sv.boolean,
+                &mut sv.string,
+                &mut sv.enumeration,
+            ][slot] = Some(attrs);
+            out.push(sv);
+            index.insert((a.value_reference, k), out.len());
+            if let Some(d) = a.derivative {
+                pending_derivatives.push((out.len() - 1, d, k));
+            }
+        }
+    }
+    for (i, vr, k) in pending_derivatives {
+        let target = index.get(&(vr, k)).or_else(|| index.get(&(vr, 0)));
+        let Some(&t) = target else {
+            return Err(format!(
+                "{origin}: variable {:?}: derivative=\"{vr}\" is not the value reference of a variable",
+                out[i].name
+            ));
+        };
+        if let Some(r) = out[i].real.as_mut() {
+            r.derivative = Some(t as u32);
+        }
+    }
+    let interface = |i: Option<Interface3>| {
+        i.map(|i| Interface {
+            model_identifier: i.model_identifier,
+            can_get_and_set_fmu_state: i.can_get_and_set_fmu_state,
+            can_serialize_fmu_state: i.can_serialize_fmu_state,
+            // FMI 3.0 has no canInterpolateInputs: input derivatives are variables (der(u)).
+            can_interpolate_inputs: false,
+        })
+    };
+    Ok(ModelDescription {
+        fmi_version: "3.0".into(),
+        model_name: md.model_name,
+        guid: md.token,
+        description: md.description,
+        co_simulation: interface(md.co_simulation),
+        model_exchange: interface(md.model_exchange),
+        default_experiment: md.default_experiment,
+        model_variables: ModelVariables { variables: out },
+        unsupported,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="A" instantiationToken="{t}">
+  <CoSimulation modelIdentifier="A" canGetAndSetFMUState="true"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+    <Int32 name="n" valueReference="1" causality="structuralParameter" variability="fixed" start="3"/>
+    <Float64 name="x" valueReference="2" causality="output" start="1 2 3" unit="m">
+      <Dimension valueReference="1"/>
+    </Float64>
+    <Float64 name="der(x)" valueReference="3" derivative="2" start="0">
+      <Dimension valueReference="1"/>
+    </Float64>
+    <Float64 name="m" valueReference="4" causality="parameter" variability="fixed" start="0 1 2 3 4 5">
+      <Dimension start="2"/><Dimension start="3"/>
+    </Float64>
+    <UInt8 name="u8" valueReference="5" causality="output"/>
+    <Boolean name="on" valueReference="6" causality="input" start="true"/>
+    <String name="label" valueReference="7" causality="parameter" variability="fixed"><Start value="hi"/></String>
+  </ModelVariables>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn arrays_become_elements_and_derivatives_follow_them() {
+        let md = parse(XML, "t.xml").unwrap();
+        let names: Vec<&str> = md
+            .model_variables
+            .variables
+            .iter()
+            .map(|v| v.name.as_str())
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "time",
+                "n",
+                "x[1]",
+                "x[2]",
+                "x[3]",
+                "der(x)[1]",
+                "der(x)[2]",
+                "der(x)[3]",
+                "m[1,1]",
+                "m[1,2]",
+                "m[1,3]",
+                "m[2,1]",
+                "m[2,2]",
+                "m[2,3]",
+                "on",
+                "label"
+            ]
+        );
+        let x2 = md.variable("x[2]").unwrap();
+        assert_eq!((x2.value_reference, x2.element), (2, Some(1)));
+        assert_eq!(x2.attrs().start.as_deref(), Some("2"));
+        assert_eq!(x2.unit(), "m");
+        assert_eq!(
+            md.variable("m[2,1]").unwrap().attrs().start.as_deref(),
+            Some("3")
+        );
+        // der(x)[k] names x[k] by its 1-based position.
+        let states: Vec<&str> = md
+            .state_variables()
+            .iter()
+            .map(|v| v.name.as_str())
+            .collect();
+        assert_eq!(states, ["x[1]", "x[2]", "x[3]"]);
+        assert_eq!(md.unsupported.len(), 1);
+        assert_eq!(
+            md.variable("label").unwrap().attrs().start.as_deref(),
+            Some("hi")
+        );
+        assert_eq!(md.variable("n").unwrap().variability, "fixed");
+        assert_eq!(md.variable("on").unwrap().variability, "discrete");
+    }
+
+    #[test]
+    fn a_dimension_without_a_size_is_refused() {
+        let bad = XML.replace(
+            r#"<Dimension start="2"/>"#,
+            r#"<Dimension valueReference="9"/>"#,
+        );
+        let e = parse(&bad, "t.xml").unwrap_err();
+        assert!(
+            e.contains("\"m\"") && e.contains("valueReference=\"9\""),
+            "{e}"
+        );
+        let bad = XML.replace(r#"start="1 2 3""#, r#"start="1 2""#);
+        let e = parse(&bad, "t.xml").unwrap_err();
+        assert!(e.contains("2 start values for 3 elements"), "{e}");
+    }
+}
