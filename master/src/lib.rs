@@ -16,12 +16,13 @@ pub mod model_description3;
 pub mod recorder;
 pub mod scenario;
 pub mod slave;
+pub mod slave3;
 pub mod sweep;
 pub mod toml_lines;
 
 use recorder::{CsvRecorder, Observer};
 use scenario::Plan;
-use slave::{Slave, Timed};
+use slave::{AnySlave, Timed};
 use std::path::Path;
 
 /// Runs a resolved plan, streaming results to `out`. `progress(k)` after each step k.
@@ -111,7 +112,7 @@ pub fn run_profiled(
     out: &Path,
     progress: &mut dyn FnMut(usize),
 ) -> Result<(algorithm::Stats, Profile), String> {
-    let mut units: Vec<Timed<Slave>> = instantiate(plan, &[])?
+    let mut units: Vec<Timed<AnySlave>> = instantiate(plan, &[])?
         .into_iter()
         .map(Timed::new)
         .collect();
@@ -125,10 +126,10 @@ pub fn run_profiled(
 }
 
 /// Instantiates every FMU of the plan, sets its start values and enters initialisation.
-fn instantiate(plan: &Plan, overrides: &[scenario::Override]) -> Result<Vec<Slave>, String> {
+fn instantiate(plan: &Plan, overrides: &[scenario::Override]) -> Result<Vec<AnySlave>, String> {
     let mut units = Vec::with_capacity(plan.instances.len());
     for (i, inst) in plan.instances.iter().enumerate() {
-        let mut s = Slave::instantiate(&inst.fmu, &inst.name)?;
+        let mut s = AnySlave::instantiate(&inst.fmu, &inst.name)?;
         s.setup(plan.sim.start)?;
         for (v, x) in &inst.starts {
             s.set_start(v, *x)?;

@@ -82,10 +82,11 @@ pub struct ScalarVariable {
     pub string: Option<TypeAttrs>,
     #[serde(rename = "Enumeration")]
     pub enumeration: Option<TypeAttrs>,
-    /// FMI 3.0: the element (row-major, 0-based) of the array variable `value_reference` that
-    /// this scalar is; `None` for a scalar variable.
+    /// FMI 3.0: the array variable (its own value reference) and the element (row-major,
+    /// 0-based) this scalar is; `None` for a scalar variable. `value_reference` is then the
+    /// master's own reference for the element (see [`crate::model_description3`]).
     #[serde(skip)]
-    pub element: Option<usize>,
+    pub element: Option<(u32, usize)>,
 }
 
 fn local() -> String {
@@ -152,6 +153,12 @@ impl ScalarVariable {
         .into_iter()
         .find_map(|a| a.as_ref())
         .unwrap_or(NONE)
+    }
+
+    /// FMI 3.0 input derivatives are inputs with a `derivative` attribute (`der(u)`), not
+    /// state derivatives.
+    pub fn is_input_derivative(&self) -> bool {
+        self.causality == "input" && self.real.as_ref().is_some_and(|r| r.derivative.is_some())
     }
 
     pub fn unit(&self) -> &str {
@@ -314,6 +321,7 @@ impl ModelDescription {
     pub fn state_variables(&self) -> Vec<&ScalarVariable> {
         let vars = &self.model_variables.variables;
         vars.iter()
+            .filter(|v| !v.is_input_derivative())
             .filter_map(|v| v.real.as_ref().and_then(|r| r.derivative))
             .filter_map(|i| vars.get((i as usize).checked_sub(1)?))
             .collect()
@@ -324,6 +332,7 @@ impl ModelDescription {
         self.model_variables
             .variables
             .iter()
+            .filter(|v| !v.is_input_derivative())
             .filter(|v| v.real.as_ref().is_some_and(|r| r.derivative.is_some()))
             .count()
     }

@@ -1,14 +1,16 @@
 //! FMI 3.0 modelDescription.xml, read into the master's version-neutral [`ModelDescription`]:
 //! the master works on scalars, so an array variable becomes one scalar per element, named as
-//! FMI 3.0's structured naming convention does (`x[1]`, `x[2]`, …, row-major, 1-based), each
-//! carrying the array's value reference and its element index. The FMI 3.0 importer reads and
-//! writes whole arrays and picks the elements.
+//! FMI 3.0's structured naming convention does (`x[1]`, `x[2]`, …, row-major, 1-based). Each
+//! element gets a value reference of its own above the FMU's (the master's variable lists stay
+//! one reference per scalar) and carries the array's value reference and its index in
+//! [`ScalarVariable::element`]; the FMI 3.0 importer reads and writes whole arrays and picks
+//! the elements.
 //!
 //! Float64, Int32, Boolean and String map to the FMI 2.0 types Real, Integer, Boolean, String;
 //! an Enumeration (Int64-valued in FMI 3.0) to Enumeration. The other FMI 3.0 types (Float32, the
 //! 8/16/64-bit and unsigned integers, Binary, Clock) are listed in
-//! [`ModelDescription::unsupported`] and left out of the variables, so a scenario that names one
-//! gets an error that says why.
+//! [`ModelDescription::unsupported`] (for `drillcosim info`) and left out of the variables: a
+//! scenario that names one gets "has no variable".
 
 use crate::model_description::{
     DefaultExperiment, Interface, ModelDescription, ModelVariables, ScalarVariable, TypeAttrs,
@@ -58,6 +60,8 @@ enum Var3 {
     Boolean(Attrs3),
     String(Attrs3),
     Enumeration(Attrs3),
+    /// Read only as a structural parameter (FMI 3.0 sizes arrays with UInt64 ones).
+    UInt64(Attrs3),
     #[serde(other)]
     Other,
 }
@@ -141,7 +145,7 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
     // configuration mode, so the sizes stay as described).
     let mut structural: HashMap<u32, u64> = HashMap::new();
     for v in &vars.list {
-        if let Var3::Int32(a) | Var3::Float64(a) = v {
+        if let Var3::UInt64(a) | Var3::Int32(a) = v {
             if a.causality == "structuralParameter" {
                 if let Some(s) = a
                     .start
@@ -158,6 +162,27 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
     // (value reference, element) → 1-based index in `out`, for the derivative attributes.
     let mut index: HashMap<(u32, usize), usize> = HashMap::new();
     let mut pending_derivatives = Vec::new();
+    let mut next_ref = vars
+        .list
+        .iter()
+        .filter_map(|v| match v {
+            Var3::Float64(a)
+            | Var3::Int32(a)
+            | Var3::Boolean(a)
+            | Var3::String(a)
+            | Var3::Enumeration(a) => Some(a.value_reference),
+            Var3::UInt64(a) => Some(a.value_reference),
+            Var3::Other => None,
+        })
+        .max()
+        .unwrap_or(0)
+        .checked_add(1)
+        .ok_or_else(|| {
+            format!(
+                "{origin}: value reference {} leaves none for array elements",
+                u32::MAX
+            )
+        })?;
     for v in vars.list {
         let (slot, a) = match v {
             Var3::Float64(a) => (0, a),
@@ -165,6 +190,10 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
             Var3::Boolean(a) => (2, a),
             Var3::String(a) => (3, a),
             Var3::Enumeration(a) => (4, a),
+            Var3::UInt64(a) => {
+                unsupported.push(format!("{:?} (UInt64)", a.name));
+                continue;
+            }
             Var3::Other => {
                 unsupported.push("a variable of a type this master does not read (Float32, Int8/16/64, UInt8/16/32/64, Binary or Clock)".to_string());
                 continue;
@@ -221,9 +250,17 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
                 max: a.max,
                 derivative: None,
             };
+            let value_reference = if extents.is_empty() {
+                a.value_reference
+            } else {
+                next_ref = next_ref.checked_add(1).ok_or_else(|| {
+                    format!("{at}: no value references left for the array's elements")
+                })?;
+                next_ref - 1
+            };
             let mut sv = ScalarVariable {
                 name,
-                value_reference: a.value_reference,
+                value_reference,
                 description: a.description.clone(),
                 causality: a.causality.clone(),
                 variability: variability.clone(),
@@ -233,7 +270,7 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
                 boolean: None,
                 string: None,
                 enumeration: None,
-                element: (!extents.is_empty()).then_some(k),
+                element: (!extents.is_empty()).then_some((a.value_reference, k)),
             };
             *[
                 &mut sv.real,
@@ -261,13 +298,25 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
             r.derivative = Some(t as u32);
         }
     }
+    // FMI 3.0 has no canInterpolateInputs: input derivatives are input variables `der(u)` whose
+    // `derivative` names the input. An FMU interpolates when every Real input has one.
+    let real_inputs: Vec<usize> = (0..out.len())
+        .filter(|&i| out[i].causality == "input" && out[i].real.is_some())
+        .filter(|&i| !out[i].is_input_derivative())
+        .collect();
+    let interpolates = !real_inputs.is_empty()
+        && real_inputs.iter().all(|&i| {
+            out.iter().any(|d| {
+                d.is_input_derivative()
+                    && d.real.as_ref().and_then(|r| r.derivative) == Some(i as u32 + 1)
+            })
+        });
     let interface = |i: Option<Interface3>| {
         i.map(|i| Interface {
             model_identifier: i.model_identifier,
             can_get_and_set_fmu_state: i.can_get_and_set_fmu_state,
             can_serialize_fmu_state: i.can_serialize_fmu_state,
-            // FMI 3.0 has no canInterpolateInputs: input derivatives are variables (der(u)).
-            can_interpolate_inputs: false,
+            can_interpolate_inputs: interpolates,
         })
     };
     Ok(ModelDescription {
@@ -292,7 +341,7 @@ mod tests {
   <CoSimulation modelIdentifier="A" canGetAndSetFMUState="true"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
-    <Int32 name="n" valueReference="1" causality="structuralParameter" variability="fixed" start="3"/>
+    <UInt64 name="n" valueReference="1" causality="structuralParameter" variability="fixed" start="3"/>
     <Float64 name="x" valueReference="2" causality="output" start="1 2 3" unit="m">
       <Dimension valueReference="1"/>
     </Float64>
@@ -339,7 +388,9 @@ mod tests {
             ]
         );
         let x2 = md.variable("x[2]").unwrap();
-        assert_eq!((x2.value_reference, x2.element), (2, Some(1)));
+        // Element references start above the FMU's largest (7).
+        assert_eq!((x2.value_reference, x2.element), (9, Some((2, 1))));
+        assert_eq!(md.variable("time").unwrap().element, None);
         assert_eq!(x2.attrs().start.as_deref(), Some("2"));
         assert_eq!(x2.unit(), "m");
         assert_eq!(
@@ -353,12 +404,11 @@ mod tests {
             .map(|v| v.name.as_str())
             .collect();
         assert_eq!(states, ["x[1]", "x[2]", "x[3]"]);
-        assert_eq!(md.unsupported.len(), 1);
+        assert_eq!(md.unsupported.len(), 2, "n (UInt64) and u8");
         assert_eq!(
             md.variable("label").unwrap().attrs().start.as_deref(),
             Some("hi")
         );
-        assert_eq!(md.variable("n").unwrap().variability, "fixed");
         assert_eq!(md.variable("on").unwrap().variability, "discrete");
     }
 

@@ -1,6 +1,6 @@
 //! A safe FMI 2.0 Co-Simulation instance over the raw [`Api`](crate::fmi2::Api): every call's
 //! status is checked, and a failure becomes an error naming the instance, the function and the
-//! FMU's own logged message.
+//! FMU's own logged message. [`AnySlave`] is an FMI 2.0 or FMI 3.0 ([`crate::slave3`]) one.
 
 use crate::fmi2::{callbacks, Api, LogSink};
 use crate::fmu_file::FmuFile;
@@ -152,7 +152,13 @@ pub enum Slot {
 /// A loaded FMU: its unpacked files, description and shared library (shared by its instances).
 pub struct Fmu {
     pub file: FmuFile,
-    pub api: Arc<Api>,
+    pub binding: Binding,
+}
+
+/// The shared library's function table, of the FMI version the description declares.
+pub enum Binding {
+    Fmi2(Arc<Api>),
+    Fmi3(Arc<crate::fmi3::Api>),
 }
 
 impl Fmu {
@@ -174,11 +180,12 @@ impl Fmu {
             )
         })?;
         // SAFETY: loading an FMU binary is what an importer does; its initialisers run.
-        let api = unsafe { Api::load(&binary)? };
-        Ok(Fmu {
-            file,
-            api: Arc::new(api),
-        })
+        let binding = if file.description.fmi_version.starts_with('3') {
+            Binding::Fmi3(Arc::new(unsafe { crate::fmi3::Api::load(&binary)? }))
+        } else {
+            Binding::Fmi2(Arc::new(unsafe { Api::load(&binary)? }))
+        };
+        Ok(Fmu { file, binding })
     }
 
     pub fn md(&self) -> &ModelDescription {
@@ -203,7 +210,7 @@ pub struct Slave {
 unsafe impl Send for Slave {}
 
 impl Slave {
-    pub fn instantiate(fmu: &Fmu, name: &str) -> Result<Slave, String> {
+    pub fn instantiate(fmu: &Fmu, api: &Arc<Api>, name: &str) -> Result<Slave, String> {
         let md = fmu.md();
         let log = Box::new(LogSink::default());
         let cb = Box::new(callbacks(&log));
@@ -214,7 +221,7 @@ impl Slave {
             CString::new(fmu.file.resource_uri()).map_err(|_| "path contains NUL".to_string())?;
         // SAFETY: valid C strings and callbacks that outlive the instance (`log` is boxed in it).
         let c = unsafe {
-            (fmu.api.instantiate)(
+            (api.instantiate)(
                 cname.as_ptr(),
                 FMI2_CO_SIMULATION,
                 guid.as_ptr(),
@@ -226,7 +233,7 @@ impl Slave {
         };
         let slave = Slave {
             name: name.to_string(),
-            api: fmu.api.clone(),
+            api: api.clone(),
             c,
             log,
             _callbacks: cb,
@@ -488,6 +495,89 @@ impl Drop for Slave {
                 (self.api.free_instance)(self.c);
             }
         }
+    }
+}
+
+/// An FMI 2.0 or FMI 3.0 Co-Simulation instance, as the FMU's description declares.
+pub enum AnySlave {
+    Fmi2(Slave),
+    Fmi3(crate::slave3::Slave3),
+}
+
+macro_rules! both {
+    ($self:expr, $s:ident => $e:expr) => {
+        match $self {
+            AnySlave::Fmi2($s) => $e,
+            AnySlave::Fmi3($s) => $e,
+        }
+    };
+}
+
+impl AnySlave {
+    pub fn instantiate(fmu: &Fmu, name: &str) -> Result<AnySlave, String> {
+        Ok(match &fmu.binding {
+            Binding::Fmi2(api) => AnySlave::Fmi2(Slave::instantiate(fmu, api, name)?),
+            Binding::Fmi3(api) => AnySlave::Fmi3(crate::slave3::Slave3::instantiate(
+                api,
+                fmu.md(),
+                &fmu.file.resource_uri(),
+                name,
+            )?),
+        })
+    }
+    pub fn setup(&mut self, start: f64) -> Result<(), String> {
+        both!(self, s => s.setup(start))
+    }
+    pub fn enter_initialization(&mut self) -> Result<(), String> {
+        both!(self, s => s.enter_initialization())
+    }
+    pub fn set_start(&mut self, v: &ScalarVariable, x: f64) -> Result<(), String> {
+        both!(self, s => s.set_start(v, x))
+    }
+    pub fn terminate(&mut self) -> Result<(), String> {
+        both!(self, s => s.terminate())
+    }
+    pub fn take_log(&self) -> Vec<crate::fmi2::LogMessage> {
+        both!(self, s => s.take_log())
+    }
+}
+
+impl Unit for AnySlave {
+    fn name(&self) -> &str {
+        both!(self, s => s.name())
+    }
+    fn exit_initialization(&mut self) -> Result<(), String> {
+        both!(self, s => s.exit_initialization())
+    }
+    fn get(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        both!(self, s => s.get(vrs, out))
+    }
+    fn set(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
+        both!(self, s => s.set(vrs, values))
+    }
+    fn get_discrete(&mut self, ty: Type, vr: u32) -> Result<f64, String> {
+        both!(self, s => s.get_discrete(ty, vr))
+    }
+    fn set_discrete(&mut self, ty: Type, vr: u32, x: f64) -> Result<(), String> {
+        both!(self, s => s.set_discrete(ty, vr, x))
+    }
+    fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String> {
+        both!(self, s => s.set_slopes(vrs, slopes))
+    }
+    fn can_interpolate(&self) -> bool {
+        both!(self, s => s.can_interpolate())
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        both!(self, s => s.do_step(t, h))
+    }
+    fn stopped_at(&self) -> Option<f64> {
+        both!(self, s => s.stopped_at())
+    }
+    fn save(&mut self, slot: Slot) -> Result<(), String> {
+        both!(self, s => s.save(slot))
+    }
+    fn restore(&mut self, slot: Slot) -> Result<(), String> {
+        both!(self, s => s.restore(slot))
     }
 }
 

@@ -8,7 +8,7 @@ use common::dist_fmu;
 use drillcosim::algorithm::{run, Coupling};
 use drillcosim::recorder::Observer;
 use drillcosim::scenario;
-use drillcosim::slave::{Slave, Slot, Unit};
+use drillcosim::slave::{AnySlave, Slot, Unit};
 use std::path::{Path, PathBuf};
 
 struct Rows(Vec<Vec<f64>>);
@@ -46,12 +46,12 @@ fn tool_scenario(dir: &Path, external: bool, h: f64) -> PathBuf {
 }
 
 /// Runs a plan's units through `run`, each unit wrapped by `wrap`, collecting rows.
-fn run_plan<U: Unit>(plan: &scenario::Plan, wrap: impl Fn(Slave) -> U) -> Vec<Vec<f64>> {
+fn run_plan<U: Unit>(plan: &scenario::Plan, wrap: impl Fn(AnySlave) -> U) -> Vec<Vec<f64>> {
     let mut units: Vec<U> = plan
         .instances
         .iter()
         .map(|inst| {
-            let mut s = Slave::instantiate(&inst.fmu, &inst.name).unwrap();
+            let mut s = AnySlave::instantiate(&inst.fmu, &inst.name).unwrap();
             s.setup(plan.sim.start).unwrap();
             for (v, x) in &inst.starts {
                 s.set_start(v, *x).unwrap();
@@ -136,7 +136,7 @@ fn external_constraint_converges_to_the_internal_one_at_fourth_order() {
 }
 
 /// Rejects every step once: steps with another step size, restores, then does the real step.
-struct Flaky(Slave);
+struct Flaky(AnySlave);
 impl Unit for Flaky {
     fn name(&self) -> &str {
         self.0.name()

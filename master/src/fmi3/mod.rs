@@ -61,6 +61,8 @@ api3! {
     set_boolean: "fmi3SetBoolean" => fn(I, Vr, usize, *const fmi3Boolean, usize) -> S;
     }
     optional {
+    get_int64: "fmi3GetInt64" => fn(I, Vr, usize, *mut i64, usize) -> S;
+    set_int64: "fmi3SetInt64" => fn(I, Vr, usize, *const i64, usize) -> S;
     instantiate_co_simulation: "fmi3InstantiateCoSimulation" => fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3Boolean, fmi3Boolean, Vr, usize, fmi3InstanceEnvironment, fmi3LogMessageCallback, fmi3IntermediateUpdateCallback) -> I;
     instantiate_model_exchange: "fmi3InstantiateModelExchange" => fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3InstanceEnvironment, fmi3LogMessageCallback) -> I;
     do_step: "fmi3DoStep" => fn(I, f64, f64, fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut f64) -> S;

@@ -24,6 +24,21 @@ pub fn dist_fmu(name: &str) -> PathBuf {
 /// Compiles the hand-written C FMU `tests/<dir>/<c_file>` with its `modelDescription.xml` into
 /// `out/<identifier>.fmu` (linux64 binary). Warnings fail the test: the C is held to -Wall -Wextra.
 pub fn build_c_fmu(out: &Path, dir: &str, c_file: &str, identifier: &str) -> PathBuf {
+    build_c_fmu_in(out, dir, c_file, identifier, "linux64")
+}
+
+/// [`build_c_fmu`] for an FMI 3.0 FMU: the binary goes to FMI 3.0's `binaries/x86_64-linux`.
+pub fn build_c_fmu3(out: &Path, dir: &str, c_file: &str, identifier: &str) -> PathBuf {
+    build_c_fmu_in(out, dir, c_file, identifier, "x86_64-linux")
+}
+
+fn build_c_fmu_in(
+    out: &Path,
+    dir: &str,
+    c_file: &str,
+    identifier: &str,
+    platform: &str,
+) -> PathBuf {
     let src = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("tests")
         .join(dir);
@@ -54,7 +69,7 @@ pub fn build_c_fmu(out: &Path, dir: &str, c_file: &str, identifier: &str) -> Pat
             "modelDescription.xml".to_string(),
             src.join("modelDescription.xml"),
         ),
-        (format!("binaries/linux64/{identifier}.so"), so),
+        (format!("binaries/{platform}/{identifier}.so"), so),
     ] {
         z.start_file(name, zip::write::SimpleFileOptions::default())
             .unwrap();

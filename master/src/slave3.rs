@@ -1,0 +1,535 @@
+//! A safe FMI 3.0 Co-Simulation instance over the raw [`Api`](crate::fmi3::Api), the FMI 3.0
+//! counterpart of [`crate::slave::Slave`]: the same checks and messages, the same [`Unit`].
+//!
+//! Arrays: the master addresses each element by a reference of its own
+//! ([`crate::model_description3`]); this unit reads and writes whole arrays and keeps the last
+//! value written to every element of a settable array, so that setting one element sends the
+//! others unchanged.
+
+use crate::fmi2::{LogMessage, LogSink};
+use crate::fmi3::{environment, log_message, Api};
+use crate::model_description::{ModelDescription, ScalarVariable, Type};
+use crate::slave::{Slot, Unit};
+use fmu_runtime::abi3::*;
+use std::collections::HashMap;
+use std::ffi::CString;
+use std::sync::Arc;
+
+/// Where a master reference points in the FMU: an array's value reference and element.
+#[derive(Clone, Copy, Debug)]
+struct Element {
+    array: u32,
+    index: usize,
+}
+
+pub struct Slave3 {
+    name: String,
+    api: Arc<Api>,
+    c: fmi3Instance,
+    log: Box<LogSink>,
+    start: f64,
+    states: [fmi3FMUState; 2],
+    stopped_at: Option<f64>,
+    /// Master reference → array element; empty when the FMU has no arrays (the hot path).
+    elements: HashMap<u32, Element>,
+    /// Array value reference → its element count.
+    lengths: HashMap<u32, usize>,
+    /// Array value reference → the values last written (start values at first).
+    written: HashMap<u32, Vec<f64>>,
+    /// Real input → its derivative variable `der(u)`, when every Real input has one.
+    slope_refs: HashMap<u32, u32>,
+}
+
+// FMI 3.0: an instance may be used from any thread, one call at a time.
+unsafe impl Send for Slave3 {}
+
+fn status3(s: fmi3Status) -> &'static str {
+    status_name3(s)
+}
+
+impl Slave3 {
+    pub fn instantiate(
+        api: &Arc<Api>,
+        md: &ModelDescription,
+        resources: &str,
+        name: &str,
+    ) -> Result<Slave3, String> {
+        let f = api.instantiate_co_simulation.ok_or_else(|| {
+            format!(
+                "{name}: the FMU declares Co-Simulation but exports no fmi3InstantiateCoSimulation"
+            )
+        })?;
+        let log = Box::new(LogSink::default());
+        let cname =
+            CString::new(name).map_err(|_| format!("instance name {name:?} contains NUL"))?;
+        let token = CString::new(md.guid.clone())
+            .map_err(|_| "instantiationToken contains NUL".to_string())?;
+        let res = CString::new(resources).map_err(|_| "path contains NUL".to_string())?;
+        // SAFETY: valid C strings; the environment (`log`) is boxed in the slave and outlives
+        // the instance. No event mode, no early return, no intermediate update.
+        let c = unsafe {
+            f(
+                cname.as_ptr(),
+                token.as_ptr(),
+                res.as_ptr(),
+                0,
+                0,
+                0,
+                0,
+                std::ptr::null(),
+                0,
+                environment(&log),
+                Some(log_message),
+                None,
+            )
+        };
+        let mut elements = HashMap::new();
+        let mut lengths: HashMap<u32, usize> = HashMap::new();
+        let mut written: HashMap<u32, Vec<f64>> = HashMap::new();
+        for v in &md.model_variables.variables {
+            if let Some((array, index)) = v.element {
+                elements.insert(v.value_reference, Element { array, index });
+                let n = lengths.entry(array).or_default();
+                *n = (*n).max(index + 1);
+                let start = v
+                    .attrs()
+                    .start
+                    .as_deref()
+                    .and_then(|s| start_number(v.ty(), s))
+                    .unwrap_or(0.0);
+                let w = written.entry(array).or_default();
+                if w.len() <= index {
+                    w.resize(index + 1, 0.0);
+                }
+                w[index] = start;
+            }
+        }
+        let vars = &md.model_variables.variables;
+        let interpolates = md
+            .co_simulation
+            .as_ref()
+            .is_some_and(|c| c.can_interpolate_inputs);
+        let slope_refs: HashMap<u32, u32> = vars
+            .iter()
+            .filter(|d| interpolates && d.is_input_derivative() && d.element.is_none())
+            .filter_map(|d| {
+                let i = d.real.as_ref()?.derivative? as usize;
+                Some((
+                    vars.get(i.checked_sub(1)?)?.value_reference,
+                    d.value_reference,
+                ))
+            })
+            .collect();
+        let slave = Slave3 {
+            name: name.to_string(),
+            api: api.clone(),
+            c,
+            log,
+            start: 0.0,
+            states: [std::ptr::null_mut(); 2],
+            stopped_at: None,
+            elements,
+            lengths,
+            written,
+            slope_refs,
+        };
+        if c.is_null() {
+            return Err(format!(
+                "{name}: fmi3InstantiateCoSimulation failed{}",
+                slave.last_message()
+            ));
+        }
+        Ok(slave)
+    }
+
+    fn last_message(&self) -> String {
+        match self
+            .log
+            .messages
+            .lock()
+            .ok()
+            .and_then(|m| m.last().cloned())
+        {
+            Some(m) => format!(": {}", m.message),
+            None => String::new(),
+        }
+    }
+
+    pub fn take_log(&self) -> Vec<LogMessage> {
+        self.log
+            .messages
+            .lock()
+            .map(|mut m| std::mem::take(&mut *m))
+            .unwrap_or_default()
+    }
+
+    fn check(&self, function: &str, status: fmi3Status) -> Result<(), String> {
+        match status {
+            FMI3_OK | FMI3_WARNING => Ok(()),
+            s => Err(format!(
+                "{}: {function} returned {}{}",
+                self.name,
+                status3(s),
+                self.last_message()
+            )),
+        }
+    }
+
+    /// FMI 3.0 passes the experiment to fmi3EnterInitializationMode: kept until then.
+    pub fn setup(&mut self, start: f64) -> Result<(), String> {
+        self.start = start;
+        Ok(())
+    }
+
+    pub fn enter_initialization(&mut self) -> Result<(), String> {
+        let s = unsafe { (self.api.enter_initialization_mode)(self.c, 0, 0.0, self.start, 0, 0.0) };
+        self.check("fmi3EnterInitializationMode", s)
+    }
+
+    pub fn set_start(&mut self, v: &ScalarVariable, x: f64) -> Result<(), String> {
+        match v.ty() {
+            Type::Real => self.set(&[v.value_reference], &[x]),
+            Type::String => Err(format!(
+                "{}.{}: String variables cannot be set from a scenario",
+                self.name, v.name
+            )),
+            ty => self.set_discrete(ty, v.value_reference, x),
+        }
+        .map_err(|e| format!("setting {} = {x}: {e}", v.name))
+    }
+
+    pub fn terminate(&mut self) -> Result<(), String> {
+        let s = unsafe { (self.api.terminate)(self.c) };
+        self.check("fmi3Terminate", s)
+    }
+
+    /// The FMU references and value counts for the master references `vrs`, with, per master
+    /// reference, its position in the values read (arrays are read whole).
+    fn resolve(&self, vrs: &[u32]) -> (Vec<u32>, usize, Vec<usize>) {
+        let mut refs = Vec::new();
+        let mut offsets: HashMap<u32, usize> = HashMap::new();
+        let mut total = 0;
+        let mut at = Vec::with_capacity(vrs.len());
+        for vr in vrs {
+            let (array, index, len) = match self.elements.get(vr) {
+                Some(e) => (e.array, e.index, self.lengths[&e.array]),
+                None => (*vr, 0, 1),
+            };
+            let base = *offsets.entry(array).or_insert_with(|| {
+                refs.push(array);
+                total += len;
+                total - len
+            });
+            at.push(base + index);
+        }
+        (refs, total, at)
+    }
+
+    fn get_f64(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        let s = unsafe {
+            (self.api.get_float64)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len())
+        };
+        self.check("fmi3GetFloat64", s)
+    }
+
+    /// Writes master references of one type through `call`, whole arrays at a time.
+    fn set_typed(
+        &mut self,
+        vrs: &[u32],
+        values: &[f64],
+        call: impl Fn(&Self, &[u32], &[f64]) -> fmi3Status,
+        function: &str,
+    ) -> Result<(), String> {
+        if self.elements.is_empty() {
+            let s = call(self, vrs, values);
+            return self.check(function, s);
+        }
+        let mut refs: Vec<u32> = Vec::new();
+        for (vr, &x) in vrs.iter().zip(values) {
+            let (array, index) = match self.elements.get(vr) {
+                Some(e) => (e.array, e.index),
+                None => (*vr, usize::MAX),
+            };
+            if index != usize::MAX {
+                self.written.get_mut(&array).expect("array")[index] = x;
+            }
+            if !refs.contains(&array) {
+                refs.push(array);
+            }
+        }
+        let mut flat = Vec::new();
+        for r in &refs {
+            match self.written.get(r) {
+                Some(w) => flat.extend_from_slice(w),
+                None => {
+                    let k = vrs.iter().position(|v| v == r).expect("scalar");
+                    flat.push(values[k]);
+                }
+            }
+        }
+        let s = call(self, &refs, &flat);
+        self.check(function, s)
+    }
+}
+
+/// A start value as the number the master carries (Boolean true/false as 1/0).
+fn start_number(ty: Type, s: &str) -> Option<f64> {
+    match (ty, s.trim()) {
+        (Type::Boolean, "true") => Some(1.0),
+        (Type::Boolean, "false") => Some(0.0),
+        (_, t) => t.parse().ok(),
+    }
+}
+
+impl Unit for Slave3 {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn exit_initialization(&mut self) -> Result<(), String> {
+        let s = unsafe { (self.api.exit_initialization_mode)(self.c) };
+        self.check("fmi3ExitInitializationMode", s)
+    }
+
+    fn get(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        if vrs.len() != out.len() {
+            return Err(format!(
+                "{}: {} value references but {} values",
+                self.name,
+                vrs.len(),
+                out.len()
+            ));
+        }
+        if self.elements.is_empty() {
+            return self.get_f64(vrs, out);
+        }
+        let (refs, total, at) = self.resolve(vrs);
+        let mut all = vec![0.0; total];
+        self.get_f64(&refs, &mut all)?;
+        for (o, k) in out.iter_mut().zip(at) {
+            *o = all[k];
+        }
+        Ok(())
+    }
+
+    fn set(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
+        if vrs.len() != values.len() {
+            return Err(format!(
+                "{}: {} value references but {} values",
+                self.name,
+                vrs.len(),
+                values.len()
+            ));
+        }
+        self.set_typed(
+            vrs,
+            values,
+            |me, r, v| unsafe {
+                (me.api.set_float64)(me.c, r.as_ptr(), r.len(), v.as_ptr(), v.len())
+            },
+            "fmi3SetFloat64",
+        )
+    }
+
+    fn get_discrete(&mut self, ty: Type, vr: u32) -> Result<f64, String> {
+        let (refs, total, at) = self.resolve(&[vr]);
+        let mut all = vec![0.0; total];
+        let s = unsafe {
+            match ty {
+                Type::Integer => {
+                    let mut x = vec![0i32; total];
+                    let s = (self.api.get_int32)(
+                        self.c,
+                        refs.as_ptr(),
+                        refs.len(),
+                        x.as_mut_ptr(),
+                        total,
+                    );
+                    all.iter_mut().zip(x).for_each(|(a, b)| *a = b as f64);
+                    s
+                }
+                Type::Boolean => {
+                    let mut x = vec![0u8; total];
+                    let s = (self.api.get_boolean)(
+                        self.c,
+                        refs.as_ptr(),
+                        refs.len(),
+                        x.as_mut_ptr(),
+                        total,
+                    );
+                    all.iter_mut()
+                        .zip(x)
+                        .for_each(|(a, b)| *a = (b != 0) as i32 as f64);
+                    s
+                }
+                Type::Enumeration => {
+                    let f = self.api.get_int64.ok_or_else(|| {
+                        format!(
+                            "{}: the FMU exports no fmi3GetInt64 for its Enumeration",
+                            self.name
+                        )
+                    })?;
+                    let mut x = vec![0i64; total];
+                    let s = f(self.c, refs.as_ptr(), refs.len(), x.as_mut_ptr(), total);
+                    all.iter_mut().zip(x).for_each(|(a, b)| *a = b as f64);
+                    s
+                }
+                Type::Real | Type::String => {
+                    return Err(format!("{}: {ty:?} {vr} is not discrete", self.name))
+                }
+            }
+        };
+        self.check(&format!("reading {ty:?} {vr}"), s)?;
+        Ok(all[at[0]])
+    }
+
+    fn set_discrete(&mut self, ty: Type, vr: u32, x: f64) -> Result<(), String> {
+        let name = self.name.clone();
+        let enum_setter = self.api.set_int64;
+        let call = move |me: &Self, r: &[u32], v: &[f64]| unsafe {
+            match ty {
+                Type::Integer => {
+                    let v: Vec<i32> = v.iter().map(|&x| x as i32).collect();
+                    (me.api.set_int32)(me.c, r.as_ptr(), r.len(), v.as_ptr(), v.len())
+                }
+                Type::Boolean => {
+                    let v: Vec<u8> = v.iter().map(|&x| (x != 0.0) as u8).collect();
+                    (me.api.set_boolean)(me.c, r.as_ptr(), r.len(), v.as_ptr(), v.len())
+                }
+                _ => {
+                    let v: Vec<i64> = v.iter().map(|&x| x as i64).collect();
+                    match enum_setter {
+                        Some(f) => f(me.c, r.as_ptr(), r.len(), v.as_ptr(), v.len()),
+                        None => FMI3_ERROR,
+                    }
+                }
+            }
+        };
+        match ty {
+            Type::Real | Type::String => Err(format!("{name}: {ty:?} {vr} is not discrete")),
+            Type::Enumeration if enum_setter.is_none() => Err(format!(
+                "{name}: the FMU exports no fmi3SetInt64 for its Enumeration"
+            )),
+            _ => self.set_typed(&[vr], &[x], call, &format!("setting {ty:?} {vr} = {x}")),
+        }
+    }
+
+    /// FMI 3.0 sets input derivatives as variables (`der(u)`, see
+    /// [`ScalarVariable::is_input_derivative`]).
+    fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String> {
+        if self.slope_refs.is_empty() || vrs.is_empty() {
+            return Ok(());
+        }
+        let (refs, values): (Vec<u32>, Vec<f64>) = vrs
+            .iter()
+            .zip(slopes)
+            .filter_map(|(vr, &x)| Some((*self.slope_refs.get(vr)?, x)))
+            .unzip();
+        let s = unsafe {
+            (self.api.set_float64)(
+                self.c,
+                refs.as_ptr(),
+                refs.len(),
+                values.as_ptr(),
+                values.len(),
+            )
+        };
+        self.check("fmi3SetFloat64 (input derivatives)", s)
+    }
+
+    fn can_interpolate(&self) -> bool {
+        !self.slope_refs.is_empty()
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        let f = self
+            .api
+            .do_step
+            .ok_or_else(|| format!("{}: the FMU exports no fmi3DoStep", self.name))?;
+        let (mut event, mut terminate, mut early) = (FMI3_FALSE, FMI3_FALSE, FMI3_FALSE);
+        let mut last = t;
+        let s = unsafe {
+            f(
+                self.c,
+                t,
+                h,
+                0,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+        };
+        let reached = if last.is_finite() && (t..=t + h).contains(&last) {
+            last
+        } else {
+            t
+        };
+        match s {
+            FMI3_OK | FMI3_WARNING | FMI3_DISCARD if terminate != FMI3_FALSE => {
+                self.stopped_at = Some(reached);
+                Err(format!(
+                    "{}: the FMU asked to terminate at t = {reached} s{}",
+                    self.name,
+                    self.last_message()
+                ))
+            }
+            FMI3_DISCARD => Err(format!(
+                "{}: fmi3DoStep from t = {t} s to {} s returned fmi3Discard without asking to \
+                 terminate (the master uses fixed communication steps: try a smaller step){}",
+                self.name,
+                t + h,
+                self.last_message()
+            )),
+            FMI3_OK | FMI3_WARNING if early != FMI3_FALSE => Err(format!(
+                "{}: fmi3DoStep returned early at t = {reached} s although early return was not \
+                 allowed{}",
+                self.name,
+                self.last_message()
+            )),
+            s => self.check(&format!("fmi3DoStep at t = {t} s"), s),
+        }
+    }
+
+    fn stopped_at(&self) -> Option<f64> {
+        self.stopped_at
+    }
+
+    fn save(&mut self, slot: Slot) -> Result<(), String> {
+        let f = self.api.get_fmu_state.ok_or_else(|| {
+            format!(
+                "{}: the FMU exports no fmi3GetFMUState (canGetAndSetFMUState)",
+                self.name
+            )
+        })?;
+        let s = unsafe { f(self.c, &mut self.states[slot as usize]) };
+        self.check("fmi3GetFMUState", s)
+    }
+
+    fn restore(&mut self, slot: Slot) -> Result<(), String> {
+        let state = self.states[slot as usize];
+        let f = self
+            .api
+            .set_fmu_state
+            .filter(|_| !state.is_null())
+            .ok_or_else(|| format!("{}: no saved FMU state to restore", self.name))?;
+        let s = unsafe { f(self.c, state) };
+        self.check("fmi3SetFMUState", s)
+    }
+}
+
+impl Drop for Slave3 {
+    fn drop(&mut self) {
+        // SAFETY: the instance and its states are ours and freed exactly once here.
+        unsafe {
+            if let Some(free) = self.api.free_fmu_state {
+                for state in self.states.iter_mut().filter(|s| !s.is_null()) {
+                    free(self.c, state);
+                }
+            }
+            if !self.c.is_null() {
+                (self.api.free_instance)(self.c);
+            }
+        }
+    }
+}

@@ -1,0 +1,177 @@
+//! The master imports FMI 3.0 FMUs beside FMI 2.0 ones:
+//!
+//! * our models' FMI 3.0 builds (`dist/fmi3`, the same binary and core as `dist/fmi2`) give
+//!   byte-identical results to the FMI 2.0 builds in the seed-000 scenario with the master's
+//!   Morse-cone constraint and delay buffer, all-FMI 3.0 and mixed, with zoh and foh (input
+//!   derivatives go through FMI 3.0's `der(u)` variables);
+//! * a hand-written FMI 3.0 C FMU (`tests/fmi3_arrays/arrays3.c`: Float64 arrays sized by a
+//!   structural parameter, Int32 and Boolean outputs) has its array elements connected and
+//!   recorded, against the closed form.
+
+mod common;
+
+use common::root;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn drillcosim() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_drillcosim"))
+}
+
+fn run(scenario: &Path, out: &Path) -> String {
+    let o = drillcosim()
+        .arg("run")
+        .arg(scenario)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "{}: {}",
+        scenario.display(),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    std::fs::read_to_string(out).unwrap()
+}
+
+/// seed000_external.toml for 0.5 s with the tool and the bit from the given FMI versions.
+fn seed000(dir: &Path, tool: u8, bit: u8, extrapolation: &str) -> PathBuf {
+    let text = std::fs::read_to_string(root().join("scenarios/seed000_external.toml")).unwrap();
+    let dist = root().join("dist");
+    for v in [tool, bit] {
+        let p = dist.join(format!("fmi{v}"));
+        assert!(
+            p.is_dir(),
+            "{} missing: run scripts/build_fmus.sh",
+            p.display()
+        );
+    }
+    let text = text
+        .replace(
+            "\"../dist/fmi2/TwoMassTool.fmu\"",
+            &format!("\"{}/fmi{tool}/TwoMassTool.fmu\"", dist.display()),
+        )
+        .replace(
+            "\"../dist/fmi2/BitRock.fmu\"",
+            &format!("\"{}/fmi{bit}/BitRock.fmu\"", dist.display()),
+        )
+        .replace("stop = 60.0", "stop = 0.5")
+        .replace(
+            "extrapolation = \"foh\"",
+            &format!("extrapolation = \"{extrapolation}\""),
+        );
+    assert!(text.contains("stop = 0.5") && text.contains(extrapolation));
+    let p = dir.join(format!("s{tool}{bit}_{extrapolation}.toml"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn fmi3_builds_give_the_fmi2_results_bit_for_bit() {
+    let dir = tempfile::tempdir().unwrap();
+    for x in ["zoh", "foh"] {
+        let reference = run(&seed000(dir.path(), 2, 2, x), &dir.path().join("r22.csv"));
+        assert!(reference.lines().count() > 100);
+        for (tool, bit) in [(3, 3), (2, 3), (3, 2)] {
+            let got = run(
+                &seed000(dir.path(), tool, bit, x),
+                &dir.path().join(format!("r{tool}{bit}.csv")),
+            );
+            assert!(
+                got == reference,
+                "{x}: tool FMI {tool}.0, bit FMI {bit}.0 differs from all-FMI 2.0"
+            );
+        }
+    }
+}
+
+#[test]
+fn fmi3_array_elements_are_connected_and_recorded() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::build_c_fmu3(dir.path(), "fmi3_arrays", "arrays3.c", "Arrays3");
+    let h = 0.01;
+    let steps = 100;
+    let scenario = dir.path().join("arrays.toml");
+    std::fs::write(
+        &scenario,
+        format!(
+            r#"connections = ["a.y[1] -> b.u[3]"]
+[simulation]
+stop = {stop}
+step = {h}
+algorithm = "gauss-seidel"
+[output]
+variables = ["a.y[1]", "a.y[2]", "a.y[3]", "a.steps", "a.positive", "a.sum", "b.y[1]", "b.y[3]"]
+[fmus.a]
+path = "{fmu}"
+[fmus.a.start]
+"u[1]" = 1.0
+"u[2]" = 2.0
+"u[3]" = 3.0
+[fmus.b]
+path = "{fmu}"
+[fmus.b.start]
+"k[3]" = 0.5
+"#,
+            stop = h * steps as f64,
+            fmu = fmu.display()
+        ),
+    )
+    .unwrap();
+    let csv = run(&scenario, &dir.path().join("arrays.csv"));
+    let mut lines = csv.lines();
+    let header = lines.next().unwrap();
+    assert_eq!(
+        header,
+        "time [s],a.y[1] [m],a.y[2] [m],a.y[3] [m],a.steps [1],a.positive [1],a.sum [1],b.y[1] [m],b.y[3] [m]"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), steps + 1);
+    for (n, r) in rows.iter().enumerate() {
+        let t = n as f64 * h;
+        // a: y_i = k_i u_i t with k = (1, 2, 3) and u = (1, 2, 3). The sums are of n equal
+        // terms h k u: exact up to n roundings of the running sum, ~n · 1e-16 relative.
+        let tol = 1e-13 * (1.0 + t);
+        for (i, ku) in [1.0, 4.0, 9.0].iter().enumerate() {
+            assert!(
+                (r[1 + i] - ku * t).abs() < tol,
+                "row {n}: a.y[{}] = {}",
+                i + 1,
+                r[1 + i]
+            );
+        }
+        assert_eq!(r[4], n as f64, "a.steps counts the steps (Int32)");
+        assert_eq!(
+            r[5],
+            (n > 0) as i32 as f64,
+            "a.positive = y[1] > 0 (Boolean)"
+        );
+        assert!((r[6] - 14.0 * t).abs() < 3.0 * tol, "a.sum");
+        // b.u[1] and b.u[2] keep their start 0 while b.u[3] is written: the whole array is sent.
+        assert_eq!(r[7], 0.0, "b.y[1]");
+        // Gauss–Seidel, a first: b's step from t_k takes a.y[1](t_{k+1}) = t_{k+1}, held, with
+        // k[3] = 0.5 set as a start value: b.y[3](t_n) = 0.5 h Σ_{k=1..n} t_k = 0.5 h² n(n+1)/2.
+        let expected = 0.5 * h * h * (n * (n + 1)) as f64 / 2.0;
+        assert!(
+            (r[8] - expected).abs() < tol,
+            "row {n}: b.y[3] = {} vs {expected}",
+            r[8]
+        );
+    }
+}
+
+#[test]
+fn info_shows_an_fmi3_fmu_with_its_array_elements() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::build_c_fmu3(dir.path(), "fmi3_arrays", "arrays3.c", "Arrays3");
+    let o = drillcosim().arg("info").arg(&fmu).output().unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(text.contains("Arrays3 (FMI 3.0)"), "{text}");
+    for name in ["u[1]", "u[3]", "k[2]", "y[3]", "steps", "positive"] {
+        assert!(text.contains(name), "{name} missing:\n{text}");
+    }
+}
