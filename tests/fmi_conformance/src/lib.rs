@@ -203,3 +203,207 @@ impl Drop for Inst<'_> {
         unsafe { (self.fmu.api.free_instance)(self.c) }
     }
 }
+
+/// The FMI 3.0 side of the harness: every `.fmu` in dist/fmi3 through the master's FMI 3.0
+/// function table, with raw statuses.
+pub mod fmi3 {
+    use drillcosim::fmi2::LogSink;
+    use drillcosim::fmi3::{environment, log_message, Api};
+    use drillcosim::fmu_file::FmuFile;
+    use drillcosim::model_description::{ModelDescription, Type};
+    use fmu_runtime::abi3::*;
+    use std::ffi::CString;
+    use std::path::PathBuf;
+
+    pub fn dist() -> PathBuf {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../dist/fmi3")
+    }
+
+    /// Every `.fmu` in dist/fmi3 (built by scripts/build_fmus.sh). Panics with the fix if none.
+    pub fn all_fmus() -> Vec<Loaded> {
+        let mut paths: Vec<PathBuf> = std::fs::read_dir(dist())
+            .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
+            .unwrap_or_default();
+        paths.retain(|p| p.extension().is_some_and(|e| e == "fmu"));
+        paths.sort();
+        assert!(
+            !paths.is_empty(),
+            "no FMUs in {}: run scripts/build_fmus.sh",
+            dist().display()
+        );
+        paths.iter().map(|p| Loaded::open(p)).collect()
+    }
+
+    pub struct Loaded {
+        pub name: String,
+        pub file: FmuFile,
+        pub api: Api,
+    }
+
+    impl Loaded {
+        pub fn open(path: &std::path::Path) -> Loaded {
+            let file = FmuFile::open(path).unwrap();
+            let id = file
+                .description
+                .co_simulation
+                .as_ref()
+                .unwrap()
+                .model_identifier
+                .clone();
+            let api = unsafe { Api::load(&file.binary(&id).unwrap()).unwrap() };
+            Loaded {
+                name: file.description.model_name.clone(),
+                file,
+                api,
+            }
+        }
+
+        pub fn md(&self) -> &ModelDescription {
+            &self.file.description
+        }
+
+        /// A Co-Simulation instance.
+        pub fn instance(&self) -> Inst<'_> {
+            self.instance_with_token(&self.md().guid.clone())
+                .expect("instantiate")
+        }
+
+        pub fn instance_with_token(&self, token: &str) -> Option<Inst<'_>> {
+            let log = Box::new(LogSink::default());
+            let name = CString::new(format!("{}-test3", self.name)).unwrap();
+            let token = CString::new(token).unwrap();
+            let res = CString::new(self.file.resource_uri()).unwrap();
+            let f = self.api.instantiate_co_simulation.expect("CS");
+            let c = unsafe {
+                f(
+                    name.as_ptr(),
+                    token.as_ptr(),
+                    res.as_ptr(),
+                    0,
+                    0,
+                    0,
+                    0,
+                    std::ptr::null(),
+                    0,
+                    environment(&log),
+                    Some(log_message),
+                    None,
+                )
+            };
+            (!c.is_null()).then(|| Inst { fmu: self, c, log })
+        }
+
+        pub fn vrs(&self, causality: &str, variability: Option<&str>, ty: Type) -> Vec<u32> {
+            self.md()
+                .model_variables
+                .variables
+                .iter()
+                .filter(|v| {
+                    v.causality == causality
+                        && variability.is_none_or(|x| v.variability == x)
+                        && v.ty() == ty
+                        && !v.is_input_derivative()
+                })
+                .map(|v| v.value_reference)
+                .collect()
+        }
+
+        pub fn step_size(&self) -> f64 {
+            self.md()
+                .default_experiment
+                .as_ref()
+                .and_then(|e| e.step_size)
+                .unwrap_or(1e-3)
+        }
+
+        pub fn outputs(&self) -> Vec<u32> {
+            self.vrs("output", None, Type::Real)
+        }
+    }
+
+    pub struct Inst<'a> {
+        pub fmu: &'a Loaded,
+        pub c: fmi3Instance,
+        pub log: Box<LogSink>,
+    }
+
+    // An instance is used by one thread at a time (FMI 3.0 allows any thread).
+    unsafe impl Send for Inst<'_> {}
+
+    impl Inst<'_> {
+        pub fn api(&self) -> &Api {
+            &self.fmu.api
+        }
+
+        /// Enter + exit initialisation at t = 0 (FMI 3.0 passes the experiment on entering).
+        pub fn init(&self) -> fmi3Status {
+            unsafe {
+                let s = (self.api().enter_initialization_mode)(self.c, 0, 0.0, 0.0, 0, 0.0);
+                if s != FMI3_OK {
+                    return s;
+                }
+                (self.api().exit_initialization_mode)(self.c)
+            }
+        }
+
+        pub fn get(&self, vrs: &[u32]) -> (fmi3Status, Vec<f64>) {
+            let mut out = vec![0.0; vrs.len()];
+            let s = unsafe {
+                (self.api().get_float64)(
+                    self.c,
+                    vrs.as_ptr(),
+                    vrs.len(),
+                    out.as_mut_ptr(),
+                    out.len(),
+                )
+            };
+            (s, out)
+        }
+
+        pub fn set(&self, vrs: &[u32], vals: &[f64]) -> fmi3Status {
+            unsafe {
+                (self.api().set_float64)(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr(), vals.len())
+            }
+        }
+
+        pub fn step(&self, t: f64, h: f64) -> fmi3Status {
+            let (mut e, mut term, mut early, mut last) = (0, 0, 0, 0.0);
+            let f = self.api().do_step.expect("fmi3DoStep");
+            unsafe { f(self.c, t, h, 1, &mut e, &mut term, &mut early, &mut last) }
+        }
+
+        /// Runs `n` steps of `h` from `t0`, returning all outputs after each step.
+        pub fn run(&self, t0: f64, h: f64, n: usize) -> Vec<Vec<f64>> {
+            let outs = self.fmu.outputs();
+            (0..n)
+                .map(|k| {
+                    assert_eq!(
+                        self.step(t0 + k as f64 * h, h),
+                        FMI3_OK,
+                        "{}: fmi3DoStep {k}: {:?}",
+                        self.fmu.name,
+                        self.last_error()
+                    );
+                    self.get(&outs).1
+                })
+                .collect()
+        }
+
+        pub fn last_error(&self) -> Option<String> {
+            self.log
+                .messages
+                .lock()
+                .unwrap()
+                .iter()
+                .rev()
+                .find(|m| m.status == FMI3_ERROR)
+                .map(|m| m.message.clone())
+        }
+    }
+
+    impl Drop for Inst<'_> {
+        fn drop(&mut self) {
+            unsafe { (self.fmu.api.free_instance)(self.c) }
+        }
+    }
+}

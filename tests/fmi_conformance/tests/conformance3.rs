@@ -1,0 +1,232 @@
+//! FMI 3.0 conformance of every FMU in dist/fmi3, through its C ABI as any importer sees it, as
+//! `conformance.rs` does for FMI 2.0: illegal call sequences and bad arguments are refused with
+//! fmi3Error and a logged message naming the FMI 3.0 function, FMU state round-trips exactly
+//! (also serialised; an FMI 2.0 state is refused), instances are independent across threads,
+//! forged handles are refused. Memory: `memory3.rs`.
+
+use drillcosim::model_description::Type;
+use fmi_conformance::fmi3::{all_fmus, Inst, Loaded};
+use fmu_runtime::abi3::*;
+
+fn refused(inst: &Inst, status: fmi3Status, needle: &str) {
+    assert_eq!(
+        status, FMI3_ERROR,
+        "{}: expected fmi3Error for {needle}",
+        inst.fmu.name
+    );
+    let msg = inst.last_error().unwrap_or_default();
+    assert!(
+        msg.contains(needle),
+        "{}: logged {msg:?}, expected it to mention {needle:?}",
+        inst.fmu.name
+    );
+}
+
+#[test]
+fn illegal_call_sequences_are_refused() {
+    for f in all_fmus() {
+        let outs = f.outputs();
+        let i = f.instance();
+        let a = &f.api;
+        refused(&i, i.step(0.0, 0.01), "fmi3DoStep");
+        unsafe {
+            refused(
+                &i,
+                (a.exit_initialization_mode)(i.c),
+                "fmi3ExitInitializationMode",
+            );
+        }
+        assert_eq!(i.init(), FMI3_OK, "{}: {:?}", f.name, i.last_error());
+        unsafe {
+            refused(
+                &i,
+                (a.enter_initialization_mode)(i.c, 0, 0.0, 0.0, 0, 0.0),
+                "fmi3EnterInitializationMode",
+            );
+            refused(
+                &i,
+                (a.exit_initialization_mode)(i.c),
+                "fmi3ExitInitializationMode",
+            );
+            let x = [0.0];
+            refused(
+                &i,
+                (a.set_continuous_states.expect("ME function"))(i.c, x.as_ptr(), 1),
+                "fmi3SetContinuousStates",
+            );
+        }
+        let fixed = f.vrs("parameter", Some("fixed"), Type::Real);
+        if let Some(&p) = fixed.first() {
+            let (_, v) = i.get(&[p]);
+            refused(&i, i.set(&[p], &v), "cannot be set");
+        }
+        refused(&i, i.set(&outs[..1], &[0.0]), "cannot be set");
+        // nValues must match: all variables are scalars.
+        let mut two = [0.0; 2];
+        unsafe {
+            refused(
+                &i,
+                (a.get_float64)(i.c, outs.as_ptr(), 1, two.as_mut_ptr(), 2),
+                "nValues",
+            );
+        }
+        assert_eq!(i.step(0.0, f.step_size()), FMI3_OK, "{}", f.name);
+        refused(&i, i.step(5.0, 0.01), "currentCommunicationPoint");
+        refused(&i, i.step(f.step_size(), -1.0), "step size");
+        unsafe { assert_eq!((a.terminate)(i.c), FMI3_OK) };
+        refused(&i, i.step(f.step_size(), 0.01), "fmi3DoStep");
+    }
+}
+
+#[test]
+fn a_wrong_token_is_refused_at_instantiation() {
+    for f in all_fmus() {
+        assert!(
+            f.instance_with_token("{not-the-token}").is_none(),
+            "{}",
+            f.name
+        );
+        // The FMI 2.0 GUID is not the FMI 3.0 token: the two descriptions differ.
+        let fmi2 = fmi_conformance::dist().join(format!("{}.fmu", f.name));
+        let guid = fmi_conformance::Loaded::open(&fmi2).md().guid.clone();
+        assert_ne!(guid, f.md().guid);
+        assert!(f.instance_with_token(&guid).is_none(), "{}", f.name);
+    }
+}
+
+/// Runs 50 steps, saves, runs 50 more (the reference), restores and repeats them.
+fn state_round_trip(f: &Loaded) {
+    let h = f.step_size();
+    let a = &f.api;
+    let i = f.instance();
+    assert_eq!(i.init(), FMI3_OK);
+    i.run(0.0, h, 50);
+    let mut state: fmi3FMUState = std::ptr::null_mut();
+    unsafe {
+        assert_eq!((a.get_fmu_state.unwrap())(i.c, &mut state), FMI3_OK);
+        let reference = i.run(50.0 * h, h, 50);
+        assert_eq!((a.set_fmu_state.unwrap())(i.c, state), FMI3_OK);
+        assert_eq!(i.run(50.0 * h, h, 50), reference, "{}: rollback", f.name);
+        let mut size = 0usize;
+        assert_eq!(
+            (a.serialized_fmu_state_size.unwrap())(i.c, state, &mut size),
+            FMI3_OK
+        );
+        let mut buf = vec![0u8; size];
+        assert_eq!(
+            (a.serialize_fmu_state.unwrap())(i.c, state, buf.as_mut_ptr(), size),
+            FMI3_OK
+        );
+        refused(
+            &i,
+            (a.serialize_fmu_state.unwrap())(i.c, state, buf.as_mut_ptr(), size - 1),
+            "buffer",
+        );
+        assert_eq!((a.free_fmu_state.unwrap())(i.c, &mut state), FMI3_OK);
+        assert!(state.is_null());
+        let j = f.instance();
+        assert_eq!(j.init(), FMI3_OK);
+        let mut back: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(
+            (a.deserialize_fmu_state.unwrap())(j.c, buf.as_ptr(), size, &mut back),
+            FMI3_OK
+        );
+        assert_eq!((a.set_fmu_state.unwrap())(j.c, back), FMI3_OK);
+        assert_eq!(
+            j.run(50.0 * h, h, 50),
+            reference,
+            "{}: deserialized",
+            f.name
+        );
+        // Restoring a freed state is refused, not a use after free.
+        let freed = back;
+        assert_eq!((a.free_fmu_state.unwrap())(j.c, &mut back), FMI3_OK);
+        refused(&j, (a.set_fmu_state.unwrap())(j.c, freed), "freed");
+    }
+}
+
+#[test]
+fn fmu_state_round_trips_exactly() {
+    for f in all_fmus() {
+        state_round_trip(&f);
+    }
+}
+
+#[test]
+fn an_fmi2_serialized_state_is_refused_by_fmi3() {
+    for f in all_fmus() {
+        let fmi2 =
+            fmi_conformance::Loaded::open(&fmi_conformance::dist().join(format!("{}.fmu", f.name)));
+        let i2 = fmi2.instance(fmu_runtime::abi::FMI2_CO_SIMULATION);
+        assert_eq!(i2.init(), fmu_runtime::abi::FMI2_OK);
+        let bytes = unsafe {
+            let a = &fmi2.api;
+            let mut s: fmu_runtime::abi::fmi2FMUstate = std::ptr::null_mut();
+            (a.get_fmu_state)(i2.c, &mut s);
+            let mut n = 0;
+            (a.serialized_fmu_state_size)(i2.c, s, &mut n);
+            let mut buf = vec![0u8; n];
+            (a.serialize_fmu_state)(i2.c, s, buf.as_mut_ptr() as *mut _, n);
+            (a.free_fmu_state)(i2.c, &mut s);
+            buf
+        };
+        let i = f.instance();
+        assert_eq!(i.init(), FMI3_OK);
+        let mut s: fmi3FMUState = std::ptr::null_mut();
+        let status = unsafe {
+            (f.api.deserialize_fmu_state.unwrap())(i.c, bytes.as_ptr(), bytes.len(), &mut s)
+        };
+        refused(&i, status, "fmi3DeserializeFMUState");
+        assert!(s.is_null());
+    }
+}
+
+#[test]
+fn instances_in_two_threads_match_one_alone() {
+    for f in all_fmus() {
+        let h = f.step_size();
+        let alone = {
+            let i = f.instance();
+            assert_eq!(i.init(), FMI3_OK);
+            i.run(0.0, h, 300)
+        };
+        let results: Vec<Vec<Vec<f64>>> = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..2)
+                .map(|_| {
+                    s.spawn(|| {
+                        let i = f.instance();
+                        assert_eq!(i.init(), FMI3_OK);
+                        i.run(0.0, h, 300)
+                    })
+                })
+                .collect();
+            handles.into_iter().map(|t| t.join().unwrap()).collect()
+        });
+        for r in results {
+            assert_eq!(r, alone, "{}: a threaded instance differs", f.name);
+        }
+    }
+}
+
+#[test]
+fn forged_and_freed_instances_are_refused() {
+    for f in all_fmus() {
+        let a = &f.api;
+        let mut forged = [0u64; 64];
+        let p = forged.as_mut_ptr() as fmi3Instance;
+        unsafe {
+            assert_eq!((a.exit_initialization_mode)(p), FMI3_ERROR, "{}", f.name);
+            let (mut e, mut t, mut r, mut l) = (0, 0, 0, 0.0);
+            assert_eq!(
+                (a.do_step.unwrap())(p, 0.0, 0.1, 0, &mut e, &mut t, &mut r, &mut l),
+                FMI3_ERROR
+            );
+            (a.free_instance)(p); // ignored, not freed
+        }
+        assert!(
+            forged.iter().all(|&x| x == 0),
+            "{}: the forged block was written",
+            f.name
+        );
+    }
+}
