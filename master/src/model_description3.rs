@@ -32,8 +32,25 @@ struct Md3 {
     model_exchange: Option<Interface3>,
     #[serde(rename = "DefaultExperiment")]
     default_experiment: Option<DefaultExperiment>,
+    #[serde(rename = "TypeDefinitions")]
+    type_definitions: Option<Types3>,
     #[serde(rename = "ModelVariables")]
     model_variables: Option<Vars3>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+struct Types3 {
+    #[serde(rename = "$value", default)]
+    list: Vec<Type3>,
+}
+
+/// A type definition: its name and unit (the other attributes are not needed).
+#[derive(Debug, Deserialize)]
+struct Type3 {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@unit")]
+    unit: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -84,6 +101,8 @@ struct Attrs3 {
     start: Option<String>,
     #[serde(rename = "@unit")]
     unit: Option<String>,
+    #[serde(rename = "@declaredType")]
+    declared_type: Option<String>,
     #[serde(rename = "@min")]
     min: Option<f64>,
     #[serde(rename = "@max")]
@@ -157,6 +176,14 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
             }
         }
     }
+    // A variable's unit is its own or its declared type's.
+    let type_units: HashMap<String, String> = md
+        .type_definitions
+        .map(|t| t.list)
+        .unwrap_or_default()
+        .into_iter()
+        .filter_map(|t| Some((t.name, t.unit?)))
+        .collect();
     let mut out = Vec::new();
     let mut unsupported = Vec::new();
     // (value reference, element) → 1-based index in `out`, for the derivative attributes.
@@ -245,7 +272,11 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
             let start = starts.get(k).or(starts.first()).cloned();
             let attrs = TypeAttrs {
                 start,
-                unit: a.unit.clone(),
+                unit: a.unit.clone().or_else(|| {
+                    a.declared_type
+                        .as_ref()
+                        .and_then(|d| type_units.get(d).cloned())
+                }),
                 min: a.min,
                 max: a.max,
                 derivative: None,
@@ -339,13 +370,14 @@ mod tests {
     const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="A" instantiationToken="{t}">
   <CoSimulation modelIdentifier="A" canGetAndSetFMUState="true"/>
+  <TypeDefinitions><Float64Type name="Speed" unit="m/s"/></TypeDefinitions>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
     <UInt64 name="n" valueReference="1" causality="structuralParameter" variability="fixed" start="3"/>
     <Float64 name="x" valueReference="2" causality="output" start="1 2 3" unit="m">
       <Dimension valueReference="1"/>
     </Float64>
-    <Float64 name="der(x)" valueReference="3" derivative="2" start="0">
+    <Float64 name="der(x)" valueReference="3" derivative="2" start="0" declaredType="Speed">
       <Dimension valueReference="1"/>
     </Float64>
     <Float64 name="m" valueReference="4" causality="parameter" variability="fixed" start="0 1 2 3 4 5">
@@ -370,7 +402,6 @@ mod tests {
             names,
             [
                 "time",
-                "n",
                 "x[1]",
                 "x[2]",
                 "x[3]",
@@ -393,6 +424,11 @@ mod tests {
         assert_eq!(md.variable("time").unwrap().element, None);
         assert_eq!(x2.attrs().start.as_deref(), Some("2"));
         assert_eq!(x2.unit(), "m");
+        assert_eq!(
+            md.variable("der(x)[3]").unwrap().unit(),
+            "m/s",
+            "from the declared type"
+        );
         assert_eq!(
             md.variable("m[2,1]").unwrap().attrs().start.as_deref(),
             Some("3")

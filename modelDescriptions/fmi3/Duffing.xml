@@ -1,10 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Duffing" instantiationToken="{69645cc7-69e3-6f5d-b036-df94a3a5b9a8}" description="Forced damped Duffing oscillator x'' + delta x' + alpha x + beta x^3 = F cos(phi), phi' = omega: the bistable reference of continuation sweeps" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Duffing" instantiationToken="{980523bf-c571-791c-bf16-7aae69971441}" description="Forced damped Duffing oscillator x'' + delta x' + alpha x + beta x^3 = F cos(phi), phi' = omega: the bistable reference of continuation sweeps" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Duffing" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <CoSimulation modelIdentifier="Duffing" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false" providesIntermediateUpdate="false" recommendedIntermediateInputSmoothness="1" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="s" unit="s"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: illegal calls, bad values, solver failures"/>
     <Category name="logStatusWarning" description="Warnings"/>
@@ -13,7 +16,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="100.0" tolerance="1e-8" stepSize="0.05"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="delta" valueReference="1" description="Damping delta (x'' + delta x' + ...). Default 0.1: a 5 % damping ratio, a wide bistable band" causality="parameter" variability="fixed" start="0.1" min="0.0" max="1000.0"/>
     <Float64 name="alpha" valueReference="2" description="Linear stiffness alpha (natural frequency sqrt(alpha)). Default 1" causality="parameter" variability="fixed" start="1.0" min="-1000.0" max="1000.0"/>
     <Float64 name="beta" valueReference="3" description="Cubic stiffness beta (&gt; 0 hardening). Default 1" causality="parameter" variability="fixed" start="1.0" min="-1000.0" max="1000.0"/>

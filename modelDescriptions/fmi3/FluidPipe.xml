@@ -1,10 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FluidPipe" instantiationToken="{1fa5c95e-f083-34d8-918e-21c1ef9495dd}" description="Simply supported pipe conveying pulsating fluid, N-mode Galerkin model (seed 001, eqs 5-13). Dimensionless: time is tau = t sqrt(EI/(m_f + m_d))/l^2" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FluidPipe" instantiationToken="{c1e03dfa-c5b4-d024-fcfd-1170f96f5fcc}" description="Simply supported pipe conveying pulsating fluid, N-mode Galerkin model (seed 001, eqs 5-13). Dimensionless: time is tau = t sqrt(EI/(m_f + m_d))/l^2" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="FluidPipe" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <CoSimulation modelIdentifier="FluidPipe" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false" providesIntermediateUpdate="false" recommendedIntermediateInputSmoothness="1" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="s" unit="s"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: illegal calls, bad values, solver failures"/>
     <Category name="logStatusWarning" description="Warnings"/>
@@ -13,7 +16,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="20.0" tolerance="1e-8" stepSize="0.02"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Int32 name="n_modes" valueReference="1" description="Number of Galerkin modes N (structural: fixed per binary, it sets the 2N states; build a variant FMU for another N). Seed 001 uses N = 2" causality="parameter" variability="fixed" start="2" min="2" max="2"/>
     <Float64 name="beta" valueReference="2" description="Mass ratio beta = m_f/(m_f + m_d) (eq 4). Default 0.06: seed Table 1 densities with d_in = 76.8 mm, d_out = 127 mm (the table prints d1 &gt; d2)" causality="parameter" variability="fixed" start="0.06" min="0.0" max="1.0"/>
     <Float64 name="alpha" valueReference="3" description="Dimensionless Kelvin-Voigt damping alpha (eq 4). Default 0.005: chosen, the seed gives no value" causality="parameter" variability="fixed" start="0.005" min="0.0" max="1.0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TorsionChain" instantiationToken="{a540a019-b4a0-59bc-ecc7-8229803ec40e}" description="Lumped torsional drill string: top drive, p elements, BHA (seed 002, eqs 3-10)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TorsionChain" instantiationToken="{a3b7cd8f-2eb6-d508-8c86-4baeeedcc771}" description="Lumped torsional drill string: top drive, p elements, BHA (seed 002, eqs 3-10)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="TorsionChain" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <CoSimulation modelIdentifier="TorsionChain" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false" providesIntermediateUpdate="false" recommendedIntermediateInputSmoothness="1" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <UnitDefinitions>
@@ -15,6 +15,19 @@
     <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="J" unit="J"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="N.m.s/rad" unit="N.m.s/rad"/>
+    <Float64Type name="N.m/rad" unit="N.m/rad"/>
+    <Float64Type name="N.m/s" unit="N.m/s"/>
+    <Float64Type name="W" unit="W"/>
+    <Float64Type name="kg.m2" unit="kg.m2"/>
+    <Float64Type name="rad" unit="rad"/>
+    <Float64Type name="rad/s" unit="rad/s"/>
+    <Float64Type name="rad/s2" unit="rad/s2"/>
+    <Float64Type name="s" unit="s"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: illegal calls, bad values, solver failures"/>
     <Category name="logStatusWarning" description="Warnings"/>
@@ -23,57 +36,57 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="60.0" tolerance="1e-8" stepSize="0.02"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Int32 name="p" valueReference="1" description="Number of string elements p (structural: fixed in this binary, seed 002 uses p = 4)" causality="parameter" variability="fixed" start="4" min="4" max="4"/>
     <Int32 name="params" valueReference="2" description="Parameter set: 0 = the values of J_s ... c_top below (defaults: seed 002 Table 2, laboratory scale); 1 = field scale (5-in pipe, 3000 m + 8-in collars, 200 m; README), which replaces J_s ... c_top (their values are overwritten with the ones used)" causality="parameter" variability="fixed" start="0" min="0" max="1"/>
     <Int32 name="init_mode" valueReference="3" description="Initial state: 0 = static twist shape of initial_twist at initial_speed (phi_b = 0; overwrites the states' start values); 1 = the states' start values as set" causality="parameter" variability="fixed" start="0" min="0" max="1"/>
-    <Float64 name="J_s" valueReference="4" description="Top-drive inertia J_s (Table 2)" causality="parameter" variability="fixed" start="0.518" unit="kg.m2" min="1e-9" max="1000000000.0"/>
-    <Float64 name="J" valueReference="5" description="Inertia of one string element J (Table 2)" causality="parameter" variability="fixed" start="0.025" unit="kg.m2" min="1e-9" max="1000000000.0"/>
-    <Float64 name="K_t" valueReference="6" description="Stiffness K_t of the top-drive/element and element/element links (Table 2)" causality="parameter" variability="fixed" start="0.073" unit="N.m/rad" min="1e-9" max="1000000000000.0"/>
-    <Float64 name="C_t" valueReference="7" description="Damping C_t of the K_t links (Table 2)" causality="parameter" variability="fixed" start="0.0001" unit="N.m.s/rad" min="0.0" max="1000000000000.0"/>
-    <Float64 name="J_b" valueReference="8" description="BHA inertia J_b (Table 2)" causality="parameter" variability="fixed" start="0.0318" unit="kg.m2" min="1e-9" max="1000000000.0"/>
-    <Float64 name="K_b" valueReference="9" description="Stiffness K_b of the element-p/BHA link (Table 2)" causality="parameter" variability="fixed" start="0.073" unit="N.m/rad" min="1e-9" max="1000000000000.0"/>
-    <Float64 name="C_b" valueReference="10" description="Damping C_b of the K_b link (Table 2)" causality="parameter" variability="fixed" start="0.01" unit="N.m.s/rad" min="0.0" max="1000000000000.0"/>
-    <Float64 name="c_bha" valueReference="11" description="BHA viscous damping to ground (added, MODELS.md; eq 12 puts C_b there)" causality="parameter" variability="fixed" start="0.01" unit="N.m.s/rad" min="0.0" max="1000000000000.0"/>
-    <Float64 name="c_top" valueReference="12" description="Top-drive viscous damping to ground (eq 12 implies C_t; 0 for eqs 3-10 literally)" causality="parameter" variability="fixed" start="0.0001" unit="N.m.s/rad" min="0.0" max="1000000000000.0"/>
-    <Float64 name="initial_twist" valueReference="13" description="Initial twist phi_s - phi_b, spread over the links with equal link torque (phi_b = 0)" causality="parameter" variability="fixed" start="1.0" unit="rad" min="-1000000.0" max="1000000.0"/>
-    <Float64 name="initial_speed" valueReference="14" description="Initial common speed of all bodies" causality="parameter" variability="fixed" start="0.0" unit="rad/s" min="-1000000.0" max="1000000.0"/>
-    <Float64 name="T_drive" valueReference="15" description="Top-drive torque on J_s (eq 3)" causality="input" variability="continuous" start="0.0" unit="N.m"/>
-    <Float64 name="T_bit" valueReference="16" description="Rock torque on the BHA (eq 5; resisting =&gt; negative for omega &gt; 0)" causality="input" variability="continuous" start="0.0" unit="N.m"/>
-    <Float64 name="T_Y" valueReference="17" description="RSS pad friction torque on the BHA (eq 5, from RssActuator)" causality="input" variability="continuous" start="0.0" unit="N.m"/>
-    <Float64 name="phi_s" valueReference="18" description="Top-drive angle (start used when init_mode = 1)" causality="output" variability="continuous" initial="exact" start="0.0" unit="rad"/>
-    <Float64 name="Omega" valueReference="19" description="Top-drive speed Omega (start used when init_mode = 1)" causality="output" variability="continuous" initial="exact" start="0.0" unit="rad/s"/>
-    <Float64 name="phi_b" valueReference="20" description="BHA angle (start used when init_mode = 1)" causality="output" variability="continuous" initial="exact" start="0.0" unit="rad"/>
-    <Float64 name="omega" valueReference="21" description="BHA speed omega (start used when init_mode = 1)" causality="output" variability="continuous" initial="exact" start="0.0" unit="rad/s"/>
-    <Float64 name="der(phi_s)" valueReference="22" description="Derivative of phi_s" causality="local" variability="continuous" initial="calculated" derivative="18" unit="rad/s"/>
-    <Float64 name="der(Omega)" valueReference="23" description="Top-drive angular acceleration" causality="local" variability="continuous" initial="calculated" derivative="19" unit="rad/s2"/>
-    <Float64 name="der(phi_b)" valueReference="24" description="Derivative of phi_b" causality="local" variability="continuous" initial="calculated" derivative="20" unit="rad/s"/>
-    <Float64 name="der(omega)" valueReference="25" description="BHA angular acceleration" causality="local" variability="continuous" initial="calculated" derivative="21" unit="rad/s2"/>
-    <Float64 name="twist" valueReference="26" description="Total twist phi_s - phi_b" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="T_link" valueReference="27" description="Torque of the K_b/C_b link on the BHA" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="E_kin" valueReference="28" description="Kinetic energy of all bodies" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="E_pot" valueReference="29" description="Potential energy of all links" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="P_diss" valueReference="30" description="Power dissipated by the link dashpots and the ground damping" causality="output" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="P_in" valueReference="31" description="Power of the external torques, T_drive Omega + (T_Y + T_bit) omega" causality="output" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="phi_1" valueReference="32" description="Angle of string element 1 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" unit="rad"/>
-    <Float64 name="omega_1" valueReference="33" description="Speed of string element 1 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" unit="rad/s"/>
-    <Float64 name="phi_2" valueReference="34" description="Angle of string element 2 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" unit="rad"/>
-    <Float64 name="omega_2" valueReference="35" description="Speed of string element 2 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" unit="rad/s"/>
-    <Float64 name="phi_3" valueReference="36" description="Angle of string element 3 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" unit="rad"/>
-    <Float64 name="omega_3" valueReference="37" description="Speed of string element 3 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" unit="rad/s"/>
-    <Float64 name="phi_4" valueReference="38" description="Angle of string element 4 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" unit="rad"/>
-    <Float64 name="omega_4" valueReference="39" description="Speed of string element 4 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" unit="rad/s"/>
-    <Float64 name="der(phi_1)" valueReference="40" description="Derivative of phi_1" causality="local" variability="continuous" initial="calculated" derivative="32" unit="rad/s"/>
-    <Float64 name="der(omega_1)" valueReference="41" description="Angular acceleration of string element 1" causality="local" variability="continuous" initial="calculated" derivative="33" unit="rad/s2"/>
-    <Float64 name="der(phi_2)" valueReference="42" description="Derivative of phi_2" causality="local" variability="continuous" initial="calculated" derivative="34" unit="rad/s"/>
-    <Float64 name="der(omega_2)" valueReference="43" description="Angular acceleration of string element 2" causality="local" variability="continuous" initial="calculated" derivative="35" unit="rad/s2"/>
-    <Float64 name="der(phi_3)" valueReference="44" description="Derivative of phi_3" causality="local" variability="continuous" initial="calculated" derivative="36" unit="rad/s"/>
-    <Float64 name="der(omega_3)" valueReference="45" description="Angular acceleration of string element 3" causality="local" variability="continuous" initial="calculated" derivative="37" unit="rad/s2"/>
-    <Float64 name="der(phi_4)" valueReference="46" description="Derivative of phi_4" causality="local" variability="continuous" initial="calculated" derivative="38" unit="rad/s"/>
-    <Float64 name="der(omega_4)" valueReference="47" description="Angular acceleration of string element 4" causality="local" variability="continuous" initial="calculated" derivative="39" unit="rad/s2"/>
-    <Float64 name="der(T_drive)" valueReference="48" description="Time derivative of T_drive over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="15" unit="N.m/s"/>
-    <Float64 name="der(T_bit)" valueReference="49" description="Time derivative of T_bit over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="16" unit="N.m/s"/>
-    <Float64 name="der(T_Y)" valueReference="50" description="Time derivative of T_Y over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="17" unit="N.m/s"/>
+    <Float64 name="J_s" valueReference="4" description="Top-drive inertia J_s (Table 2)" causality="parameter" variability="fixed" start="0.518" declaredType="kg.m2" min="1e-9" max="1000000000.0"/>
+    <Float64 name="J" valueReference="5" description="Inertia of one string element J (Table 2)" causality="parameter" variability="fixed" start="0.025" declaredType="kg.m2" min="1e-9" max="1000000000.0"/>
+    <Float64 name="K_t" valueReference="6" description="Stiffness K_t of the top-drive/element and element/element links (Table 2)" causality="parameter" variability="fixed" start="0.073" declaredType="N.m/rad" min="1e-9" max="1000000000000.0"/>
+    <Float64 name="C_t" valueReference="7" description="Damping C_t of the K_t links (Table 2)" causality="parameter" variability="fixed" start="0.0001" declaredType="N.m.s/rad" min="0.0" max="1000000000000.0"/>
+    <Float64 name="J_b" valueReference="8" description="BHA inertia J_b (Table 2)" causality="parameter" variability="fixed" start="0.0318" declaredType="kg.m2" min="1e-9" max="1000000000.0"/>
+    <Float64 name="K_b" valueReference="9" description="Stiffness K_b of the element-p/BHA link (Table 2)" causality="parameter" variability="fixed" start="0.073" declaredType="N.m/rad" min="1e-9" max="1000000000000.0"/>
+    <Float64 name="C_b" valueReference="10" description="Damping C_b of the K_b link (Table 2)" causality="parameter" variability="fixed" start="0.01" declaredType="N.m.s/rad" min="0.0" max="1000000000000.0"/>
+    <Float64 name="c_bha" valueReference="11" description="BHA viscous damping to ground (added, MODELS.md; eq 12 puts C_b there)" causality="parameter" variability="fixed" start="0.01" declaredType="N.m.s/rad" min="0.0" max="1000000000000.0"/>
+    <Float64 name="c_top" valueReference="12" description="Top-drive viscous damping to ground (eq 12 implies C_t; 0 for eqs 3-10 literally)" causality="parameter" variability="fixed" start="0.0001" declaredType="N.m.s/rad" min="0.0" max="1000000000000.0"/>
+    <Float64 name="initial_twist" valueReference="13" description="Initial twist phi_s - phi_b, spread over the links with equal link torque (phi_b = 0)" causality="parameter" variability="fixed" start="1.0" declaredType="rad" min="-1000000.0" max="1000000.0"/>
+    <Float64 name="initial_speed" valueReference="14" description="Initial common speed of all bodies" causality="parameter" variability="fixed" start="0.0" declaredType="rad/s" min="-1000000.0" max="1000000.0"/>
+    <Float64 name="T_drive" valueReference="15" description="Top-drive torque on J_s (eq 3)" causality="input" variability="continuous" start="0.0" declaredType="N.m"/>
+    <Float64 name="T_bit" valueReference="16" description="Rock torque on the BHA (eq 5; resisting =&gt; negative for omega &gt; 0)" causality="input" variability="continuous" start="0.0" declaredType="N.m"/>
+    <Float64 name="T_Y" valueReference="17" description="RSS pad friction torque on the BHA (eq 5, from RssActuator)" causality="input" variability="continuous" start="0.0" declaredType="N.m"/>
+    <Float64 name="phi_s" valueReference="18" description="Top-drive angle (start used when init_mode = 1)" causality="output" variability="continuous" initial="exact" start="0.0" declaredType="rad"/>
+    <Float64 name="Omega" valueReference="19" description="Top-drive speed Omega (start used when init_mode = 1)" causality="output" variability="continuous" initial="exact" start="0.0" declaredType="rad/s"/>
+    <Float64 name="phi_b" valueReference="20" description="BHA angle (start used when init_mode = 1)" causality="output" variability="continuous" initial="exact" start="0.0" declaredType="rad"/>
+    <Float64 name="omega" valueReference="21" description="BHA speed omega (start used when init_mode = 1)" causality="output" variability="continuous" initial="exact" start="0.0" declaredType="rad/s"/>
+    <Float64 name="der(phi_s)" valueReference="22" description="Derivative of phi_s" causality="local" variability="continuous" initial="calculated" derivative="18" declaredType="rad/s"/>
+    <Float64 name="der(Omega)" valueReference="23" description="Top-drive angular acceleration" causality="local" variability="continuous" initial="calculated" derivative="19" declaredType="rad/s2"/>
+    <Float64 name="der(phi_b)" valueReference="24" description="Derivative of phi_b" causality="local" variability="continuous" initial="calculated" derivative="20" declaredType="rad/s"/>
+    <Float64 name="der(omega)" valueReference="25" description="BHA angular acceleration" causality="local" variability="continuous" initial="calculated" derivative="21" declaredType="rad/s2"/>
+    <Float64 name="twist" valueReference="26" description="Total twist phi_s - phi_b" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="T_link" valueReference="27" description="Torque of the K_b/C_b link on the BHA" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="E_kin" valueReference="28" description="Kinetic energy of all bodies" causality="output" variability="continuous" initial="calculated" declaredType="J"/>
+    <Float64 name="E_pot" valueReference="29" description="Potential energy of all links" causality="output" variability="continuous" initial="calculated" declaredType="J"/>
+    <Float64 name="P_diss" valueReference="30" description="Power dissipated by the link dashpots and the ground damping" causality="output" variability="continuous" initial="calculated" declaredType="W"/>
+    <Float64 name="P_in" valueReference="31" description="Power of the external torques, T_drive Omega + (T_Y + T_bit) omega" causality="output" variability="continuous" initial="calculated" declaredType="W"/>
+    <Float64 name="phi_1" valueReference="32" description="Angle of string element 1 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad"/>
+    <Float64 name="omega_1" valueReference="33" description="Speed of string element 1 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad/s"/>
+    <Float64 name="phi_2" valueReference="34" description="Angle of string element 2 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad"/>
+    <Float64 name="omega_2" valueReference="35" description="Speed of string element 2 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad/s"/>
+    <Float64 name="phi_3" valueReference="36" description="Angle of string element 3 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad"/>
+    <Float64 name="omega_3" valueReference="37" description="Speed of string element 3 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad/s"/>
+    <Float64 name="phi_4" valueReference="38" description="Angle of string element 4 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad"/>
+    <Float64 name="omega_4" valueReference="39" description="Speed of string element 4 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad/s"/>
+    <Float64 name="der(phi_1)" valueReference="40" description="Derivative of phi_1" causality="local" variability="continuous" initial="calculated" derivative="32" declaredType="rad/s"/>
+    <Float64 name="der(omega_1)" valueReference="41" description="Angular acceleration of string element 1" causality="local" variability="continuous" initial="calculated" derivative="33" declaredType="rad/s2"/>
+    <Float64 name="der(phi_2)" valueReference="42" description="Derivative of phi_2" causality="local" variability="continuous" initial="calculated" derivative="34" declaredType="rad/s"/>
+    <Float64 name="der(omega_2)" valueReference="43" description="Angular acceleration of string element 2" causality="local" variability="continuous" initial="calculated" derivative="35" declaredType="rad/s2"/>
+    <Float64 name="der(phi_3)" valueReference="44" description="Derivative of phi_3" causality="local" variability="continuous" initial="calculated" derivative="36" declaredType="rad/s"/>
+    <Float64 name="der(omega_3)" valueReference="45" description="Angular acceleration of string element 3" causality="local" variability="continuous" initial="calculated" derivative="37" declaredType="rad/s2"/>
+    <Float64 name="der(phi_4)" valueReference="46" description="Derivative of phi_4" causality="local" variability="continuous" initial="calculated" derivative="38" declaredType="rad/s"/>
+    <Float64 name="der(omega_4)" valueReference="47" description="Angular acceleration of string element 4" causality="local" variability="continuous" initial="calculated" derivative="39" declaredType="rad/s2"/>
+    <Float64 name="der(T_drive)" valueReference="48" description="Time derivative of T_drive over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="15" declaredType="N.m/s"/>
+    <Float64 name="der(T_bit)" valueReference="49" description="Time derivative of T_bit over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="16" declaredType="N.m/s"/>
+    <Float64 name="der(T_Y)" valueReference="50" description="Time derivative of T_Y over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="17" declaredType="N.m/s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="18"/>

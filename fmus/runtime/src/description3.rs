@@ -127,6 +127,17 @@ fn body(info: &ModelInfo) -> String {
             let _ = writeln!(x, "{}", unit_element(u, ex, factor));
         }
         let _ = writeln!(x, "  </UnitDefinitions>");
+        // One Float64 type per unit, which the variables declare: the unit reaches every
+        // importer, also those whose schema reads units only from type definitions (fmi-rs).
+        let _ = writeln!(x, "  <TypeDefinitions>");
+        for u in &units {
+            let _ = writeln!(
+                x,
+                r#"    <Float64Type name="{u}" unit="{u}"/>"#,
+                u = escape(u)
+            );
+        }
+        let _ = writeln!(x, "  </TypeDefinitions>");
     }
     let _ = writeln!(
         x,
@@ -178,7 +189,7 @@ fn body(info: &ModelInfo) -> String {
                 let _ = write!(x, r#" derivative="{d}""#);
             }
             if !v.unit.is_empty() && v.ty == VarType::Real {
-                let _ = write!(x, r#" unit="{}""#, escape(v.unit));
+                let _ = write!(x, r#" declaredType="{}""#, escape(v.unit));
             }
             let bound = |b: f64| match v.ty {
                 VarType::Real => num(b),
@@ -198,7 +209,7 @@ fn body(info: &ModelInfo) -> String {
         let unit = if u.unit.is_empty() {
             String::new()
         } else {
-            format!(r#" unit="{}""#, escape(&per_second(u.unit)))
+            format!(r#" declaredType="{}""#, escape(&per_second(u.unit)))
         };
         let _ = writeln!(
             x,

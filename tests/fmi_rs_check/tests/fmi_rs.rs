@@ -308,6 +308,21 @@ fn run_cs(imp: &Fmi2Import, s: &Setup) -> Result<Rows, String> {
     let mut rows = Rows::new();
     let mut time = s.start;
     record(&mut cs, time, &mut rows)?;
+    for next in cs_grid(s) {
+        cs.do_step(time, next - time, true)
+            .map_err(|err| format!("do_step at t = {time}: {err:?}"))?;
+        time = next;
+        record(&mut cs, time, &mut rows)?;
+    }
+    Common::terminate(&mut cs).map_err(e("terminate"))?;
+    Ok(rows)
+}
+
+/// The communication points after the start, as fmpy's `simulateCS` steps: start + n·step,
+/// with a last shorter step to the stop time when the FMU takes variable steps.
+fn cs_grid(s: &Setup) -> Vec<f64> {
+    let mut points = Vec::new();
+    let mut time = s.start;
     let mut n: u64 = 0;
     loop {
         if time > s.stop || isclose(time, s.stop) {
@@ -321,15 +336,66 @@ fn run_cs(imp: &Fmi2Import, s: &Setup) -> Result<Rows, String> {
             }
             next = s.stop;
         }
-        cs.do_step(time, next - time, true)
-            .map_err(|err| format!("do_step at t = {time}: {err:?}"))?;
         time = next;
-        record(&mut cs, time, &mut rows)?;
+        points.push(time);
         if isclose(time, next_regular) {
             n += 1;
         }
     }
-    Common::terminate(&mut cs).map_err(e("terminate"))?;
+    points
+}
+
+/// Co-Simulation of an FMI 3.0 FMU through fmi-rs's FMI 3.0 importer on the same grid,
+/// reading the same value references (the FMI 3.0 builds keep the FMI 2.0 ones).
+fn run_cs3(fmu: &Path, s: &Setup) -> Result<Rows, String> {
+    use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model as _, GetSet as _};
+    let imp = import::from_path::<fmi::fmi3::import::Fmi3Import>(fmu)
+        .map_err(|e| format!("fmi-rs cannot import {}: {e}", fmu.display()))?;
+    let e = |what: &'static str| move |err: fmi::fmi3::Fmi3Error| format!("{what}: {err:?}");
+    let mut cs = imp
+        .instantiate_cs("fmi_rs_cs3", false, false, false, false, &[])
+        .map_err(|err| format!("instantiate_cs: {err}"))?;
+    cs.enter_initialization_mode(s.tolerance, s.start, Some(s.stop))
+        .map_err(e("enter_initialization_mode"))?;
+    cs.exit_initialization_mode()
+        .map_err(e("exit_initialization_mode"))?;
+    let mut values = vec![0.0; s.vrs.len()];
+    let mut rows = Rows::new();
+    let mut time = s.start;
+    cs.get_float64(&s.vrs, &mut values)
+        .map_err(e("get_float64"))?;
+    rows.push(
+        std::iter::once(time)
+            .chain(values.iter().copied())
+            .collect(),
+    );
+    for next in cs_grid(s) {
+        let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+        cs.do_step(
+            time,
+            next - time,
+            true,
+            &mut event,
+            &mut terminate,
+            &mut early,
+            &mut last,
+        )
+        .map_err(|err| format!("do_step at t = {time}: {err:?}"))?;
+        if terminate || early {
+            return Err(format!(
+                "fmi3DoStep at t = {time}: terminate {terminate}, early return {early}"
+            ));
+        }
+        time = next;
+        cs.get_float64(&s.vrs, &mut values)
+            .map_err(e("get_float64"))?;
+        rows.push(
+            std::iter::once(time)
+                .chain(values.iter().copied())
+                .collect(),
+        );
+    }
+    cs.terminate().map_err(e("terminate"))?;
     Ok(rows)
 }
 
@@ -582,6 +648,48 @@ fn co_simulation_matches_fmpy_bit_for_bit() {
 #[test]
 fn model_exchange_rk4_matches_fmpy_bit_for_bit() {
     check_all(Mode::Me);
+}
+
+/// Every dist/fmi3 FMU through fmi-rs's FMI 3.0 importer: Co-Simulation of the default
+/// experiment equals, bit for bit, fmi-rs's run of the FMI 2.0 build of the same model (one
+/// binary, one core; only the C ABI differs).
+#[test]
+fn fmi3_co_simulation_matches_the_fmi2_build_bit_for_bit() {
+    let dir3 = repo_root().join("dist/fmi3");
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for (model, _keep, fmu2) in fmus() {
+        let fmu3 = dir3.join(format!("{model}.fmu"));
+        if !fmu3.is_file() {
+            failures.push(format!(
+                "{model}: {} missing (scripts/build_fmus.sh)",
+                fmu3.display()
+            ));
+            continue;
+        }
+        let imp = load(&fmu2).unwrap();
+        let s = setup(imp.model_description());
+        let result = run_cs(&imp, &s).and_then(|two| {
+            let three = run_cs3(&fmu3, &s)?;
+            let d = compare(&three, &two, &s.names)?;
+            println!(
+                "{} {model} FMI 3.0 CS via fmi-rs vs FMI 2.0: {} rows, max {} ULP",
+                if d.max_ulps == 0 { "ok" } else { "FAIL" },
+                d.rows,
+                d.max_ulps
+            );
+            match d.max_ulps {
+                0 => Ok(()),
+                _ => Err(format!("{model}: {}", d.worst)),
+            }
+        });
+        checked += 1;
+        if let Err(e) = result {
+            failures.push(e);
+        }
+    }
+    assert!(checked > 0);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 #[test]
