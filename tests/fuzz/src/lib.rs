@@ -113,30 +113,30 @@ pub fn scenario_corpus() -> Vec<Vec<u8>> {
 
 pub fn model_description_corpus() -> Vec<Vec<u8>> {
     let mut v: Vec<PathBuf> = files(&root().join("modelDescriptions"), "xml");
+    v.extend(files(&root().join("modelDescriptions/fmi3"), "xml"));
     v.push(root().join("master/tests/third_party/modelDescription.xml"));
+    v.push(root().join("master/tests/fmi3_arrays/modelDescription.xml"));
     v.iter().map(|p| std::fs::read(p).unwrap()).collect()
 }
 
 pub fn fmu_corpus() -> Vec<Vec<u8>> {
-    files(&dist(), "fmu")
-        .iter()
-        .map(|p| std::fs::read(p).unwrap())
-        .collect()
+    let mut v = files(&dist(), "fmu");
+    v.extend(files(&dist().with_file_name("fmi3"), "fmu"));
+    v.iter().map(|p| std::fs::read(p).unwrap()).collect()
 }
 
-/// The linux64 binaries inside the shipped FMUs.
+/// The linux64 binaries inside the shipped FMI 2.0 FMUs (the FMI 3.0 ones carry the same).
 pub fn shared_library_corpus() -> Vec<Vec<u8>> {
     fmu_corpus()
         .into_iter()
-        .map(|bytes| {
+        .filter_map(|bytes| {
             let mut z = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
             let name = (0..z.len())
                 .map(|i| z.by_index(i).unwrap().name().unwrap().to_string())
-                .find(|n| n.starts_with("binaries/linux64/"))
-                .unwrap();
+                .find(|n| n.starts_with("binaries/linux64/"))?;
             let mut so = Vec::new();
             std::io::Read::read_to_end(&mut z.by_name(&name).unwrap(), &mut so).unwrap();
-            so
+            Some(so)
         })
         .collect()
 }
