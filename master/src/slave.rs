@@ -254,25 +254,12 @@ impl Slave {
     }
 
     fn last_message(&self) -> String {
-        match self
-            .log
-            .messages
-            .lock()
-            .ok()
-            .and_then(|m| m.last().cloned())
-        {
-            Some(m) => format!(": {}", m.message),
-            None => String::new(),
-        }
+        self.log.last_message()
     }
 
     /// Messages the FMU logged (drained).
     pub fn take_log(&self) -> Vec<crate::fmi2::LogMessage> {
-        self.log
-            .messages
-            .lock()
-            .map(|mut m| std::mem::take(&mut *m))
-            .unwrap_or_default()
+        self.log.take()
     }
 
     fn check(&self, function: &str, status: fmi2Status) -> Result<(), String> {

@@ -143,24 +143,12 @@ impl Slave3 {
     }
 
     fn last_message(&self) -> String {
-        match self
-            .log
-            .messages
-            .lock()
-            .ok()
-            .and_then(|m| m.last().cloned())
-        {
-            Some(m) => format!(": {}", m.message),
-            None => String::new(),
-        }
+        self.log.last_message()
     }
 
+    /// Messages the FMU logged (drained).
     pub fn take_log(&self) -> Vec<LogMessage> {
-        self.log
-            .messages
-            .lock()
-            .map(|mut m| std::mem::take(&mut *m))
-            .unwrap_or_default()
+        self.log.take()
     }
 
     fn check(&self, function: &str, status: fmi3Status) -> Result<(), String> {

@@ -4,14 +4,15 @@
 
 use fmu_runtime::abi::*;
 use std::ffi::{c_char, CStr};
-use std::path::Path;
 use std::sync::Mutex;
 
-macro_rules! api {
-    (required { $( $field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)? ;)* }
+/// A function table: `required` functions must be exported (a missing one is an error naming
+/// it), `optional` ones may be absent. Written once for FMI 2.0 and FMI 3.0 (`crate::fmi3`).
+macro_rules! function_table {
+    ($(#[doc = $doc:literal])*
+     required { $( $field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)? ;)* }
      optional { $( $ofield:ident : $osym:literal => fn($($oarg:ty),*) $(-> $oret:ty)? ;)* }) => {
-        /// The FMI 2.0 functions of one loaded library (kept alive with it). The Model Exchange
-        /// functions are optional: a Co-Simulation-only FMU need not export them.
+        $(#[doc = $doc])*
         pub struct Api {
             $( pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?, )*
             $( pub $ofield: Option<unsafe extern "C" fn($($oarg),*) $(-> $oret)?>, )*
@@ -23,7 +24,7 @@ macro_rules! api {
             ///
             /// # Safety
             /// Loading runs the library's initialisers: only load FMU binaries.
-            pub unsafe fn load(path: &Path) -> Result<Api, String> {
+            pub unsafe fn load(path: &std::path::Path) -> Result<Api, String> {
                 let lib = libloading::Library::new(path)
                     .map_err(|e| format!("{}: cannot load: {e}", path.display()))?;
                 Ok(Api {
@@ -37,8 +38,11 @@ macro_rules! api {
         }
     };
 }
+pub(crate) use function_table;
 
-api! {
+function_table! {
+    /// The FMI 2.0 functions of one loaded library (kept alive with it). The Model Exchange
+    /// functions are optional: a Co-Simulation-only FMU need not export them.
     required {
     get_version: "fmi2GetVersion" => fn() -> *const c_char;
     set_debug_logging: "fmi2SetDebugLogging" => fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status;
@@ -95,7 +99,31 @@ pub struct LogSink {
     pub messages: Mutex<Vec<LogMessage>>,
 }
 
-unsafe fn text(p: fmi2String) -> String {
+impl LogSink {
+    /// ": <the last message>", or "" when nothing was logged: the tail of an error message.
+    pub fn last_message(&self) -> String {
+        match self.messages.lock().ok().and_then(|m| m.last().cloned()) {
+            Some(m) => format!(": {}", m.message),
+            None => String::new(),
+        }
+    }
+
+    /// The messages logged so far (drained).
+    pub fn take(&self) -> Vec<LogMessage> {
+        self.messages
+            .lock()
+            .map(|mut m| std::mem::take(&mut *m))
+            .unwrap_or_default()
+    }
+
+    pub fn push(&self, m: LogMessage) {
+        if let Ok(mut v) = self.messages.lock() {
+            v.push(m);
+        }
+    }
+}
+
+pub(crate) unsafe fn text(p: fmi2String) -> String {
     if p.is_null() {
         String::new()
     } else {
@@ -116,15 +144,11 @@ unsafe extern "C" fn drillcosim_log_sink(
     if env.is_null() {
         return;
     }
-    let sink = &*(env as *const LogSink);
-    let m = LogMessage {
+    (*(env as *const LogSink)).push(LogMessage {
         status,
         category: text(category),
         message: text(text_ptr),
-    };
-    if let Ok(mut v) = sink.messages.lock() {
-        v.push(m);
-    }
+    });
 }
 
 extern "C" {

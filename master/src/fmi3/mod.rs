@@ -2,49 +2,18 @@
 //! the log callback. Raw on purpose, like the FMI 2.0 table: the conformance tests drive illegal
 //! call sequences through it; the master's safe wrapper sits on top.
 
-use crate::fmi2::{LogMessage, LogSink};
+use crate::fmi2::{text, LogMessage, LogSink};
 use fmu_runtime::abi3::*;
-use std::ffi::{c_char, CStr};
-use std::path::Path;
+use std::ffi::c_char;
 
 type I = fmi3Instance;
 type S = fmi3Status;
 type Vr = *const fmi3ValueReference;
 
-macro_rules! api3 {
-    (required { $( $field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)? ;)* }
-     optional { $( $ofield:ident : $osym:literal => fn($($oarg:ty),*) $(-> $oret:ty)? ;)* }) => {
-        /// The FMI 3.0 functions of one loaded library (kept alive with it). Those of one
-        /// interface type only (Model Exchange, Co-Simulation) are optional: an FMU need not
-        /// export what its modelDescription does not declare.
-        pub struct Api {
-            $( pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?, )*
-            $( pub $ofield: Option<unsafe extern "C" fn($($oarg),*) $(-> $oret)?>, )*
-            _lib: libloading::Library,
-        }
-
-        impl Api {
-            /// Loads the library and resolves every function; a missing required one is an
-            /// error naming it.
-            ///
-            /// # Safety
-            /// Loading runs the library's initialisers: only load FMU binaries.
-            pub unsafe fn load(path: &Path) -> Result<Api, String> {
-                let lib = libloading::Library::new(path)
-                    .map_err(|e| format!("{}: cannot load: {e}", path.display()))?;
-                Ok(Api {
-                    $( $field: *lib.get(concat!($sym, "\0").as_bytes()).map_err(|e| {
-                        format!("{}: missing FMI 3.0 function {}: {e}", path.display(), $sym)
-                    })?, )*
-                    $( $ofield: lib.get(concat!($osym, "\0").as_bytes()).ok().map(|f| *f), )*
-                    _lib: lib,
-                })
-            }
-        }
-    };
-}
-
-api3! {
+crate::fmi2::function_table! {
+    /// The FMI 3.0 functions of one loaded library (kept alive with it). Those of one interface
+    /// type only (Model Exchange, Co-Simulation) are optional: an FMU need not export what its
+    /// modelDescription does not declare.
     required {
     get_version: "fmi3GetVersion" => fn() -> *const c_char;
     set_debug_logging: "fmi3SetDebugLogging" => fn(I, fmi3Boolean, usize, *const fmi3String) -> S;
@@ -85,14 +54,6 @@ api3! {
     }
 }
 
-unsafe fn text(p: fmi3String) -> String {
-    if p.is_null() {
-        String::new()
-    } else {
-        CStr::from_ptr(p).to_string_lossy().into_owned()
-    }
-}
-
 /// Receives every message an FMI 3.0 FMU logs. The callback is not variadic in FMI 3.0: the
 /// message is already text.
 ///
@@ -107,15 +68,11 @@ pub unsafe extern "C" fn log_message(
     if env.is_null() {
         return;
     }
-    let sink = &*(env as *const LogSink);
-    let m = LogMessage {
+    (*(env as *const LogSink)).push(LogMessage {
         status,
         category: text(category),
         message: text(message),
-    };
-    if let Ok(mut v) = sink.messages.lock() {
-        v.push(m);
-    }
+    });
 }
 
 /// The instance environment that makes [`log_message`] append to `sink`.

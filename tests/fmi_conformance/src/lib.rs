@@ -12,9 +12,9 @@ pub fn dist() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../dist/fmi2")
 }
 
-/// Every `.fmu` in dist/fmi2 (built by scripts/build_fmus.sh). Panics with the fix if none.
-pub fn all_fmus() -> Vec<Loaded> {
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(dist())
+/// Every `.fmu` in `dir` (built by scripts/build_fmus.sh). Panics with the fix if none.
+pub fn fmu_paths(dir: &std::path::Path) -> Vec<PathBuf> {
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
         .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
         .unwrap_or_default();
     paths.retain(|p| p.extension().is_some_and(|e| e == "fmu"));
@@ -22,9 +22,47 @@ pub fn all_fmus() -> Vec<Loaded> {
     assert!(
         !paths.is_empty(),
         "no FMUs in {}: run scripts/build_fmus.sh",
-        dist().display()
+        dir.display()
     );
-    paths.iter().map(|p| Loaded::open(p)).collect()
+    paths
+}
+
+/// The unpacked FMU and its Co-Simulation binary.
+pub fn unpack(path: &std::path::Path) -> (FmuFile, PathBuf) {
+    let file = FmuFile::open(path).unwrap();
+    let id = file
+        .description
+        .co_simulation
+        .as_ref()
+        .unwrap()
+        .model_identifier
+        .clone();
+    let binary = file.binary(&id).unwrap();
+    (file, binary)
+}
+
+/// Asserts `status` is the error status and that the FMU's last logged error mentions `needle`.
+pub fn assert_refused(
+    fmu: &str,
+    status: i32,
+    error: i32,
+    last_error: Option<String>,
+    needle: &str,
+) {
+    assert_eq!(
+        status, error,
+        "{fmu}: expected an error status for {needle}"
+    );
+    let msg = last_error.unwrap_or_default();
+    assert!(
+        msg.contains(needle),
+        "{fmu}: logged {msg:?}, expected it to mention {needle:?}"
+    );
+}
+
+/// Every `.fmu` in dist/fmi2.
+pub fn all_fmus() -> Vec<Loaded> {
+    fmu_paths(&dist()).iter().map(|p| Loaded::open(p)).collect()
 }
 
 pub struct Loaded {
@@ -35,15 +73,8 @@ pub struct Loaded {
 
 impl Loaded {
     pub fn open(path: &std::path::Path) -> Loaded {
-        let file = FmuFile::open(path).unwrap();
-        let id = file
-            .description
-            .co_simulation
-            .as_ref()
-            .unwrap()
-            .model_identifier
-            .clone();
-        let api = unsafe { Api::load(&file.binary(&id).unwrap()).unwrap() };
+        let (file, binary) = unpack(path);
+        let api = unsafe { Api::load(&binary).unwrap() };
         Loaded {
             name: file.description.model_name.clone(),
             file,
@@ -219,19 +250,12 @@ pub mod fmi3 {
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../dist/fmi3")
     }
 
-    /// Every `.fmu` in dist/fmi3 (built by scripts/build_fmus.sh). Panics with the fix if none.
+    /// Every `.fmu` in dist/fmi3.
     pub fn all_fmus() -> Vec<Loaded> {
-        let mut paths: Vec<PathBuf> = std::fs::read_dir(dist())
-            .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
-            .unwrap_or_default();
-        paths.retain(|p| p.extension().is_some_and(|e| e == "fmu"));
-        paths.sort();
-        assert!(
-            !paths.is_empty(),
-            "no FMUs in {}: run scripts/build_fmus.sh",
-            dist().display()
-        );
-        paths.iter().map(|p| Loaded::open(p)).collect()
+        super::fmu_paths(&dist())
+            .iter()
+            .map(|p| Loaded::open(p))
+            .collect()
     }
 
     pub struct Loaded {
@@ -242,15 +266,8 @@ pub mod fmi3 {
 
     impl Loaded {
         pub fn open(path: &std::path::Path) -> Loaded {
-            let file = FmuFile::open(path).unwrap();
-            let id = file
-                .description
-                .co_simulation
-                .as_ref()
-                .unwrap()
-                .model_identifier
-                .clone();
-            let api = unsafe { Api::load(&file.binary(&id).unwrap()).unwrap() };
+            let (file, binary) = super::unpack(path);
+            let api = unsafe { Api::load(&binary).unwrap() };
             Loaded {
                 name: file.description.model_name.clone(),
                 file,

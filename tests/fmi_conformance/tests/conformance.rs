@@ -7,17 +7,13 @@ use fmi_conformance::{all_fmus, Inst};
 use fmu_runtime::abi::*;
 
 /// Asserts `status` is fmi2Error and that the FMU logged an error mentioning `needle`.
-fn refused(inst: &Inst, status: fmi2Status, needle: &str) {
-    assert_eq!(
-        status, FMI2_ERROR,
-        "{}: expected fmi2Error for {needle}",
-        inst.fmu.name
-    );
-    let msg = inst.last_error().unwrap_or_default();
-    assert!(
-        msg.contains(needle),
-        "{}: logged {msg:?}, expected it to mention {needle:?}",
-        inst.fmu.name
+fn refused(inst: &Inst, status: i32, needle: &str) {
+    fmi_conformance::assert_refused(
+        &inst.fmu.name,
+        status,
+        FMI2_ERROR,
+        inst.last_error(),
+        needle,
     );
 }
 

@@ -8,17 +8,13 @@ use drillcosim::model_description::Type;
 use fmi_conformance::fmi3::{all_fmus, Inst, Loaded};
 use fmu_runtime::abi3::*;
 
-fn refused(inst: &Inst, status: fmi3Status, needle: &str) {
-    assert_eq!(
-        status, FMI3_ERROR,
-        "{}: expected fmi3Error for {needle}",
-        inst.fmu.name
-    );
-    let msg = inst.last_error().unwrap_or_default();
-    assert!(
-        msg.contains(needle),
-        "{}: logged {msg:?}, expected it to mention {needle:?}",
-        inst.fmu.name
+fn refused(inst: &Inst, status: i32, needle: &str) {
+    fmi_conformance::assert_refused(
+        &inst.fmu.name,
+        status,
+        FMI3_ERROR,
+        inst.last_error(),
+        needle,
     );
 }
 
