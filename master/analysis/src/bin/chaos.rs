@@ -5,6 +5,7 @@
 //! ```text
 //! chaos lle --csv FILE --column NAME [--m 10] [--tau 1] [--theiler 0] [--traj-len 20]
 //!           [--fit-range LO:HI | --fit-min-len 5 --fit-tol 0.1] [--dt S] [--max-refs N]
+//!           [--subsample 1]   (align neighbours between samples: a sampled flow)
 //! chaos d2  --csv FILE --column NAME [--m 4] [--tau 1] [--theiler 0] [--max-refs N|all]
 //!           [--radii r1,r2,...] [--tol 0.1] [--min-len 8]
 //! ```
@@ -123,6 +124,7 @@ fn main() {
                 traj_len: parse("traj-len", 20),
                 max_refs: refs(None),
                 fit,
+                subsample: get("subsample").is_some_and(|v| v != "0"),
             };
             let dt = get("dt").map(|_| parsef("dt", 1.0));
             let l = largest_lyapunov(&x, dt, &p);

@@ -201,6 +201,12 @@ pub struct ChaosReport {
     pub stationarity: CrossPrediction,
 }
 
+/// A series whose mean period spans at least this many samples is treated as a sampled flow
+/// (the LLE aligns neighbours between samples, [`LyapParams::subsample`]); a 4-point cubic
+/// interpolates a sinusoid at 10 samples per period to ~1 %. Maps have mean periods of 2–5
+/// samples (Hénon 3.1, logistic 4.0, white noise 4.0).
+pub const FLOW_SAMPLES: f64 = 10.0;
+
 /// The LLE with a divergence horizon grown until the curve saturates (doubling from
 /// max(20, 4 mean periods) up to a quarter of the vectors) and the fit over [`linear_region`].
 pub fn lyapunov_auto(
@@ -226,6 +232,7 @@ pub fn lyapunov_auto(
             traj_len,
             max_refs: Some(5000),
             fit: LyapFit::Range(0, 1),
+            subsample: mean_period >= FLOW_SAMPLES,
         };
         let mut l = largest_lyapunov(x, dt, &p);
         let fit = linear_region(&l.curve, half, min_len, 0.2);

@@ -39,6 +39,9 @@ pub struct LyapParams {
     pub max_refs: Option<usize>,
     /// How to fit the slope.
     pub fit: LyapFit,
+    /// Align each neighbour to its closest approach between samples (a sampled flow; see
+    /// [`largest_lyapunov`]). Off for maps, where samples have no "between".
+    pub subsample: bool,
 }
 
 impl Default for LyapParams {
@@ -53,6 +56,7 @@ impl Default for LyapParams {
                 min_len: 5,
                 rel_tol: 0.1,
             },
+            subsample: false,
         }
     }
 }
@@ -79,6 +83,15 @@ pub struct Lyapunov {
 /// in that same set with |i − j| > `theiler` (Euclidean norm, k-d tree: no distance matrix);
 /// d_i(k) = ‖y_{i+k} − y_{j+k}‖ and the curve is the mean of ln d_i(k) over i. Its slope in the
 /// linear region is λ in 1/sample. Memory O(m·N); time ≈ N log N for low-dimensional data.
+///
+/// With `subsample` the neighbour's trajectory is shifted in time by a fraction s ∈ [−1, 1] of
+/// a sample, to the point of closest approach to y_i (two Gauss–Newton steps on the 4-point
+/// cubic interpolation of the series), and d_i(k) = ‖y_{i+k} − y(j+s+k)‖. On a sampled flow the
+/// nearest *sample* of another pass of the orbit sits up to half a sampling step along the flow
+/// from the closest point; that offset neither grows nor shrinks (the flow direction has
+/// exponent 0), so where it dominates the transverse one (a slowly diverging flow sampled
+/// coarsely, e.g. Rössler at dt = 0.1: offset ~0.5, transverse ~0.03) the curve rises at well
+/// under λ until the transverse part has grown past it, and the fit underestimates λ.
 pub fn largest_lyapunov(x: &[f64], dt: Option<f64>, p: &LyapParams) -> Lyapunov {
     let emb = Embedding::new(x, p.m, p.tau);
     let total = emb.len();
@@ -96,10 +109,27 @@ pub fn largest_lyapunov(x: &[f64], dt: Option<f64>, p: &LyapParams) -> Lyapunov 
             || (vec![0.0f64; l], vec![0usize; l]),
             |(mut s, mut c), &i| {
                 if let Some((j, _)) = tree.nearest(emb.point(i), |j, _| j.abs_diff(i) > p.theiler) {
+                    // Interpolation needs samples j + k + (m−1)τ − 2 … + 2 for every k.
+                    let fits = j >= 2 && j + l + (p.m - 1) * p.tau + 2 < x.len();
+                    let s_off = if p.subsample && fits {
+                        closest_approach(x, emb.point(i), j, p.m, p.tau)
+                    } else {
+                        0.0
+                    };
                     for k in 0..l {
-                        let d = Norm::Euclidean
-                            .reduced(emb.point(i + k), emb.point(j + k), f64::INFINITY)
-                            .sqrt();
+                        let d = if s_off == 0.0 {
+                            Norm::Euclidean
+                                .reduced(emb.point(i + k), emb.point(j + k), f64::INFINITY)
+                                .sqrt()
+                        } else {
+                            let t = (j + k) as f64 + s_off;
+                            emb.point(i + k)
+                                .iter()
+                                .enumerate()
+                                .map(|(c, &a)| (a - cubic(x, t + (c * p.tau) as f64).0).powi(2))
+                                .sum::<f64>()
+                                .sqrt()
+                        };
                         if d > 0.0 {
                             s[k] += d.ln();
                             c[k] += 1;
@@ -138,6 +168,51 @@ pub fn largest_lyapunov(x: &[f64], dt: Option<f64>, p: &LyapParams) -> Lyapunov 
         fit,
         refs: refs.len(),
     }
+}
+
+/// The 4-point (Lagrange) cubic through x[f−1 … f+2], f = ⌊t⌋, at t: value and derivative.
+/// The caller keeps 1 ≤ f and f + 2 < x.len().
+fn cubic(x: &[f64], t: f64) -> (f64, f64) {
+    let f = t.floor();
+    let u = t - f;
+    let f = f as usize;
+    let (a, b, c, d) = (x[f - 1], x[f], x[f + 1], x[f + 2]);
+    // Basis polynomials at nodes −1, 0, 1, 2.
+    let w = [
+        -u * (u - 1.0) * (u - 2.0) / 6.0,
+        (u + 1.0) * (u - 1.0) * (u - 2.0) / 2.0,
+        -(u + 1.0) * u * (u - 2.0) / 2.0,
+        (u + 1.0) * u * (u - 1.0) / 6.0,
+    ];
+    let dw = [
+        -(3.0 * u * u - 6.0 * u + 2.0) / 6.0,
+        (3.0 * u * u - 4.0 * u - 1.0) / 2.0,
+        -(3.0 * u * u - 2.0 * u - 2.0) / 2.0,
+        (3.0 * u * u - 1.0) / 6.0,
+    ];
+    (
+        w[0] * a + w[1] * b + w[2] * c + w[3] * d,
+        dw[0] * a + dw[1] * b + dw[2] * c + dw[3] * d,
+    )
+}
+
+/// The time shift s ∈ [−1, 1] (samples) that brings the delay vector at j + s closest to `yi`:
+/// Gauss–Newton on ‖yi − y(j+s)‖² with the cubic interpolation of each coordinate.
+fn closest_approach(x: &[f64], yi: &[f64], j: usize, m: usize, tau: usize) -> f64 {
+    let mut s = 0.0;
+    for _ in 0..3 {
+        let (mut num, mut den) = (0.0, 0.0);
+        for (c, &a) in yi.iter().enumerate().take(m) {
+            let (v, dv) = cubic(x, (j + c * tau) as f64 + s);
+            num += (a - v) * dv;
+            den += dv * dv;
+        }
+        if den <= 0.0 {
+            break;
+        }
+        s = (s + num / den).clamp(-1.0, 1.0);
+    }
+    s
 }
 
 /// Fits the divergence curve according to `how` (finite points only).
