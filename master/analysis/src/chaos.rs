@@ -6,8 +6,8 @@
 //!   divergence curve, a Theiler window, and a fit over a linear region found automatically or
 //!   given; per sample and per second;
 //! - [`correlation_dimension`]: Grassberger–Procaccia C(r) (eqs 32–33) and D2 (eq 34) over an
-//!   automatically found scaling region (the longest run of radii whose local slope is flat
-//!   within a tolerance), with subsampled reference points;
+//!   automatically found scaling region (of the maximal runs of radii with enough pairs whose
+//!   local slope is flat within a tolerance, the highest), with subsampled reference points;
 //! - [`kaplan_glass`] determinism statistic (and [`kaplan_glass_test`] against a shuffled surrogate), [`cross_prediction`] stationarity test;
 //! - [`zero_one_test`]: the 0–1 test for chaos (quasi-periodic vs chaotic without an embedding);
 //! - [`severity`] I_c = a_rms^1.5 · t_d^0.5 and [`risk_index`] F_r (eq 27).

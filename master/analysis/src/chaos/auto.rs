@@ -18,7 +18,8 @@
 //!   slope (smoothed over about half a mean period) stays within ±`rel_tol` of its mean; the
 //!   early steep part (neighbours turning into the unstable direction) and the plateau both
 //!   fall outside it.
-//! - D2: the Grassberger–Procaccia scaling region at m, and again at m + 2; the dimension is
+//! - D2: the Grassberger–Procaccia scaling region (the highest maximal flat run of local slopes
+//!   over radii with ≥ 1000 pairs) at m, and again at m + 2; the dimension is
 //!   called low when a plateau exists at both and they agree (saturation with m): noise gives
 //!   slopes that follow m.
 

@@ -3,7 +3,7 @@
 //! O(refs · N) at worst and never needs a distance matrix.
 
 use super::embed::Embedding;
-use super::fit::{fit_line, flat_slope_range, local_slopes, LineFit};
+use super::fit::{fit_line, local_slopes, maximal_flat_runs, LineFit};
 use super::kdtree::{KdTree, Norm};
 use rayon::prelude::*;
 
@@ -22,12 +22,16 @@ pub struct D2Params {
     /// Use at most this many reference points (evenly strided); `None` = all vectors
     /// (exact all-pairs sum, as nolds — only for small series).
     pub max_refs: Option<usize>,
-    /// Scaling region: local slopes within ±`rel_tol` of their mean…
+    /// Scaling region: a run of radii (the highest of the maximal such runs, see
+    /// `scaling_region`) whose local slopes stay within ±`rel_tol` of their mean…
     pub rel_tol: f64,
     /// …over at least this many consecutive radii…
     pub min_len: usize,
     /// …using only radii with at least this many pairs counted (statistical floor) and
     /// C(r) ≤ `max_c` (above it the cloud's size, not its dimension, bends the curve).
+    /// Default 1000: between neighbouring default radii (ratio 1.12) about a quarter of the
+    /// pairs are new, so at 1000 pairs the local slope carries ~1/√250 ≈ 6 % counting noise,
+    /// within the 10 % flatness tolerance; at 200 it is ~14 %, and a "flat" run is luck.
     pub min_pairs: u64,
     /// Upper limit on C(r) for the scaling region.
     pub max_c: f64,
@@ -43,7 +47,7 @@ impl Default for D2Params {
             max_refs: Some(2000),
             rel_tol: 0.1,
             min_len: 8,
-            min_pairs: 200,
+            min_pairs: 1000,
             max_c: 0.2,
         }
     }
@@ -148,9 +152,14 @@ pub fn correlation_dimension(x: &[f64], p: &D2Params) -> CorrelationDimension {
     }
 }
 
-/// Local slopes of ln C(ln r) and the scaling region (longest flat stretch) among radii with
-/// enough pairs and C below `max_c`.
-fn scaling_region(
+/// Local slopes of ln C(ln r) and the scaling region among radii with enough pairs and C below
+/// `max_c`: of the maximal flat stretches (none inside another) the one with the largest
+/// fitted slope. What bends a finite record's local slope away from D2 bends it down: the
+/// attractor's extent and folds at large r (Rössler x, m = 4: 1.99 at r ≲ 0.3, 1.76 at r ≈ 1 —
+/// the longest flat stretch spans both and gave 1.82), sparse neighbours at small r in a high
+/// embedding (Lorenz x at m = 5, 20k points: 1.6 for r < 0.3, 2.08 for 0.5–3). A lower plateau
+/// is a crossover, not the dimension.
+pub(crate) fn scaling_region(
     radii: &[f64],
     pairs: &[u64],
     c: &[f64],
@@ -168,16 +177,15 @@ fn scaling_region(
         slope[k] = ls[i];
     }
     let allowed = |i: usize| pairs[ok[i]] >= p.min_pairs && c[ok[i]] <= p.max_c;
-    let fit = flat_slope_range(&ls, p.min_len.max(2), p.rel_tol, allowed)
-        .map(|(lo, hi)| {
-            let f = fit_line(&lr, &lc, lo, hi);
-            LineFit {
-                lo: ok[lo],
-                hi: ok[hi],
-                ..f
-            }
+    let fit = maximal_flat_runs(&ls, p.min_len.max(2), p.rel_tol, allowed)
+        .into_iter()
+        .map(|(lo, hi)| LineFit {
+            lo: ok[lo],
+            hi: ok[hi],
+            ..fit_line(&lr, &lc, lo, hi)
         })
-        .filter(|f| f.slope > 0.0);
+        .filter(|f| f.slope > 0.0)
+        .max_by(|a, b| a.slope.total_cmp(&b.slope));
     (fit, slope)
 }
 

@@ -56,19 +56,17 @@ pub fn local_slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// The longest range `lo ..= hi` (at least `min_len` points, all indices accepted by `allowed`)
-/// over which the local slopes stay within `rel_tol` (relative) of their mean over that range;
-/// ties go to the range with the smaller slope spread. Returns `None` if no range qualifies.
-/// O(n²) in the number of curve points (tens to hundreds), not in the data length.
-pub fn flat_slope_range(
+/// Every range `lo ..= hi` (at least `min_len` points, all indices accepted by `allowed`)
+/// over which the local slopes stay within `rel_tol` (relative) of their mean over that range,
+/// with its relative spread, in order of `lo` then `hi`.
+pub(crate) fn flat_runs(
     slopes: &[f64],
     min_len: usize,
     rel_tol: f64,
     allowed: impl Fn(usize) -> bool,
-) -> Option<(usize, usize)> {
-    let n = slopes.len();
-    let mut best: Option<(usize, usize, f64)> = None;
-    for lo in 0..n {
+) -> Vec<(usize, usize, f64)> {
+    let mut runs = Vec::new();
+    for lo in 0..slopes.len() {
         let (mut s, mut smin, mut smax) = (0.0, f64::INFINITY, f64::NEG_INFINITY);
         for (hi, &v) in slopes.iter().enumerate().skip(lo) {
             if !v.is_finite() || !allowed(hi) {
@@ -82,20 +80,53 @@ pub fn flat_slope_range(
             if spread > rel_tol * mean.abs() {
                 break;
             }
-            let len = hi - lo + 1;
-            if len >= min_len {
-                let better = match best {
-                    None => true,
-                    Some((blo, bhi, bsp)) => {
-                        let blen = bhi - blo + 1;
-                        len > blen || (len == blen && spread / mean.abs() < bsp)
-                    }
-                };
-                if better {
-                    best = Some((lo, hi, spread / mean.abs()));
-                }
+            if hi - lo + 1 >= min_len {
+                runs.push((lo, hi, spread / mean.abs()));
             }
         }
     }
+    runs
+}
+
+/// The longest range `lo ..= hi` (at least `min_len` points, all indices accepted by `allowed`)
+/// over which the local slopes stay within `rel_tol` (relative) of their mean over that range;
+/// ties go to the range with the smaller slope spread. Returns `None` if no range qualifies.
+/// O(n²) in the number of curve points (tens to hundreds), not in the data length.
+pub fn flat_slope_range(
+    slopes: &[f64],
+    min_len: usize,
+    rel_tol: f64,
+    allowed: impl Fn(usize) -> bool,
+) -> Option<(usize, usize)> {
+    let mut best: Option<(usize, usize, f64)> = None;
+    for (lo, hi, spread) in flat_runs(slopes, min_len, rel_tol, allowed) {
+        let better = match best {
+            None => true,
+            Some((blo, bhi, bsp)) => {
+                let (len, blen) = (hi - lo + 1, bhi - blo + 1);
+                len > blen || (len == blen && spread < bsp)
+            }
+        };
+        if better {
+            best = Some((lo, hi, spread));
+        }
+    }
     best.map(|(lo, hi, _)| (lo, hi))
+}
+
+/// The maximal ranges among [`flat_runs`]: those not inside another one.
+pub(crate) fn maximal_flat_runs(
+    slopes: &[f64],
+    min_len: usize,
+    rel_tol: f64,
+    allowed: impl Fn(usize) -> bool,
+) -> Vec<(usize, usize)> {
+    let runs = flat_runs(slopes, min_len, rel_tol, allowed);
+    let inside = |a: &(usize, usize, f64), b: &(usize, usize, f64)| {
+        (b.0, b.1) != (a.0, a.1) && b.0 <= a.0 && a.1 <= b.1
+    };
+    runs.iter()
+        .filter(|a| !runs.iter().any(|b| inside(a, b)))
+        .map(|&(lo, hi, _)| (lo, hi))
+        .collect()
 }

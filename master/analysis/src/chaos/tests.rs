@@ -101,6 +101,7 @@ fn lorenz_delay_dimension_lle_d2() {
             min_len: 50,
             rel_tol: 0.15,
         },
+        subsample: false,
     };
     let l = largest_lyapunov(&x, Some(dt), &p);
     let lle = l.per_second.unwrap();
@@ -144,6 +145,7 @@ fn henon_lle_d2() {
             min_len: 5,
             rel_tol: 0.1,
         },
+        subsample: false,
     };
     let l = largest_lyapunov(&x, None, &p);
     eprintln!(
@@ -181,6 +183,7 @@ fn logistic_lle_is_ln2() {
             min_len: 4,
             rel_tol: 0.1,
         },
+        subsample: false,
     };
     let l = largest_lyapunov(&x, None, &p);
     eprintln!(
@@ -372,16 +375,18 @@ fn auto_defaults_on_lorenz() {
 
 #[test]
 fn auto_defaults_on_rossler() {
-    // Rössler (0.2, 0.2, 5.7): LLE 0.0714, D2 1.99 ± 0.07. NOT met at the goal tolerance:
-    // Rosenstein's mean log divergence of the x coordinate is concave here — its slope over
-    // 5–55 time units is 0.055 ± 0.002 for every m ∈ {3, 4, 6} and τ ∈ {4 … 15} tried, rising
-    // only slowly with the record (0.053 at 20k samples, 0.057 at 50k, 0.061 at 300k); GP's
-    // local slopes sit at 1.84–1.94. So this pins what the defaults give (a positive exponent
-    // 20–30 % low, D2 within 0.2) rather than the goal; see the closing note.
+    // Rössler (a = b = 0.2, c = 5.7), x coordinate sampled every 0.1 time units, 20k samples
+    // (2000 time units, ~340 turns). Literature: LLE 0.0714 per time unit, D2 1.991 ± 0.065
+    // (Sprott, "Chaos and Time-Series Analysis", 2003, Table A.1 — exponents from the equations,
+    // in natural-log units per time unit, so comparable to our per-second figure with dt = 0.1).
+    // Goal tolerances: LLE within 10 %, D2 within 0.15. Before the neighbours were aligned
+    // between samples the fit gave 0.053 (the along-flow sampling offset dominated the initial
+    // separation); before the highest plateau was taken D2 was 1.82 (a crossover plateau).
     let r = auto("rossler", &rossler_x(20_000, 0.01, 10), 0.1);
     let lle = r.lyapunov.per_second.unwrap();
-    assert!(lle > 0.7 * 0.0714 && lle < 1.1 * 0.0714, "{lle}");
-    assert!((r.d2.d2.unwrap() - 1.99).abs() < 0.2);
+    assert!((lle - 0.0714).abs() < 0.1 * 0.0714, "{lle}");
+    let d2 = r.d2.d2.unwrap();
+    assert!((d2 - 1.99).abs() < 0.15, "{d2}");
     assert!(r.low_dimensional && r.stationarity.stationary);
 }
 
@@ -400,6 +405,56 @@ fn auto_defaults_on_noise() {
         }
         assert!(r.stationarity.stationary, "{name}");
     }
+}
+
+#[test]
+fn subsample_alignment_removes_the_along_flow_offset() {
+    // Same Rössler record and parameters, neighbours aligned between samples or not: the
+    // unaligned fit is dragged down by the non-growing offset along the flow (0.053 against
+    // 0.0714 with the automatic choices), the aligned one is within 10 %.
+    let x = rossler_x(20_000, 0.01, 10);
+    let lle = |subsample| {
+        let mut l = largest_lyapunov(
+            &x,
+            Some(0.1),
+            &LyapParams {
+                m: 4,
+                tau: 11,
+                theiler: 57,
+                traj_len: 600,
+                max_refs: Some(5000),
+                fit: LyapFit::Range(100, 350),
+                subsample,
+            },
+        );
+        l.per_second.take().unwrap()
+    };
+    let (plain, aligned) = (lle(false), lle(true));
+    eprintln!("rossler lle plain {plain}, aligned {aligned}");
+    assert!((aligned - 0.0714).abs() < 0.1 * 0.0714, "{aligned}");
+    assert!(aligned > plain + 0.005, "{plain} {aligned}");
+}
+
+#[test]
+fn scaling_region_is_the_highest_plateau() {
+    // Synthetic C(r): slope 2 over radii 10⁻³…10⁻² (10 radii), 1.5 over 10⁻²…1 (20 radii).
+    // The longest flat stretch is the lower one; D2 is the higher (the small-scale limit; the
+    // lower plateau stands for a crossover such as an attractor's finite band).
+    let radii: Vec<f64> = (0..31)
+        .map(|k| 1e-3 * 10f64.powf(k as f64 / 10.0))
+        .collect();
+    let lnc = |r: f64| {
+        if r <= 1e-2 {
+            2.0 * (r / 1e-2).ln()
+        } else {
+            1.5 * (r / 1e-2).ln()
+        }
+    };
+    let c: Vec<f64> = radii.iter().map(|&r| 0.05 * lnc(r).exp()).collect();
+    let pairs: Vec<u64> = c.iter().map(|&v| (v * 1e9) as u64).collect();
+    let (scaling, _) = super::dimension::scaling_region(&radii, &pairs, &c, &D2Params::default());
+    let f = scaling.unwrap();
+    assert!((f.slope - 2.0).abs() < 0.05 && f.hi <= 11, "{f:?}");
 }
 
 #[test]
