@@ -1036,8 +1036,7 @@ fn risk(
     };
     let tau = match tau {
         Some(t) => t,
-        None => c::delay_by_mutual_information(&x, 200.min(x.len() / 10).max(2), 64)
-            .ok_or("no mutual-information minimum: give --tau")?,
+        None => c::find_mi_delay(&x)?,
     };
     let m = match m {
         Some(m) => m,

@@ -31,9 +31,9 @@ mod tests;
 mod zero_one;
 
 pub use auto::{
-    analyze, analyze_lle, autocorrelation, check_options, choose_delay, linear_region,
-    lyapunov_auto, mean_period, stationarity_test, AutoOptions, ChaosReport, DelayChoice,
-    MAX_EMBEDDING,
+    analyze, analyze_lle, autocorrelation, check_options, choose_delay, default_theiler,
+    find_delay, find_mi_delay, linear_region, lyapunov_auto, mean_period, stationarity_test,
+    AutoOptions, ChaosReport, DelayChoice, DELAY_LAGS, MAX_EMBEDDING,
 };
 pub use determinism::{
     cross_prediction, kaplan_glass, kaplan_glass_test, CrossPrediction, DeterminismTest,

@@ -30,22 +30,34 @@ use super::fit::{fit_line, flat_slope_range, LineFit};
 use super::lyapunov::{largest_lyapunov, LyapFit, LyapParams, Lyapunov};
 use realfft::RealFftPlanner;
 
-/// Normalised autocorrelation r(k) = Σ (x_t − x̄)(x_{t+k} − x̄) / Σ (x_t − x̄)², k = 0 … max_lag.
+/// Normalised autocorrelation r(k) = Σ (x_t − x̄)(x_{t+k} − x̄) / Σ (x_t − x̄)², k = 0 … max_lag,
+/// through a zero-padded FFT: O(n log n) whatever `max_lag` is.
 pub fn autocorrelation(x: &[f64], max_lag: usize) -> Vec<f64> {
     let n = x.len();
+    if n == 0 {
+        return Vec::new();
+    }
     let mean = x.iter().sum::<f64>() / n as f64;
-    let d: Vec<f64> = x.iter().map(|v| v - mean).collect();
-    let var: f64 = d.iter().map(|v| v * v).sum();
-    (0..=max_lag.min(n.saturating_sub(1)))
-        .map(|k| {
-            let s: f64 = d[..n - k].iter().zip(&d[k..]).map(|(a, b)| a * b).sum();
-            if var > 0.0 {
-                s / var
-            } else {
-                0.0
-            }
-        })
-        .collect()
+    let len = (2 * n).next_power_of_two();
+    let mut buf: Vec<f64> = x.iter().map(|v| v - mean).collect();
+    buf.resize(len, 0.0);
+    let mut planner = RealFftPlanner::<f64>::new();
+    let fwd = planner.plan_fft_forward(len);
+    let inv = planner.plan_fft_inverse(len);
+    let mut spec = fwd.make_output_vec();
+    let lags = max_lag.min(n - 1) + 1;
+    if fwd.process(&mut buf, &mut spec).is_err() {
+        return vec![0.0; lags];
+    }
+    for c in spec.iter_mut() {
+        *c = realfft::num_complex::Complex::new(c.norm_sqr(), 0.0);
+    }
+    let mut out = inv.make_output_vec();
+    if inv.process(&mut spec, &mut out).is_err() || out[0] <= 0.0 {
+        return vec![0.0; lags];
+    }
+    let var = out[0];
+    out[..lags].iter().map(|v| v / var).collect()
 }
 
 /// Mean period in samples: 1 / (power-weighted mean frequency) of the one-sided periodogram
@@ -104,6 +116,64 @@ pub fn choose_delay(x: &[f64], max_lag: usize) -> Option<DelayChoice> {
         mi_minimum,
         acf_lag,
     })
+}
+
+/// Lags searched first for the delay; the search doubles from here (see [`find_delay`]).
+pub const DELAY_LAGS: usize = 200;
+
+/// The delay of [`choose_delay`] with a lag range that follows the series: from
+/// [`DELAY_LAGS`] lags, doubled until the mutual-information minimum or the 1/e
+/// autocorrelation lag appears, up to a twentieth of the record (the largest τ accepted, see
+/// [`check_options`]). A fixed cap misses a slow oscillation sampled finely (a 0.05 Hz
+/// stick-slip at 100 Hz decorrelates after ~400 samples). Since τ is the smaller of the two
+/// lags (and each is the *first* of its kind), widening the range never changes a delay
+/// already found.
+pub fn find_delay(x: &[f64]) -> Result<DelayChoice, String> {
+    growing_lags(x, |lags| choose_delay(x, lags)).map_err(|limit| {
+        format!(
+            "neither a mutual-information minimum nor an autocorrelation below 1/e within {limit} lags (a twentieth of the {} samples): give --tau",
+            x.len()
+        )
+    })
+}
+
+/// The first mutual-information minimum alone (seed 002's delay), over the same growing lag
+/// range as [`find_delay`].
+pub fn find_mi_delay(x: &[f64]) -> Result<usize, String> {
+    growing_lags(x, |lags| first_minimum(&mutual_information(x, lags, 64))).map_err(|limit| {
+        format!(
+            "no mutual-information minimum within {limit} lags (a twentieth of the {} samples): give --tau",
+            x.len()
+        )
+    })
+}
+
+/// `search(lags)` for lags = [`DELAY_LAGS`], doubled, … up to n/20; `Err(n/20)` if it never
+/// finds anything.
+fn growing_lags<T>(x: &[f64], search: impl Fn(usize) -> Option<T>) -> Result<T, usize> {
+    let limit = (x.len() / 20).max(2);
+    let mut lags = DELAY_LAGS.min(limit);
+    loop {
+        if let Some(d) = search(lags) {
+            return Ok(d);
+        }
+        if lags >= limit {
+            return Err(limit);
+        }
+        lags = (2 * lags).min(limit);
+    }
+}
+
+/// The Theiler window from the data: the larger of the mean period and the first lag with
+/// autocorrelation below 1/e (searched up to a twentieth of the record, which it is when the
+/// autocorrelation never falls that low).
+pub fn default_theiler(x: &[f64], mean_period: f64) -> usize {
+    let limit = (x.len() / 20).max(2);
+    let acf = autocorrelation(x, limit);
+    let decorrelation = (1..acf.len())
+        .find(|&k| acf[k] < (-1.0f64).exp())
+        .unwrap_or(limit);
+    (mean_period.ceil() as usize).max(decorrelation)
 }
 
 /// The linear region of a mean log-divergence curve and the line fitted over it.
@@ -304,24 +374,15 @@ pub fn analyze(x: &[f64], opts: &AutoOptions) -> Result<ChaosReport, String> {
         ));
     }
     check_options(x.len(), opts)?;
-    let max_lag = 200.min(x.len() / 10).max(2);
     let (tau, delay) = match opts.tau {
         Some(t) => (t, None),
         None => {
-            let d = choose_delay(x, max_lag).ok_or(format!(
-                "neither a mutual-information minimum nor an autocorrelation below 1/e within {max_lag} lags: give --tau"
-            ))?;
+            let d = find_delay(x)?;
             (d.tau, Some(d))
         }
     };
     let period = mean_period(x);
-    let acf = autocorrelation(x, max_lag);
-    let decorrelation = (1..acf.len())
-        .find(|&k| acf[k] < (-1.0f64).exp())
-        .unwrap_or(max_lag);
-    let theiler = opts
-        .theiler
-        .unwrap_or_else(|| (period.ceil() as usize).max(decorrelation));
+    let theiler = opts.theiler.unwrap_or_else(|| default_theiler(x, period));
     let (m, cao_settled) = match opts.m {
         Some(m) => (m, true),
         None => {
@@ -386,16 +447,9 @@ pub fn analyze_lle(x: &[f64], dt: Option<f64>) -> Result<(Lyapunov, usize, usize
     if x.len() < 500 {
         return Err(format!("{} samples: need at least 500", x.len()));
     }
-    let max_lag = 200.min(x.len() / 10).max(2);
-    let tau = choose_delay(x, max_lag)
-        .ok_or("no delay: correlated beyond 200 lags")?
-        .tau;
+    let tau = find_delay(x)?.tau;
     let period = mean_period(x);
-    let acf = autocorrelation(x, max_lag);
-    let decorrelation = (1..acf.len())
-        .find(|&k| acf[k] < (-1.0f64).exp())
-        .unwrap_or(max_lag);
-    let theiler = (period.ceil() as usize).max(decorrelation);
+    let theiler = default_theiler(x, period);
     let m = cao(x, tau, 10, theiler.min(x.len() / 20), 0.05)
         .m
         .unwrap_or(10);

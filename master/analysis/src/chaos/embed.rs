@@ -106,10 +106,26 @@ pub fn mutual_information(x: &[f64], max_lag: usize, bins: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The delay at the first local minimum of a mutual-information curve (`mi[τ] < mi[τ−1]` and
-/// `mi[τ] ≤ mi[τ+1]`), or `None` when the curve only falls.
+/// The delay at the first minimum of a mutual-information curve on its own scale: a local
+/// minimum (`mi[τ] < mi[τ−1]`, `mi[τ] ≤ mi[τ+1]`) that no value within ±max(1, τ/2) of τ
+/// undercuts by more than 1 % of `mi[τ]`; `None` when there is none whose whole neighbourhood
+/// lies inside the curve.
+///
+/// A plain local minimum is not enough on a finely sampled flow: the histogram estimate falls
+/// in tiny steps with wiggles of its own (Rössler x at 400 samples per time unit shows one at
+/// 242 samples, 10 % above the values a hundred lags on, well before the quarter-turn minimum
+/// near 550). The 1 % lets a flat bottom count from its first point (Lorenz x at dt = 0.01,
+/// 16 bins: 0.7847 at 17, 0.7841 at 19). The neighbourhood scales with τ, so the rule does not
+/// depend on the sampling rate.
 pub fn first_minimum(mi: &[f64]) -> Option<usize> {
-    (1..mi.len().saturating_sub(1)).find(|&t| mi[t] < mi[t - 1] && mi[t] <= mi[t + 1])
+    (1..mi.len().saturating_sub(1)).find(|&t| {
+        let h = (t / 2).max(1);
+        let floor = mi[t] - 0.01 * mi[t].abs();
+        t + h < mi.len()
+            && mi[t] < mi[t - 1]
+            && mi[t] <= mi[t + 1]
+            && mi[t - h..=t + h].iter().all(|&v| v >= floor)
+    })
 }
 
 /// The delay τ for an embedding: first minimum of the mutual information (histogram with

@@ -458,6 +458,48 @@ fn scaling_region_is_the_highest_plateau() {
 }
 
 #[test]
+fn delay_search_follows_a_slow_oscillation() {
+    // Rössler x at 400 samples per time unit (a turn of ~6 time units is ~2400 samples, like a
+    // 0.04 Hz oscillation sampled at 100 Hz): neither the MI minimum nor the 1/e lag lies within
+    // the old fixed 200 lags, so the defaults gave no delay at all.
+    let x = rossler_x(40_000, 0.0025, 1);
+    assert!(choose_delay(&x, DELAY_LAGS).is_none());
+    let d = find_delay(&x).unwrap();
+    // The same rule at dt = 0.1 picks the 1/e lag, 1.1 time units (test above); here the same
+    // time within the sampling of the MI/ACF curves: 1.0–1.6 (the MI minimum is near a quarter
+    // turn, 1.5; a wiggle of the MI estimate at 242 samples, 0.6, must not count).
+    let t = d.tau as f64 * 0.0025;
+    assert!((1.0..=1.6).contains(&t), "{d:?}");
+    let mi = find_mi_delay(&x).unwrap();
+    assert!(mi >= d.tau && (mi as f64 * 0.0025) < 2.0, "{mi}");
+    // The Theiler window covers the decorrelation time (≥ the 1/e lag) and the mean period.
+    let w = default_theiler(&x, mean_period(&x));
+    assert!(
+        w >= d.acf_lag.unwrap() && w as f64 >= mean_period(&x).floor(),
+        "{w}"
+    );
+    // A record too short to show the lag: an error that says how far it looked.
+    let e = find_delay(&x[..3000]).unwrap_err();
+    assert!(e.contains("150 lags"), "{e}");
+}
+
+#[test]
+fn autocorrelation_by_fft_matches_the_direct_sum() {
+    let x = henon_x(1000);
+    let r = autocorrelation(&x, 30);
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    let var: f64 = x.iter().map(|v| (v - mean).powi(2)).sum();
+    for (k, &rk) in r.iter().enumerate() {
+        let s: f64 = (0..x.len() - k)
+            .map(|t| (x[t] - mean) * (x[t + k] - mean))
+            .sum();
+        assert!((rk - s / var).abs() < 1e-12, "lag {k}: {rk} vs {}", s / var);
+    }
+    assert_eq!(r.len(), 31);
+    assert_eq!(autocorrelation(&x[..5], 30).len(), 5);
+}
+
+#[test]
 fn linear_region_skips_the_steep_start_and_the_plateau() {
     // A synthetic divergence curve: slope 3 for 10 steps, slope 1 for 60, then flat.
     let curve: Vec<f64> = (0..150)
