@@ -802,10 +802,17 @@ fn bifurcation(
                 Ok(l) if l.0.per_sample.is_nan() => line
                     .push_str("; LLE undefined (neighbours coincide exactly: a repeating orbit)"),
                 Ok(l) => line.push_str(&format!(
-                    "; LLE {:+.4} per unit time (τ = {}, m = {})",
+                    "; LLE {:+.4} per unit time (τ = {}, m = {}, fit steps {}–{}{})",
                     l.0.per_second.unwrap_or(f64::NAN),
                     l.1,
-                    l.2
+                    l.2,
+                    l.0.fit.lo,
+                    l.0.fit.hi,
+                    match l.0.window {
+                        Some(w @ (c::FitWindow::Flat | c::FitWindow::Rising)) =>
+                            format!(": {}", w.describe()),
+                        _ => String::new(),
+                    }
                 )),
                 Err(e) => line.push_str(&format!("; LLE: {e}")),
             }
@@ -893,9 +900,10 @@ fn chaos(
     );
     let lle = &r.lyapunov;
     println!(
-        "  largest Lyapunov exponent (Rosenstein): {:.6} per sample, {:.6} per s (linear region: steps {}–{} of {}, {} reference points)",
+        "  largest Lyapunov exponent (Rosenstein): {:.6} per sample, {:.6} per s (fit window, {}: steps {}–{} of {}, {} reference points)",
         lle.per_sample,
         lle.per_second.unwrap_or(f64::NAN),
+        lle.window.map_or("given", |w| w.describe()),
         lle.fit.lo,
         lle.fit.hi,
         lle.curve.len(),
@@ -958,7 +966,10 @@ fn chaos(
         .line(Some("<ln d>"), curve)
         .line(
             Some(&format!(
-                "fit over the linear region: λ = {:.4} /s",
+                "fit, {} (steps {}–{}): λ = {:.4} /s",
+                lle.window.map_or("given", |w| w.describe()),
+                f.lo,
+                f.hi,
                 lle.per_second.unwrap_or(f64::NAN)
             )),
             fitted,

@@ -33,7 +33,7 @@ mod zero_one;
 pub use auto::{
     analyze, analyze_lle, autocorrelation, check_options, choose_delay, default_theiler,
     find_delay, find_mi_delay, linear_region, lyapunov_auto, mean_period, stationarity_test,
-    AutoOptions, ChaosReport, DelayChoice, DELAY_LAGS, MAX_EMBEDDING,
+    AutoOptions, ChaosReport, DelayChoice, FitWindow, DELAY_LAGS, MAX_EMBEDDING, MIN_RISE,
 };
 pub use determinism::{
     cross_prediction, kaplan_glass, kaplan_glass_test, CrossPrediction, DeterminismTest,

@@ -14,7 +14,7 @@ pub mod window;
 
 pub use bifurcation::{
     bifurcation_diagram, local_maxima, BifurcationBranch, BifurcationDiagram, BifurcationOptions,
-    Sampling, SweepRun, Verdict, MIN_ZERO_ONE_POINTS,
+    Sampling, SweepRun, Verdict, MIN_TENTATIVE_POINTS, MIN_ZERO_ONE_POINTS,
 };
 pub use poincare::{
     classify_motion, crossing_section, crossing_times, derivative, distinct_points, interpolate_at,

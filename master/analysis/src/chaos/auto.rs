@@ -176,38 +176,82 @@ pub fn default_theiler(x: &[f64], mean_period: f64) -> usize {
     (mean_period.ceil() as usize).max(decorrelation)
 }
 
-/// The linear region of a mean log-divergence curve and the line fitted over it.
+/// What the fit window of a divergence curve is (see [`linear_region`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FitWindow {
+    /// A linear region: at least `min_len` steps of the rising curve with a steady slope.
+    Linear,
+    /// No steady stretch: the whole rising part (at least 3 points), a rougher estimate.
+    Rising,
+    /// The curve never rises by [`MIN_RISE`] e-folds: no exponential divergence is resolved
+    /// (a periodic or quasi-periodic orbit, or neighbours already at the attractor's size);
+    /// the line through the whole curve, slope ≈ 0.
+    Flat,
+    /// Fewer than 3 finite points: no line, NaN slope.
+    Undefined,
+}
+
+impl FitWindow {
+    /// A short phrase for reports.
+    pub fn describe(self) -> &'static str {
+        match self {
+            FitWindow::Linear => "linear region",
+            FitWindow::Rising => "no steady stretch: whole rising part, rough",
+            FitWindow::Flat => "flat curve: no exponential divergence resolved, λ ≈ 0",
+            FitWindow::Undefined => "undefined: fewer than 3 finite points",
+        }
+    }
+}
+
+/// Smallest rise (e-folds) of a divergence curve, from its start to its highest point, that
+/// counts as exponential divergence. On a limit cycle the nearest-neighbour distance only
+/// swings with the orbit's phase (well under a factor e); a chaotic curve rises from the
+/// neighbour distance to the attractor's size, several e-folds (Rössler at 20k points 4.4,
+/// Hénon 5.7, Lorenz 4.2).
+pub const MIN_RISE: f64 = 1.0;
+
+/// The linear region of a mean log-divergence curve, the line fitted over it, and what kind of
+/// window it is.
 ///
 /// Local slopes are centred differences over ±`half_width` steps. The saturation level is the
 /// curve's maximum; only the rising part below 90 % of the rise from the start counts. Within
 /// it, the fit window is the longest run of at least `min_len` steps whose slopes stay within
-/// ±`rel_tol` (relative) of their mean (ties: the flatter one). Without such a run (a curve
-/// too short or too noisy) the line is fitted over the whole rising part.
-pub fn linear_region(curve: &[f64], half_width: usize, min_len: usize, rel_tol: f64) -> LineFit {
+/// ±`rel_tol` (relative) of their mean and above a tenth of the rising part's mean slope (so a
+/// creeping, near-zero-slope stretch never passes for the linear region; ties: the flatter
+/// one) — [`FitWindow::Linear`]. Without such a run the line is fitted over the whole rising
+/// part, at least 3 points ([`FitWindow::Rising`]); a curve that never rises by [`MIN_RISE`]
+/// is [`FitWindow::Flat`], fitted over all of it; fewer than 3 finite points are
+/// [`FitWindow::Undefined`].
+pub fn linear_region(
+    curve: &[f64],
+    half_width: usize,
+    min_len: usize,
+    rel_tol: f64,
+) -> (LineFit, FitWindow) {
     let ks: Vec<f64> = (0..curve.len()).map(|k| k as f64).collect();
-    // No finite value (every neighbour pair coincides: an exactly repeating orbit) or a single
-    // one: no line, NaN slope.
-    let undefined = LineFit {
-        slope: f64::NAN,
-        intercept: f64::NAN,
-        rms_residual: f64::NAN,
-        lo: 0,
-        hi: 0,
-    };
+    // No finite value (every neighbour pair coincides: an exactly repeating orbit) or too few
+    // for a line with a residual: NaN slope.
+    let undefined = (
+        LineFit {
+            slope: f64::NAN,
+            intercept: f64::NAN,
+            rms_residual: f64::NAN,
+            lo: 0,
+            hi: 0,
+        },
+        FitWindow::Undefined,
+    );
     let Some(first) = curve.iter().position(|v| v.is_finite()) else {
         return undefined;
     };
-    if curve.len() < 2 || first + 1 >= curve.len() {
-        return undefined;
-    }
     let last = first
         + curve[first..]
             .iter()
             .take_while(|v| v.is_finite())
             .count()
             .saturating_sub(1);
-    if last <= first + 1 {
-        return fit_line(&ks, curve, first, last.max(first + 1).min(curve.len() - 1));
+    if last < first + 2 {
+        return undefined;
     }
     let y = &curve[first..=last];
     let n = y.len();
@@ -217,9 +261,16 @@ pub fn linear_region(curve: &[f64], half_width: usize, min_len: usize, rel_tol: 
             |a, (k, &v)| if v > a.1 { (k, v) } else { a },
         );
     let y0 = y[0];
+    if ymax - y0 < MIN_RISE {
+        return (fit_line(&ks, curve, first, last), FitWindow::Flat);
+    }
     let ceiling = y0 + 0.9 * (ymax - y0);
-    // The rising part: up to the first point above the ceiling.
-    let end = (0..=kmax).find(|&k| y[k] > ceiling).unwrap_or(kmax).max(1);
+    // The rising part: up to the first point above the ceiling, at least 3 points.
+    let end = (0..=kmax)
+        .find(|&k| y[k] > ceiling)
+        .unwrap_or(kmax)
+        .max(2)
+        .min(n - 1);
     let h = half_width.max(1);
     let slopes: Vec<f64> = (0..=end)
         .map(|k| {
@@ -227,10 +278,14 @@ pub fn linear_region(curve: &[f64], half_width: usize, min_len: usize, rel_tol: 
             (y[b] - y[a]) / (b - a) as f64
         })
         .collect();
-    let positive = |k: usize| slopes[k] > 0.0;
-    match flat_slope_range(&slopes, min_len.max(2), rel_tol, positive) {
-        Some((lo, hi)) => fit_line(&ks, curve, first + lo, first + hi),
-        None => fit_line(&ks, curve, first, first + end),
+    let floor = 0.1 * (y[end] - y0) / end as f64;
+    let steep = |k: usize| slopes[k] > floor.max(0.0);
+    match flat_slope_range(&slopes, min_len.max(3), rel_tol, steep) {
+        Some((lo, hi)) => (
+            fit_line(&ks, curve, first + lo, first + hi),
+            FitWindow::Linear,
+        ),
+        None => (fit_line(&ks, curve, first, first + end), FitWindow::Rising),
     }
 }
 
@@ -306,11 +361,12 @@ pub fn lyapunov_auto(
             subsample: mean_period >= FLOW_SAMPLES,
         };
         let mut l = largest_lyapunov(x, dt, &p);
-        let fit = linear_region(&l.curve, half, min_len, 0.2);
+        let (fit, window) = linear_region(&l.curve, half, min_len, 0.2);
         l.fit = fit;
+        l.window = Some(window);
         l.per_sample = fit.slope;
         l.per_second = dt.map(|dt| fit.slope / dt);
-        if fit.slope.is_nan() {
+        if fit.slope.is_nan() || window == FitWindow::Flat {
             return l;
         }
         // Saturated: after the fit window the curve rises by less than a third of what the

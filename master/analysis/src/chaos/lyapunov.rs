@@ -75,6 +75,9 @@ pub struct Lyapunov {
     pub per_second: Option<f64>,
     /// Number of reference points used.
     pub refs: usize,
+    /// What the automatic fit window is (set by `lyapunov_auto`; `None` for a fit over a
+    /// given range or by [`LyapFit::Auto`]).
+    pub window: Option<super::auto::FitWindow>,
 }
 
 /// Rosenstein's largest Lyapunov exponent of `x` sampled every `dt` (seconds, optional).
@@ -167,6 +170,7 @@ pub fn largest_lyapunov(x: &[f64], dt: Option<f64>, p: &LyapParams) -> Lyapunov 
         curve,
         fit,
         refs: refs.len(),
+        window: None,
     }
 }
 

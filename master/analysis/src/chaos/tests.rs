@@ -514,7 +514,8 @@ fn linear_region_skips_the_steep_start_and_the_plateau() {
             }
         })
         .collect();
-    let f = linear_region(&curve, 2, 10, 0.2);
+    let (f, w) = linear_region(&curve, 2, 10, 0.2);
+    assert_eq!(w, FitWindow::Linear);
     assert!((f.slope - 1.0).abs() < 1e-9, "{f:?}");
     assert!(f.lo >= 10 && f.hi <= 70 && f.hi - f.lo >= 50, "{f:?}");
 }
@@ -561,7 +562,55 @@ fn zero_one_test_tells_chaos_from_quasi_periodic_and_periodic() {
 #[test]
 fn linear_region_of_a_curve_without_finite_values_is_undefined() {
     // An exactly periodic series: every neighbour distance is 0, ln 0 = −∞ throughout.
-    let f = linear_region(&[f64::NEG_INFINITY; 40], 2, 4, 0.2);
-    assert!(f.slope.is_nan());
-    assert!(linear_region(&[0.5], 1, 4, 0.2).slope.is_nan());
+    let (f, w) = linear_region(&[f64::NEG_INFINITY; 40], 2, 4, 0.2);
+    assert!(f.slope.is_nan() && w == FitWindow::Undefined);
+    assert!(linear_region(&[0.5], 1, 4, 0.2).0.slope.is_nan());
+    // Two finite points make a line without a residual: not a fit either.
+    let (f, w) = linear_region(&[f64::NEG_INFINITY, 0.5, 2.5, f64::NEG_INFINITY], 1, 4, 0.2);
+    assert!(f.slope.is_nan() && w == FitWindow::Undefined, "{f:?}");
+}
+
+#[test]
+fn linear_region_of_a_flat_oscillating_curve_is_flat() {
+    // A limit cycle's divergence curve: flat, swinging with the orbit's phase (±0.3). The old
+    // rule took the first upswing as the "rising part" and fitted a positive slope over 4–9
+    // steps of it; now the curve is called flat and the line goes through all of it.
+    let curve: Vec<f64> = (0..400)
+        .map(|k| -2.0 + 0.3 * (std::f64::consts::TAU * k as f64 / 50.0).sin())
+        .collect();
+    let (f, w) = linear_region(&curve, 12, 50, 0.2);
+    assert_eq!(w, FitWindow::Flat, "{f:?}");
+    assert_eq!((f.lo, f.hi), (0, 399));
+    assert!(f.slope.abs() < 1e-3, "{f:?}");
+}
+
+#[test]
+fn linear_region_never_fits_fewer_than_three_points_or_a_creeping_stretch() {
+    // Saturates after two steps: the rising part is widened to 3 points.
+    let mut curve = vec![0.0, 3.0, 6.0];
+    curve.extend([6.0; 30]);
+    let (f, w) = linear_region(&curve, 1, 5, 0.2);
+    assert!(f.hi - f.lo >= 2, "{f:?}");
+    assert!(
+        (f.slope - 3.0).abs() < 1e-9 && w == FitWindow::Rising,
+        "{f:?} {w:?}"
+    );
+    // A steep rise (slope 1 over 20 steps) followed by a long, steady creep (slope 0.01 over
+    // 200 steps) still below 90 % of the rise: the creep is the longest steady stretch, but
+    // its slope is under a tenth of the rising part's mean, so it is not the linear region.
+    let curve: Vec<f64> = (0..300)
+        .map(|k| {
+            let k = k as f64;
+            if k < 20.0 {
+                k
+            } else if k < 220.0 {
+                20.0 + 0.01 * (k - 20.0)
+            } else {
+                30.0
+            }
+        })
+        .collect();
+    let (f, w) = linear_region(&curve, 1, 5, 0.2);
+    assert_eq!(w, FitWindow::Linear);
+    assert!((f.slope - 1.0).abs() < 0.05 && f.hi <= 21, "{f:?}");
 }

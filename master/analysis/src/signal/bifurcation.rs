@@ -51,31 +51,51 @@ pub struct BifurcationBranch {
 /// What a branch's section says.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Verdict {
-    /// n clusters visited cyclically.
+    /// n clusters visited cyclically, the cycle seen at least twice.
     Periodic(usize),
     /// Non-periodic, 0–1 test K ≤ 0.5 (a torus).
     QuasiPeriodic { k: f64 },
     /// Non-periodic, 0–1 test K > 0.5.
     Chaotic { k: f64 },
-    /// Non-periodic with fewer than [`MIN_ZERO_ONE_POINTS`] section points: no call.
-    Undetermined,
+    /// Non-periodic with [`MIN_TENTATIVE_POINTS`] ≤ n < [`MIN_ZERO_ONE_POINTS`] section points:
+    /// the 0–1 test's call, to be confirmed on a longer record.
+    Tentative {
+        chaotic: bool,
+        k: f64,
+        points: usize,
+    },
+    /// Fewer than [`MIN_TENTATIVE_POINTS`] section points and no repeating cycle: no call;
+    /// `distinct` of the `points` are distinct within the tolerance.
+    TooFew { points: usize, distinct: usize },
 }
 
 /// Section points the 0–1 test needs before it is trusted (N/10 = 10 lags at least).
 pub const MIN_ZERO_ONE_POINTS: usize = 100;
 
+/// Section points below which the 0–1 test is not run at all (N/10 = 3 lags, the fewest its
+/// correlation of mean-square displacement with lag can use).
+pub const MIN_TENTATIVE_POINTS: usize = 30;
+
 impl Verdict {
     /// From the cluster count and, if non-periodic, the 0–1 test of the points (32 c's,
     /// seed 1: deterministic).
     pub fn of(motion: Motion, points: &[f64]) -> Verdict {
+        let n = points.len();
         match motion {
-            Motion::Periodic(n) => Verdict::Periodic(n),
-            Motion::NonPeriodic { .. } if points.len() < MIN_ZERO_ONE_POINTS => {
-                Verdict::Undetermined
-            }
+            Motion::Periodic(p) => Verdict::Periodic(p),
+            Motion::NonPeriodic { distinct } if n < MIN_TENTATIVE_POINTS => Verdict::TooFew {
+                points: n,
+                distinct,
+            },
             Motion::NonPeriodic { .. } => {
                 let z = crate::chaos::zero_one_test(points, 32, 1);
-                if z.chaotic() {
+                if n < MIN_ZERO_ONE_POINTS {
+                    Verdict::Tentative {
+                        chaotic: z.chaotic(),
+                        k: z.k,
+                        points: n,
+                    }
+                } else if z.chaotic() {
                     Verdict::Chaotic { k: z.k }
                 } else {
                     Verdict::QuasiPeriodic { k: z.k }
@@ -91,7 +111,19 @@ impl std::fmt::Display for Verdict {
             Verdict::Periodic(n) => write!(f, "period-{n}"),
             Verdict::QuasiPeriodic { k } => write!(f, "quasi-periodic (0-1 test K = {k:.2})"),
             Verdict::Chaotic { k } => write!(f, "chaotic (0-1 test K = {k:.2})"),
-            Verdict::Undetermined => write!(f, "non-periodic (too few points for the 0-1 test)"),
+            Verdict::Tentative { chaotic, k, points } => write!(
+                f,
+                "{} (tentative: 0-1 test K = {k:.2} on only {points} section points, < {MIN_ZERO_ONE_POINTS}; record longer to confirm)",
+                if *chaotic { "chaotic?" } else { "quasi-periodic?" }
+            ),
+            Verdict::TooFew { points, distinct } if points == distinct && *points > 0 => write!(
+                f,
+                "too few points: {points} section points, all distinct (no repetition within the tolerance, so not period-{points}); n < {MIN_TENTATIVE_POINTS} for the 0-1 test"
+            ),
+            Verdict::TooFew { points, distinct } => write!(
+                f,
+                "too few points: {points} section points ({distinct} distinct, no cycle seen twice); n < {MIN_TENTATIVE_POINTS} for the 0-1 test"
+            ),
         }
     }
 }
@@ -147,7 +179,10 @@ pub fn bifurcation_diagram(
                 parameter: run.parameter,
                 points: Vec::new(),
                 motion: Motion::NonPeriodic { distinct: 0 },
-                verdict: Verdict::Undetermined,
+                verdict: Verdict::TooFew {
+                    points: 0,
+                    distinct: 0,
+                },
             });
             continue;
         };

@@ -277,15 +277,19 @@ pub fn distinct_points(points: &[[f64; 2]], tol: Tolerance) -> Vec<Cluster> {
 /// The kind of motion a Poincaré section shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Motion {
-    /// Period-n: n distinct points visited in a fixed cyclic order.
+    /// Period-n: n distinct points visited in a fixed cyclic order, the cycle seen at least
+    /// twice (every point repeated within the tolerance).
     Periodic(usize),
-    /// More than `max_period` distinct points, or no cyclic order: quasi-periodic (a closed
-    /// curve) or chaotic (a scattered set); `distinct` is the number of clusters.
+    /// More than `max_period` distinct points, no cyclic order, or a cycle not yet seen twice
+    /// (e.g. n points all distinct): quasi-periodic (a closed curve), chaotic (a scattered set)
+    /// or too short a record to tell; `distinct` is the number of clusters.
     NonPeriodic { distinct: usize },
 }
 
 /// Classify a section: periodic with period `n ≤ max_period` when the points form `n` clusters
-/// visited in a repeating cycle, else non-periodic.
+/// visited in a repeating cycle that is seen at least twice (2n points or more), else
+/// non-periodic. N points that are all distinct show no repetition at all, so they are no
+/// evidence of period N, however small N is.
 pub fn classify_motion(points: &[[f64; 2]], tol: Tolerance, max_period: usize) -> Motion {
     let (clusters, labels) = cluster(points, tol);
     let n = clusters.len();
@@ -293,7 +297,7 @@ pub fn classify_motion(points: &[[f64; 2]], tol: Tolerance, max_period: usize) -
         return Motion::NonPeriodic { distinct: 0 };
     }
     let cyclic = labels.windows(n + 1).all(|w| w[0] == w[n]);
-    if n <= max_period && cyclic {
+    if n <= max_period && labels.len() >= 2 * n && cyclic {
         Motion::Periodic(n)
     } else {
         Motion::NonPeriodic { distinct: n }

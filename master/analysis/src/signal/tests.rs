@@ -466,3 +466,73 @@ fn verdicts_on_integrated_forced_oscillators() {
         d[2].verdict
     );
 }
+
+/// Section points of the logistic map at r = 4 (chaotic), `n` of them, as (x, 0).
+fn logistic_section(n: usize) -> Vec<[f64; 2]> {
+    let mut x: f64 = 0.3;
+    (0..n)
+        .map(|_| {
+            x = 4.0 * x * (1.0 - x);
+            [x, 0.0]
+        })
+        .collect()
+}
+
+#[test]
+fn distinct_points_that_never_repeat_are_not_a_period() {
+    let tol = Tolerance { x: 1e-3, y: 1e-3 };
+    // 12 chaotic section points, all distinct: no repetition was seen, so no period-12.
+    let pts = logistic_section(12);
+    let motion = classify_motion(&pts, tol, 32);
+    assert_eq!(motion, Motion::NonPeriodic { distinct: 12 });
+    let xs: Vec<f64> = pts.iter().map(|p| p[0]).collect();
+    let v = Verdict::of(motion, &xs);
+    assert_eq!(
+        v,
+        Verdict::TooFew {
+            points: 12,
+            distinct: 12
+        }
+    );
+    let text = v.to_string();
+    assert!(
+        text.contains("too few points") && text.contains("all distinct") && text.contains("< 30"),
+        "{text}"
+    );
+    // Period 3 seen once and a half (0 1 2 0 1): not yet a period; seen twice: period-3.
+    let p3: Vec<[f64; 2]> = (0..6).map(|k| [[0.1, 0.7, 0.4][k % 3], 0.0]).collect();
+    assert_eq!(
+        classify_motion(&p3[..5], tol, 32),
+        Motion::NonPeriodic { distinct: 3 }
+    );
+    assert_eq!(classify_motion(&p3, tol, 32), Motion::Periodic(3));
+    // One point seen twice is period-1.
+    assert_eq!(
+        classify_motion(&p3[..1].repeat(2), tol, 32),
+        Motion::Periodic(1)
+    );
+}
+
+#[test]
+fn short_non_periodic_sections_get_a_tentative_verdict() {
+    // 60 chaotic section points: below the 100 the 0–1 test is trusted at, above the 30 it
+    // needs to run at all: its call, marked tentative, rather than nothing.
+    let tol = Tolerance { x: 1e-3, y: 1e-3 };
+    let pts = logistic_section(60);
+    let xs: Vec<f64> = pts.iter().map(|p| p[0]).collect();
+    let v = Verdict::of(classify_motion(&pts, tol, 32), &xs);
+    let Verdict::Tentative { chaotic, k, points } = v else {
+        panic!("{v:?}")
+    };
+    assert_eq!(points, 60);
+    // Gottwald & Melbourne: K → 1 for chaos; at N = 60 (6 lags) it is rougher: K > 0.5.
+    assert!(chaotic && k > 0.5, "{v:?}");
+    assert!(v.to_string().contains("tentative"), "{v}");
+    // 150 points: a firm call.
+    let pts = logistic_section(150);
+    let xs: Vec<f64> = pts.iter().map(|p| p[0]).collect();
+    assert!(matches!(
+        Verdict::of(classify_motion(&pts, tol, 32), &xs),
+        Verdict::Chaotic { .. }
+    ));
+}
