@@ -1,6 +1,7 @@
 //! `drillcosim analyze` end to end on a CSV it did not write: the numbers it prints and the
 //! plots it writes.
 
+use std::path::Path;
 use std::process::Command;
 
 fn drillcosim(args: &[&str]) -> (bool, String, String) {
@@ -13,6 +14,22 @@ fn drillcosim(args: &[&str]) -> (bool, String, String) {
         String::from_utf8_lossy(&out.stdout).into_owned(),
         String::from_utf8_lossy(&out.stderr).into_owned(),
     )
+}
+
+/// `drillcosim analyze <what> <csv> -c <column> <extra…> [--out <out>]`.
+fn analyze(
+    what: &str,
+    csv: &Path,
+    column: &str,
+    extra: &[&str],
+    out: Option<&Path>,
+) -> (bool, String, String) {
+    let mut args = vec!["analyze", what, csv.to_str().unwrap(), "-c", column];
+    args.extend_from_slice(extra);
+    if let Some(o) = out {
+        args.extend(["--out", o.to_str().unwrap()]);
+    }
+    drillcosim(&args)
 }
 
 #[test]
@@ -29,15 +46,7 @@ fn spectrum_bands_and_poincare_from_a_foreign_csv() {
     }
     std::fs::write(&csv, text).unwrap();
     let out = dir.path().join("plots");
-    let (ok, stdout, stderr) = drillcosim(&[
-        "analyze",
-        "spectrum",
-        csv.to_str().unwrap(),
-        "-c",
-        "torque",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (ok, stdout, stderr) = analyze("spectrum", &csv, "torque", &[], Some(&out));
     assert!(ok, "{stderr}");
     // The two largest peaks, frequency and amplitude, in that order (Hann, 0.025 Hz bins: the
     // tones sit on bins, so the corrected amplitudes are within 1 %).
@@ -70,8 +79,7 @@ fn spectrum_bands_and_poincare_from_a_foreign_csv() {
             p.display()
         );
     }
-    let (ok, stdout, stderr) =
-        drillcosim(&["analyze", "bands", csv.to_str().unwrap(), "-c", "torque"]);
+    let (ok, stdout, stderr) = analyze("bands", &csv, "torque", &[], None);
     assert!(ok, "{stderr}");
     // Power splits as amplitude²: 4 : 0.25 → 94.1 % below 1 Hz, 5.9 % in 1–5 Hz.
     let frac = |band: &str| -> f64 {
@@ -86,21 +94,11 @@ fn spectrum_bands_and_poincare_from_a_foreign_csv() {
     assert!((frac("stick-slip") - 94.12).abs() < 0.5, "{stdout}");
     assert!((frac("loading") - 5.88).abs() < 0.5, "{stdout}");
     // Stroboscopic at the 2 s period of the slow tone: the 3 Hz tone repeats too → period 1.
-    let (ok, stdout, stderr) = drillcosim(&[
-        "analyze",
-        "poincare",
-        csv.to_str().unwrap(),
-        "-c",
-        "torque",
-        "--period",
-        "2",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (ok, stdout, stderr) = analyze("poincare", &csv, "torque", &["--period", "2"], Some(&out));
     assert!(ok, "{stderr}");
     assert!(stdout.contains("period-1"), "{stdout}");
     // A column that is not there: a clear error listing what is, exit code 2.
-    let (ok, _, stderr) = drillcosim(&["analyze", "spectrum", csv.to_str().unwrap(), "-c", "rpm"]);
+    let (ok, _, stderr) = analyze("spectrum", &csv, "rpm", &[], None);
     assert!(
         !ok && stderr.contains("rpm") && stderr.contains("torque"),
         "{stderr}"
@@ -120,21 +118,13 @@ fn chaos_metrics_of_the_logistic_map_and_the_risk_index() {
     }
     std::fs::write(&csv, text).unwrap();
     let out = dir.path().join("plots");
-    let (ok, stdout, stderr) = drillcosim(&[
-        "analyze",
+    let (ok, stdout, stderr) = analyze(
         "chaos",
-        csv.to_str().unwrap(),
-        "-c",
+        &csv,
         "x",
-        "--tau",
-        "1",
-        "--m",
-        "2",
-        "--theiler",
-        "1",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &["--tau", "1", "--m", "2", "--theiler", "1"],
+        Some(&out),
+    );
     assert!(ok, "{stderr}");
     let line = stdout
         .lines()
@@ -155,57 +145,29 @@ fn chaos_metrics_of_the_logistic_map_and_the_risk_index() {
         "{stdout}"
     );
     assert!(out.join("logistic_x_lle.png").is_file() && out.join("logistic_x_d2.svg").is_file());
-    // Too few samples for the requested embedding: a clear error, no panic.
-    let (ok, _, stderr) = drillcosim(&[
-        "analyze",
-        "chaos",
-        csv.to_str().unwrap(),
-        "-c",
-        "x",
-        "--tau",
-        "500",
-        "--m",
-        "10",
-        "--to",
-        "3000",
-    ]);
-    assert!(
-        !ok && stderr.contains("--tau 500") && !stderr.contains("panicked"),
-        "{stderr}"
-    );
-    // Each within its bound, together too long for the record: the estimators' own message.
-    let (ok, _, stderr) = drillcosim(&[
-        "analyze",
-        "chaos",
-        csv.to_str().unwrap(),
-        "-c",
-        "x",
-        "--tau",
-        "140",
-        "--m",
-        "25",
-        "--to",
-        "3000",
-    ]);
-    assert!(
-        !ok && stderr.contains("delay vectors") && !stderr.contains("panicked"),
-        "{stderr}"
-    );
-    let (ok, stdout, stderr) = drillcosim(&[
-        "analyze",
+    // Too few samples for the requested embedding: a clear error, no panic. τ beyond its
+    // bound: the option named; each within its bound but together too long for the record:
+    // the estimators' own message.
+    for (tau, m, says) in [("500", "10", "--tau 500"), ("140", "25", "delay vectors")] {
+        let (ok, _, stderr) = analyze(
+            "chaos",
+            &csv,
+            "x",
+            &["--tau", tau, "--m", m, "--to", "3000"],
+            None,
+        );
+        assert!(
+            !ok && stderr.contains(says) && !stderr.contains("panicked"),
+            "{stderr}"
+        );
+    }
+    let (ok, stdout, stderr) = analyze(
         "risk",
-        csv.to_str().unwrap(),
-        "-c",
+        &csv,
         "x",
-        "--sets",
-        "3",
-        "--tau",
-        "1",
-        "--m",
-        "2",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &["--sets", "3", "--tau", "1", "--m", "2"],
+        Some(&out),
+    );
     assert!(ok, "{stderr}");
     assert!(stdout.contains("risk index F_r ="), "{stdout}");
 }
@@ -227,15 +189,7 @@ fn chaos_with_no_options_on_the_henon_map() {
     }
     std::fs::write(&csv, text).unwrap();
     let out = dir.path().join("plots");
-    let (ok, stdout, stderr) = drillcosim(&[
-        "analyze",
-        "chaos",
-        csv.to_str().unwrap(),
-        "-c",
-        "x",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (ok, stdout, stderr) = analyze("chaos", &csv, "x", &[], Some(&out));
     assert!(ok, "{stderr}");
     assert!(stdout.contains("delay τ = 1 "), "{stdout}");
     let num_after = |key: &str| -> f64 {
@@ -294,18 +248,13 @@ fn bifurcation_verdicts_and_lle_per_point() {
     )
     .unwrap();
     let out = dir.path().join("plots");
-    let (ok, stdout, stderr) = drillcosim(&[
-        "analyze",
+    let (ok, stdout, stderr) = analyze(
         "bifurcation",
-        sweep.to_str().unwrap(),
-        "-c",
+        &sweep,
         "x",
-        "--period",
-        "1",
-        "--lle",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &["--period", "1", "--lle"],
+        Some(&out),
+    );
     assert!(ok, "{stderr}");
     let lines: Vec<&str> = stdout.lines().filter(|l| l.contains("r = ")).collect();
     assert_eq!(lines.len(), 2, "{stdout}");
