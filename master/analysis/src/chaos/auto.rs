@@ -18,7 +18,8 @@
 //!   slope (smoothed over about half a mean period) stays within ±`rel_tol` of its mean; the
 //!   early steep part (neighbours turning into the unstable direction) and the plateau both
 //!   fall outside it.
-//! - D2: the Grassberger–Procaccia scaling region at m, and again at m + 2; the dimension is
+//! - D2: the Grassberger–Procaccia scaling region (the highest maximal flat run of local slopes
+//!   over radii with ≥ 1000 pairs) at m, and again at m + 2; the dimension is
 //!   called low when a plateau exists at both and they agree (saturation with m): noise gives
 //!   slopes that follow m.
 
@@ -29,22 +30,34 @@ use super::fit::{fit_line, flat_slope_range, LineFit};
 use super::lyapunov::{largest_lyapunov, LyapFit, LyapParams, Lyapunov};
 use realfft::RealFftPlanner;
 
-/// Normalised autocorrelation r(k) = Σ (x_t − x̄)(x_{t+k} − x̄) / Σ (x_t − x̄)², k = 0 … max_lag.
+/// Normalised autocorrelation r(k) = Σ (x_t − x̄)(x_{t+k} − x̄) / Σ (x_t − x̄)², k = 0 … max_lag,
+/// through a zero-padded FFT: O(n log n) whatever `max_lag` is.
 pub fn autocorrelation(x: &[f64], max_lag: usize) -> Vec<f64> {
     let n = x.len();
+    if n == 0 {
+        return Vec::new();
+    }
     let mean = x.iter().sum::<f64>() / n as f64;
-    let d: Vec<f64> = x.iter().map(|v| v - mean).collect();
-    let var: f64 = d.iter().map(|v| v * v).sum();
-    (0..=max_lag.min(n.saturating_sub(1)))
-        .map(|k| {
-            let s: f64 = d[..n - k].iter().zip(&d[k..]).map(|(a, b)| a * b).sum();
-            if var > 0.0 {
-                s / var
-            } else {
-                0.0
-            }
-        })
-        .collect()
+    let len = (2 * n).next_power_of_two();
+    let mut buf: Vec<f64> = x.iter().map(|v| v - mean).collect();
+    buf.resize(len, 0.0);
+    let mut planner = RealFftPlanner::<f64>::new();
+    let fwd = planner.plan_fft_forward(len);
+    let inv = planner.plan_fft_inverse(len);
+    let mut spec = fwd.make_output_vec();
+    let lags = max_lag.min(n - 1) + 1;
+    if fwd.process(&mut buf, &mut spec).is_err() {
+        return vec![0.0; lags];
+    }
+    for c in spec.iter_mut() {
+        *c = realfft::num_complex::Complex::new(c.norm_sqr(), 0.0);
+    }
+    let mut out = inv.make_output_vec();
+    if inv.process(&mut spec, &mut out).is_err() || out[0] <= 0.0 {
+        return vec![0.0; lags];
+    }
+    let var = out[0];
+    out[..lags].iter().map(|v| v / var).collect()
 }
 
 /// Mean period in samples: 1 / (power-weighted mean frequency) of the one-sided periodogram
@@ -105,38 +118,140 @@ pub fn choose_delay(x: &[f64], max_lag: usize) -> Option<DelayChoice> {
     })
 }
 
-/// The linear region of a mean log-divergence curve and the line fitted over it.
+/// Lags searched first for the delay; the search doubles from here (see [`find_delay`]).
+pub const DELAY_LAGS: usize = 200;
+
+/// The delay of [`choose_delay`] with a lag range that follows the series: from
+/// [`DELAY_LAGS`] lags, doubled until the mutual-information minimum or the 1/e
+/// autocorrelation lag appears, up to a twentieth of the record (the largest τ accepted, see
+/// [`check_options`]). A fixed cap misses a slow oscillation sampled finely (a 0.05 Hz
+/// stick-slip at 100 Hz decorrelates after ~400 samples). Since τ is the smaller of the two
+/// lags (and each is the *first* of its kind), widening the range never changes a delay
+/// already found.
+pub fn find_delay(x: &[f64]) -> Result<DelayChoice, String> {
+    growing_lags(x, |lags| choose_delay(x, lags)).map_err(|limit| {
+        format!(
+            "neither a mutual-information minimum nor an autocorrelation below 1/e within {limit} lags (a twentieth of the {} samples): give --tau",
+            x.len()
+        )
+    })
+}
+
+/// The first mutual-information minimum alone (seed 002's delay), over the same growing lag
+/// range as [`find_delay`].
+pub fn find_mi_delay(x: &[f64]) -> Result<usize, String> {
+    growing_lags(x, |lags| first_minimum(&mutual_information(x, lags, 64))).map_err(|limit| {
+        format!(
+            "no mutual-information minimum within {limit} lags (a twentieth of the {} samples): give --tau",
+            x.len()
+        )
+    })
+}
+
+/// `search(lags)` for lags = [`DELAY_LAGS`], doubled, … up to n/20; `Err(n/20)` if it never
+/// finds anything.
+fn growing_lags<T>(x: &[f64], search: impl Fn(usize) -> Option<T>) -> Result<T, usize> {
+    let limit = (x.len() / 20).max(2);
+    let mut lags = DELAY_LAGS.min(limit);
+    loop {
+        if let Some(d) = search(lags) {
+            return Ok(d);
+        }
+        if lags >= limit {
+            return Err(limit);
+        }
+        lags = (2 * lags).min(limit);
+    }
+}
+
+/// The Theiler window from the data: the larger of the mean period and the first lag with
+/// autocorrelation below 1/e (searched up to a twentieth of the record, which it is when the
+/// autocorrelation never falls that low).
+pub fn default_theiler(x: &[f64], mean_period: f64) -> usize {
+    let limit = (x.len() / 20).max(2);
+    let acf = autocorrelation(x, limit);
+    let decorrelation = (1..acf.len())
+        .find(|&k| acf[k] < (-1.0f64).exp())
+        .unwrap_or(limit);
+    (mean_period.ceil() as usize).max(decorrelation)
+}
+
+/// What the fit window of a divergence curve is (see [`linear_region`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FitWindow {
+    /// A linear region: at least `min_len` steps of the rising curve with a steady slope.
+    Linear,
+    /// No steady stretch: the whole rising part (at least 3 points), a rougher estimate.
+    Rising,
+    /// The curve never rises by [`MIN_RISE`] e-folds: no exponential divergence is resolved
+    /// (a periodic or quasi-periodic orbit, or neighbours already at the attractor's size);
+    /// the line through the whole curve, slope ≈ 0.
+    Flat,
+    /// Fewer than 3 finite points: no line, NaN slope.
+    Undefined,
+}
+
+impl FitWindow {
+    /// A short phrase for reports.
+    pub fn describe(self) -> &'static str {
+        match self {
+            FitWindow::Linear => "linear region",
+            FitWindow::Rising => "no steady stretch: whole rising part, rough",
+            FitWindow::Flat => "flat curve: no exponential divergence resolved, λ ≈ 0",
+            FitWindow::Undefined => "undefined: fewer than 3 finite points",
+        }
+    }
+}
+
+/// Smallest rise (e-folds) of a divergence curve, from its start to its highest point, that
+/// counts as exponential divergence. On a limit cycle the nearest-neighbour distance only
+/// swings with the orbit's phase (well under a factor e); a chaotic curve rises from the
+/// neighbour distance to the attractor's size, several e-folds (Rössler at 20k points 4.4,
+/// Hénon 5.7, Lorenz 4.2).
+pub const MIN_RISE: f64 = 1.0;
+
+/// The linear region of a mean log-divergence curve, the line fitted over it, and what kind of
+/// window it is.
 ///
 /// Local slopes are centred differences over ±`half_width` steps. The saturation level is the
 /// curve's maximum; only the rising part below 90 % of the rise from the start counts. Within
 /// it, the fit window is the longest run of at least `min_len` steps whose slopes stay within
-/// ±`rel_tol` (relative) of their mean (ties: the flatter one). Without such a run (a curve
-/// too short or too noisy) the line is fitted over the whole rising part.
-pub fn linear_region(curve: &[f64], half_width: usize, min_len: usize, rel_tol: f64) -> LineFit {
+/// ±`rel_tol` (relative) of their mean and above a tenth of the rising part's mean slope (so a
+/// creeping, near-zero-slope stretch never passes for the linear region; ties: the flatter
+/// one) — [`FitWindow::Linear`]. Without such a run the line is fitted over the whole rising
+/// part, at least 3 points ([`FitWindow::Rising`]); a curve that never rises by [`MIN_RISE`]
+/// is [`FitWindow::Flat`], fitted over all of it; fewer than 3 finite points are
+/// [`FitWindow::Undefined`].
+pub fn linear_region(
+    curve: &[f64],
+    half_width: usize,
+    min_len: usize,
+    rel_tol: f64,
+) -> (LineFit, FitWindow) {
     let ks: Vec<f64> = (0..curve.len()).map(|k| k as f64).collect();
-    // No finite value (every neighbour pair coincides: an exactly repeating orbit) or a single
-    // one: no line, NaN slope.
-    let undefined = LineFit {
-        slope: f64::NAN,
-        intercept: f64::NAN,
-        rms_residual: f64::NAN,
-        lo: 0,
-        hi: 0,
-    };
+    // No finite value (every neighbour pair coincides: an exactly repeating orbit) or too few
+    // for a line with a residual: NaN slope.
+    let undefined = (
+        LineFit {
+            slope: f64::NAN,
+            intercept: f64::NAN,
+            rms_residual: f64::NAN,
+            lo: 0,
+            hi: 0,
+        },
+        FitWindow::Undefined,
+    );
     let Some(first) = curve.iter().position(|v| v.is_finite()) else {
         return undefined;
     };
-    if curve.len() < 2 || first + 1 >= curve.len() {
-        return undefined;
-    }
     let last = first
         + curve[first..]
             .iter()
             .take_while(|v| v.is_finite())
             .count()
             .saturating_sub(1);
-    if last <= first + 1 {
-        return fit_line(&ks, curve, first, last.max(first + 1).min(curve.len() - 1));
+    if last < first + 2 {
+        return undefined;
     }
     let y = &curve[first..=last];
     let n = y.len();
@@ -146,9 +261,16 @@ pub fn linear_region(curve: &[f64], half_width: usize, min_len: usize, rel_tol: 
             |a, (k, &v)| if v > a.1 { (k, v) } else { a },
         );
     let y0 = y[0];
+    if ymax - y0 < MIN_RISE {
+        return (fit_line(&ks, curve, first, last), FitWindow::Flat);
+    }
     let ceiling = y0 + 0.9 * (ymax - y0);
-    // The rising part: up to the first point above the ceiling.
-    let end = (0..=kmax).find(|&k| y[k] > ceiling).unwrap_or(kmax).max(1);
+    // The rising part: up to the first point above the ceiling, at least 3 points.
+    let end = (0..=kmax)
+        .find(|&k| y[k] > ceiling)
+        .unwrap_or(kmax)
+        .max(2)
+        .min(n - 1);
     let h = half_width.max(1);
     let slopes: Vec<f64> = (0..=end)
         .map(|k| {
@@ -156,10 +278,14 @@ pub fn linear_region(curve: &[f64], half_width: usize, min_len: usize, rel_tol: 
             (y[b] - y[a]) / (b - a) as f64
         })
         .collect();
-    let positive = |k: usize| slopes[k] > 0.0;
-    match flat_slope_range(&slopes, min_len.max(2), rel_tol, positive) {
-        Some((lo, hi)) => fit_line(&ks, curve, first + lo, first + hi),
-        None => fit_line(&ks, curve, first, first + end),
+    let floor = 0.1 * (y[end] - y0) / end as f64;
+    let steep = |k: usize| slopes[k] > floor.max(0.0);
+    match flat_slope_range(&slopes, min_len.max(3), rel_tol, steep) {
+        Some((lo, hi)) => (
+            fit_line(&ks, curve, first + lo, first + hi),
+            FitWindow::Linear,
+        ),
+        None => (fit_line(&ks, curve, first, first + end), FitWindow::Rising),
     }
 }
 
@@ -201,6 +327,12 @@ pub struct ChaosReport {
     pub stationarity: CrossPrediction,
 }
 
+/// A series whose mean period spans at least this many samples is treated as a sampled flow
+/// (the LLE aligns neighbours between samples, [`LyapParams::subsample`]); a 4-point cubic
+/// interpolates a sinusoid at 10 samples per period to ~1 %. Maps have mean periods of 2–5
+/// samples (Hénon 3.1, logistic 4.0, white noise 4.0).
+pub const FLOW_SAMPLES: f64 = 10.0;
+
 /// The LLE with a divergence horizon grown until the curve saturates (doubling from
 /// max(20, 4 mean periods) up to a quarter of the vectors) and the fit over [`linear_region`].
 pub fn lyapunov_auto(
@@ -226,13 +358,15 @@ pub fn lyapunov_auto(
             traj_len,
             max_refs: Some(5000),
             fit: LyapFit::Range(0, 1),
+            subsample: mean_period >= FLOW_SAMPLES,
         };
         let mut l = largest_lyapunov(x, dt, &p);
-        let fit = linear_region(&l.curve, half, min_len, 0.2);
+        let (fit, window) = linear_region(&l.curve, half, min_len, 0.2);
         l.fit = fit;
+        l.window = Some(window);
         l.per_sample = fit.slope;
         l.per_second = dt.map(|dt| fit.slope / dt);
-        if fit.slope.is_nan() {
+        if fit.slope.is_nan() || window == FitWindow::Flat {
             return l;
         }
         // Saturated: after the fit window the curve rises by less than a third of what the
@@ -296,24 +430,15 @@ pub fn analyze(x: &[f64], opts: &AutoOptions) -> Result<ChaosReport, String> {
         ));
     }
     check_options(x.len(), opts)?;
-    let max_lag = 200.min(x.len() / 10).max(2);
     let (tau, delay) = match opts.tau {
         Some(t) => (t, None),
         None => {
-            let d = choose_delay(x, max_lag).ok_or(format!(
-                "neither a mutual-information minimum nor an autocorrelation below 1/e within {max_lag} lags: give --tau"
-            ))?;
+            let d = find_delay(x)?;
             (d.tau, Some(d))
         }
     };
     let period = mean_period(x);
-    let acf = autocorrelation(x, max_lag);
-    let decorrelation = (1..acf.len())
-        .find(|&k| acf[k] < (-1.0f64).exp())
-        .unwrap_or(max_lag);
-    let theiler = opts
-        .theiler
-        .unwrap_or_else(|| (period.ceil() as usize).max(decorrelation));
+    let theiler = opts.theiler.unwrap_or_else(|| default_theiler(x, period));
     let (m, cao_settled) = match opts.m {
         Some(m) => (m, true),
         None => {
@@ -378,16 +503,9 @@ pub fn analyze_lle(x: &[f64], dt: Option<f64>) -> Result<(Lyapunov, usize, usize
     if x.len() < 500 {
         return Err(format!("{} samples: need at least 500", x.len()));
     }
-    let max_lag = 200.min(x.len() / 10).max(2);
-    let tau = choose_delay(x, max_lag)
-        .ok_or("no delay: correlated beyond 200 lags")?
-        .tau;
+    let tau = find_delay(x)?.tau;
     let period = mean_period(x);
-    let acf = autocorrelation(x, max_lag);
-    let decorrelation = (1..acf.len())
-        .find(|&k| acf[k] < (-1.0f64).exp())
-        .unwrap_or(max_lag);
-    let theiler = (period.ceil() as usize).max(decorrelation);
+    let theiler = default_theiler(x, period);
     let m = cao(x, tau, 10, theiler.min(x.len() / 20), 0.05)
         .m
         .unwrap_or(10);

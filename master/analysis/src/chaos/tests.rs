@@ -101,6 +101,7 @@ fn lorenz_delay_dimension_lle_d2() {
             min_len: 50,
             rel_tol: 0.15,
         },
+        subsample: false,
     };
     let l = largest_lyapunov(&x, Some(dt), &p);
     let lle = l.per_second.unwrap();
@@ -144,6 +145,7 @@ fn henon_lle_d2() {
             min_len: 5,
             rel_tol: 0.1,
         },
+        subsample: false,
     };
     let l = largest_lyapunov(&x, None, &p);
     eprintln!(
@@ -181,6 +183,7 @@ fn logistic_lle_is_ln2() {
             min_len: 4,
             rel_tol: 0.1,
         },
+        subsample: false,
     };
     let l = largest_lyapunov(&x, None, &p);
     eprintln!(
@@ -372,16 +375,18 @@ fn auto_defaults_on_lorenz() {
 
 #[test]
 fn auto_defaults_on_rossler() {
-    // Rössler (0.2, 0.2, 5.7): LLE 0.0714, D2 1.99 ± 0.07. NOT met at the goal tolerance:
-    // Rosenstein's mean log divergence of the x coordinate is concave here — its slope over
-    // 5–55 time units is 0.055 ± 0.002 for every m ∈ {3, 4, 6} and τ ∈ {4 … 15} tried, rising
-    // only slowly with the record (0.053 at 20k samples, 0.057 at 50k, 0.061 at 300k); GP's
-    // local slopes sit at 1.84–1.94. So this pins what the defaults give (a positive exponent
-    // 20–30 % low, D2 within 0.2) rather than the goal; see the closing note.
+    // Rössler (a = b = 0.2, c = 5.7), x coordinate sampled every 0.1 time units, 20k samples
+    // (2000 time units, ~340 turns). Literature: LLE 0.0714 per time unit, D2 1.991 ± 0.065
+    // (Sprott, "Chaos and Time-Series Analysis", 2003, Table A.1 — exponents from the equations,
+    // in natural-log units per time unit, so comparable to our per-second figure with dt = 0.1).
+    // Goal tolerances: LLE within 10 %, D2 within 0.15. Before the neighbours were aligned
+    // between samples the fit gave 0.053 (the along-flow sampling offset dominated the initial
+    // separation); before the highest plateau was taken D2 was 1.82 (a crossover plateau).
     let r = auto("rossler", &rossler_x(20_000, 0.01, 10), 0.1);
     let lle = r.lyapunov.per_second.unwrap();
-    assert!(lle > 0.7 * 0.0714 && lle < 1.1 * 0.0714, "{lle}");
-    assert!((r.d2.d2.unwrap() - 1.99).abs() < 0.2);
+    assert!((lle - 0.0714).abs() < 0.1 * 0.0714, "{lle}");
+    let d2 = r.d2.d2.unwrap();
+    assert!((d2 - 1.99).abs() < 0.15, "{d2}");
     assert!(r.low_dimensional && r.stationarity.stationary);
 }
 
@@ -403,6 +408,98 @@ fn auto_defaults_on_noise() {
 }
 
 #[test]
+fn subsample_alignment_removes_the_along_flow_offset() {
+    // Same Rössler record and parameters, neighbours aligned between samples or not: the
+    // unaligned fit is dragged down by the non-growing offset along the flow (0.053 against
+    // 0.0714 with the automatic choices), the aligned one is within 10 %.
+    let x = rossler_x(20_000, 0.01, 10);
+    let lle = |subsample| {
+        let mut l = largest_lyapunov(
+            &x,
+            Some(0.1),
+            &LyapParams {
+                m: 4,
+                tau: 11,
+                theiler: 57,
+                traj_len: 600,
+                max_refs: Some(5000),
+                fit: LyapFit::Range(100, 350),
+                subsample,
+            },
+        );
+        l.per_second.take().unwrap()
+    };
+    let (plain, aligned) = (lle(false), lle(true));
+    eprintln!("rossler lle plain {plain}, aligned {aligned}");
+    assert!((aligned - 0.0714).abs() < 0.1 * 0.0714, "{aligned}");
+    assert!(aligned > plain + 0.005, "{plain} {aligned}");
+}
+
+#[test]
+fn scaling_region_is_the_highest_plateau() {
+    // Synthetic C(r): slope 2 over radii 10⁻³…10⁻² (10 radii), 1.5 over 10⁻²…1 (20 radii).
+    // The longest flat stretch is the lower one; D2 is the higher (the small-scale limit; the
+    // lower plateau stands for a crossover such as an attractor's finite band).
+    let radii: Vec<f64> = (0..31)
+        .map(|k| 1e-3 * 10f64.powf(k as f64 / 10.0))
+        .collect();
+    let lnc = |r: f64| {
+        if r <= 1e-2 {
+            2.0 * (r / 1e-2).ln()
+        } else {
+            1.5 * (r / 1e-2).ln()
+        }
+    };
+    let c: Vec<f64> = radii.iter().map(|&r| 0.05 * lnc(r).exp()).collect();
+    let pairs: Vec<u64> = c.iter().map(|&v| (v * 1e9) as u64).collect();
+    let (scaling, _) = super::dimension::scaling_region(&radii, &pairs, &c, &D2Params::default());
+    let f = scaling.unwrap();
+    assert!((f.slope - 2.0).abs() < 0.05 && f.hi <= 11, "{f:?}");
+}
+
+#[test]
+fn delay_search_follows_a_slow_oscillation() {
+    // Rössler x at 400 samples per time unit (a turn of ~6 time units is ~2400 samples, like a
+    // 0.04 Hz oscillation sampled at 100 Hz): neither the MI minimum nor the 1/e lag lies within
+    // the old fixed 200 lags, so the defaults gave no delay at all.
+    let x = rossler_x(40_000, 0.0025, 1);
+    assert!(choose_delay(&x, DELAY_LAGS).is_none());
+    let d = find_delay(&x).unwrap();
+    // The same rule at dt = 0.1 picks the 1/e lag, 1.1 time units (test above); here the same
+    // time within the sampling of the MI/ACF curves: 1.0–1.6 (the MI minimum is near a quarter
+    // turn, 1.5; a wiggle of the MI estimate at 242 samples, 0.6, must not count).
+    let t = d.tau as f64 * 0.0025;
+    assert!((1.0..=1.6).contains(&t), "{d:?}");
+    let mi = find_mi_delay(&x).unwrap();
+    assert!(mi >= d.tau && (mi as f64 * 0.0025) < 2.0, "{mi}");
+    // The Theiler window covers the decorrelation time (≥ the 1/e lag) and the mean period.
+    let w = default_theiler(&x, mean_period(&x));
+    assert!(
+        w >= d.acf_lag.unwrap() && w as f64 >= mean_period(&x).floor(),
+        "{w}"
+    );
+    // A record too short to show the lag: an error that says how far it looked.
+    let e = find_delay(&x[..3000]).unwrap_err();
+    assert!(e.contains("150 lags"), "{e}");
+}
+
+#[test]
+fn autocorrelation_by_fft_matches_the_direct_sum() {
+    let x = henon_x(1000);
+    let r = autocorrelation(&x, 30);
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    let var: f64 = x.iter().map(|v| (v - mean).powi(2)).sum();
+    for (k, &rk) in r.iter().enumerate() {
+        let s: f64 = (0..x.len() - k)
+            .map(|t| (x[t] - mean) * (x[t + k] - mean))
+            .sum();
+        assert!((rk - s / var).abs() < 1e-12, "lag {k}: {rk} vs {}", s / var);
+    }
+    assert_eq!(r.len(), 31);
+    assert_eq!(autocorrelation(&x[..5], 30).len(), 5);
+}
+
+#[test]
 fn linear_region_skips_the_steep_start_and_the_plateau() {
     // A synthetic divergence curve: slope 3 for 10 steps, slope 1 for 60, then flat.
     let curve: Vec<f64> = (0..150)
@@ -417,7 +514,8 @@ fn linear_region_skips_the_steep_start_and_the_plateau() {
             }
         })
         .collect();
-    let f = linear_region(&curve, 2, 10, 0.2);
+    let (f, w) = linear_region(&curve, 2, 10, 0.2);
+    assert_eq!(w, FitWindow::Linear);
     assert!((f.slope - 1.0).abs() < 1e-9, "{f:?}");
     assert!(f.lo >= 10 && f.hi <= 70 && f.hi - f.lo >= 50, "{f:?}");
 }
@@ -464,7 +562,55 @@ fn zero_one_test_tells_chaos_from_quasi_periodic_and_periodic() {
 #[test]
 fn linear_region_of_a_curve_without_finite_values_is_undefined() {
     // An exactly periodic series: every neighbour distance is 0, ln 0 = −∞ throughout.
-    let f = linear_region(&[f64::NEG_INFINITY; 40], 2, 4, 0.2);
-    assert!(f.slope.is_nan());
-    assert!(linear_region(&[0.5], 1, 4, 0.2).slope.is_nan());
+    let (f, w) = linear_region(&[f64::NEG_INFINITY; 40], 2, 4, 0.2);
+    assert!(f.slope.is_nan() && w == FitWindow::Undefined);
+    assert!(linear_region(&[0.5], 1, 4, 0.2).0.slope.is_nan());
+    // Two finite points make a line without a residual: not a fit either.
+    let (f, w) = linear_region(&[f64::NEG_INFINITY, 0.5, 2.5, f64::NEG_INFINITY], 1, 4, 0.2);
+    assert!(f.slope.is_nan() && w == FitWindow::Undefined, "{f:?}");
+}
+
+#[test]
+fn linear_region_of_a_flat_oscillating_curve_is_flat() {
+    // A limit cycle's divergence curve: flat, swinging with the orbit's phase (±0.3). The old
+    // rule took the first upswing as the "rising part" and fitted a positive slope over 4–9
+    // steps of it; now the curve is called flat and the line goes through all of it.
+    let curve: Vec<f64> = (0..400)
+        .map(|k| -2.0 + 0.3 * (std::f64::consts::TAU * k as f64 / 50.0).sin())
+        .collect();
+    let (f, w) = linear_region(&curve, 12, 50, 0.2);
+    assert_eq!(w, FitWindow::Flat, "{f:?}");
+    assert_eq!((f.lo, f.hi), (0, 399));
+    assert!(f.slope.abs() < 1e-3, "{f:?}");
+}
+
+#[test]
+fn linear_region_never_fits_fewer_than_three_points_or_a_creeping_stretch() {
+    // Saturates after two steps: the rising part is widened to 3 points.
+    let mut curve = vec![0.0, 3.0, 6.0];
+    curve.extend([6.0; 30]);
+    let (f, w) = linear_region(&curve, 1, 5, 0.2);
+    assert!(f.hi - f.lo >= 2, "{f:?}");
+    assert!(
+        (f.slope - 3.0).abs() < 1e-9 && w == FitWindow::Rising,
+        "{f:?} {w:?}"
+    );
+    // A steep rise (slope 1 over 20 steps) followed by a long, steady creep (slope 0.01 over
+    // 200 steps) still below 90 % of the rise: the creep is the longest steady stretch, but
+    // its slope is under a tenth of the rising part's mean, so it is not the linear region.
+    let curve: Vec<f64> = (0..300)
+        .map(|k| {
+            let k = k as f64;
+            if k < 20.0 {
+                k
+            } else if k < 220.0 {
+                20.0 + 0.01 * (k - 20.0)
+            } else {
+                30.0
+            }
+        })
+        .collect();
+    let (f, w) = linear_region(&curve, 1, 5, 0.2);
+    assert_eq!(w, FitWindow::Linear);
+    assert!((f.slope - 1.0).abs() < 0.05 && f.hi <= 21, "{f:?}");
 }
