@@ -4,7 +4,7 @@
 //! contract in `scenarios/README.md`, which the independent Python master reproduces.
 
 use crate::constraint::Solver;
-use crate::delay::{self, DelayBuffer, Sample};
+use crate::delay::{self, DelayBuffer, Sample, Window};
 use crate::model_description::Type;
 use crate::recorder::Observer;
 use crate::scenario::{
@@ -60,6 +60,8 @@ pub struct Coupling {
     /// Units receiving a constraint multiplier: stepped together by the constraint solver.
     group: Vec<usize>,
     order: Vec<usize>,
+    /// Per unit: whether a delay drives one of its inputs.
+    delayed_inputs: Vec<bool>,
 }
 
 /// The coupling elements of a scenario.
@@ -125,6 +127,10 @@ impl Coupling {
                 offset: x.offset,
             });
         }
+        let mut delayed_inputs = vec![false; n];
+        for x in e.delays {
+            delayed_inputs[x.to.0] = true;
+        }
         let mut group = Vec::new();
         let mut constraints = Vec::new();
         for c in e.constraints {
@@ -169,6 +175,7 @@ impl Coupling {
             constraints,
             group,
             order: e.order.to_vec(),
+            delayed_inputs,
         }
     }
 }
@@ -200,9 +207,10 @@ struct State {
     last_in: Vec<Vec<f64>>,
     have_last: bool,
     buffers: Vec<DelayBuffer>,
-    /// Latest sample of each delay's source (the "now" of its lookup) and the delayed value.
+    /// Latest sample of each delay's source (the "now" of its lookup) and the delayed signal
+    /// over the coming step.
     now: Vec<Sample>,
-    delayed: Vec<f64>,
+    windows: Vec<Window>,
     solver: Option<Solver>,
     /// The Newton coupling's solver (its Jacobian carries over steps).
     coupling_solver: Option<Solver>,
@@ -237,8 +245,10 @@ fn value(s: &State, slot: Slot) -> f64 {
     s.out[slot.0][slot.1]
 }
 
-/// Input values of unit `i` from the current outputs and delayed values, into `into`.
-fn input_values_into(c: &Coupling, s: &State, i: usize, into: &mut Vec<f64>) {
+/// Input values of unit `i` from the current outputs and delayed signals, into `into`. A
+/// delayed input takes its value at the step start where the unit interpolates inputs
+/// (`order` ≥ 1, its derivatives follow in [`set_inputs`]), else its mean over the step.
+fn input_values_into(c: &Coupling, s: &State, i: usize, order: u32, into: &mut Vec<f64>) {
     into.clear();
     into.extend(c.sources[i].iter().map(|src| match *src {
         Src::Output {
@@ -247,17 +257,23 @@ fn input_values_into(c: &Coupling, s: &State, i: usize, into: &mut Vec<f64>) {
             gain,
             offset,
         } => gain * s.out[unit][k] + offset,
-        Src::Delay { d, gain, offset } => gain * s.delayed[d] + offset,
+        Src::Delay { d, gain, offset } => {
+            let w = &s.windows[d];
+            gain * if order == 0 { w.mean } else { w.v0 } + offset
+        }
     }));
 }
 
-fn input_values(c: &Coupling, s: &State, i: usize) -> Vec<f64> {
+fn input_values(c: &Coupling, s: &State, i: usize, order: u32) -> Vec<f64> {
     let mut v = Vec::with_capacity(c.sources[i].len());
-    input_values_into(c, s, i, &mut v);
+    input_values_into(c, s, i, order, &mut v);
     v
 }
 
-/// Sets unit `i`'s inputs; with first-order hold also their slopes since the last set.
+/// Sets unit `i`'s inputs; with first-order hold also their slopes since the last set. Delayed
+/// inputs need no extrapolation (their signal over the step is in the buffer): a unit that
+/// interpolates gets the window's quadratic (or, taking slopes only, the line with the window's
+/// mean), one that does not holds the mean, whatever the extrapolation.
 fn set_inputs<U: Unit>(
     units: &mut [U],
     c: &Coupling,
@@ -269,19 +285,34 @@ fn set_inputs<U: Unit>(
     if c.inputs[i].is_empty() {
         return Ok(());
     }
+    let order = units[i].input_order();
     // The step loop's hot path: reuse the buffers, allocate nothing.
     let mut u = std::mem::take(&mut s.scratch);
-    input_values_into(c, s, i, &mut u);
+    input_values_into(c, s, i, order, &mut u);
     c.inputs[i].write(&mut units[i], &u)?;
-    if foh {
+    let delayed = order > 0 && c.delayed_inputs[i];
+    if foh || delayed {
         s.slopes.clear();
-        if s.have_last {
-            s.slopes
-                .extend(u.iter().zip(&s.last_in[i]).map(|(a, b)| (a - b) / h));
-        } else {
-            s.slopes.resize(u.len(), 0.0);
+        let extrapolate = foh && s.have_last;
+        for (j, src) in c.sources[i].iter().enumerate() {
+            s.slopes.push(match *src {
+                Src::Output { .. } if extrapolate => (u[j] - s.last_in[i][j]) / h,
+                Src::Output { .. } => 0.0,
+                Src::Delay { d, gain, .. } if order >= 2 => gain * s.windows[d].quadratic().0,
+                Src::Delay { d, gain, .. } if delayed => gain * s.windows[d].linear_slope(),
+                // A unit that cannot interpolate holds the mean (its slopes are ignored).
+                Src::Delay { .. } => 0.0,
+            });
         }
         c.inputs[i].write_slopes(&mut units[i], &s.slopes)?;
+        if delayed && order >= 2 {
+            s.slopes.clear();
+            s.slopes.extend(c.sources[i].iter().map(|src| match *src {
+                Src::Delay { d, gain, .. } => gain * s.windows[d].quadratic().1,
+                Src::Output { .. } => 0.0,
+            }));
+            c.inputs[i].write_derivatives(&mut units[i], 2, &s.slopes)?;
+        }
     }
     s.scratch = std::mem::replace(&mut s.last_in[i], u);
     Ok(())
@@ -319,14 +350,21 @@ fn sample(c: &Coupling, s: &State, d: usize, t: f64) -> Sample {
     Sample { t, y, dy, a, da }
 }
 
-/// Records the accepted point in every delay buffer and looks up the delayed values for the
-/// next step.
-fn advance_delays(c: &Coupling, s: &mut State, t: f64) {
+/// Records the accepted point in every delay buffer and looks up the delayed signals over the
+/// next step. The angle's curvature for the window's extrapolation is the difference of its
+/// last two rates (O(h), enough for an O(h³) angle over the step).
+fn advance_delays(c: &Coupling, s: &mut State, t: f64, h: f64) {
     for d in 0..c.delays.len() {
         let x = sample(c, s, d, t);
+        let prev = s.now[d];
+        let dda = if x.t > prev.t {
+            (x.da - prev.da) / (x.t - prev.t)
+        } else {
+            0.0
+        };
         s.buffers[d].push(x);
         s.now[d] = x;
-        s.delayed[d] = s.buffers[d].value(&x).0;
+        s.windows[d] = s.buffers[d].window(&x, dda, h);
     }
 }
 
@@ -518,7 +556,7 @@ pub fn run<U: Unit>(
         have_last: false,
         buffers: Vec::new(),
         now: Vec::new(),
-        delayed: vec![0.0; c.delays.len()],
+        windows: vec![Window::default(); c.delays.len()],
         solver: None,
         coupling_solver: None,
         buf: Vec::new(),
@@ -537,10 +575,10 @@ pub fn run<U: Unit>(
             read(units, c, &mut s, u, sim.start, names).map_err(during_init)?;
         }
         for (d, l) in c.delays.iter().enumerate() {
-            s.delayed[d] = value(&s, l.y);
+            s.windows[d] = Window::constant(value(&s, l.y));
         }
         if !c.inputs[i].is_empty() {
-            let u = input_values(c, &s, i);
+            let u = input_values(c, &s, i, units[i].input_order());
             c.inputs[i].write(&mut units[i], &u).map_err(during_init)?;
         }
     }
@@ -554,7 +592,7 @@ pub fn run<U: Unit>(
         let x = sample(c, &s, d, sim.start);
         s.buffers.push(DelayBuffer::new(c.delays[d].kind, x));
         s.now.push(x);
-        s.delayed[d] = s.buffers[d].value(&x).0;
+        s.windows[d] = s.buffers[d].window(&x, 0.0, h);
     }
     record(c, &mut s, sim.start, obs)?;
     let mut recorded_at = sim.start;
@@ -595,7 +633,7 @@ pub fn run<U: Unit>(
         })?;
         s.have_last = true;
         let t1 = sim.start + (k + 1) as f64 * h;
-        advance_delays(c, &mut s, t1);
+        advance_delays(c, &mut s, t1, h);
         stats.steps = k + 1;
         if (k + 1) % every == 0 || k + 1 == steps {
             record(c, &mut s, t1, obs)?;
@@ -641,13 +679,17 @@ fn iterate<U: Unit>(
     for u in units.iter_mut() {
         u.save(StateSlot::Step)?;
     }
-    let start_inputs: Vec<Vec<f64>> = (0..n).map(|i| input_values(c, s, i)).collect();
+    let start_inputs: Vec<Vec<f64>> = (0..n)
+        .map(|i| input_values(c, s, i, units[i].input_order()))
+        .collect();
     let mut previous: Option<Vec<f64>> = None;
     for sweep in 0..sim.iterations {
         stats.sweeps += 1;
         if sweep > 0 {
             // Inputs run linearly from their t_k value to the latest sweep's t_{k+1} value.
-            let target: Vec<Vec<f64>> = (0..n).map(|i| input_values(c, s, i)).collect();
+            let target: Vec<Vec<f64>> = (0..n)
+                .map(|i| input_values(c, s, i, units[i].input_order()))
+                .collect();
             for i in 0..n {
                 units[i].restore(StateSlot::Step)?;
                 if c.inputs[i].is_empty() {

@@ -34,6 +34,49 @@ pub struct Sample {
     pub da: f64,
 }
 
+/// The delayed signal over one coming communication step [t, t + h], from the buffer (a delay
+/// of at least one step reaches only recorded history): its value at t and t + h and its mean
+/// over the step (Simpson's rule on the buffer's interpolant, exact for its cubic Hermite
+/// segments; composite about the one slope break the master makes itself, where the lookup
+/// leaves the held value before the start). The representations passed to a unit:
+/// - [`Window::mean`], held by a unit that cannot interpolate inputs: the step's integral of the
+///   input is exact, which makes the coupling second order (the value at t is first);
+/// - [`Window::quadratic`]: the quadratic from v0 to v1 with that mean, u(t + τ) = v0 + u1 τ +
+///   u2 τ²/2 (for smooth signals the quadratic through the values at t, t + h/2, t + h);
+/// - [`Window::linear_slope`]: the line from v0 with that mean, for units that take only
+///   first-order input derivatives.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Window {
+    pub v0: f64,
+    pub mean: f64,
+    pub v1: f64,
+    pub h: f64,
+}
+
+impl Window {
+    /// A signal held at `v` (the initial propagation: no history yet).
+    pub fn constant(v: f64) -> Window {
+        Window {
+            v0: v,
+            mean: v,
+            v1: v,
+            h: 1.0,
+        }
+    }
+
+    /// First and second derivative at t of the quadratic from v0 to v1 with the window's mean.
+    pub fn quadratic(&self) -> (f64, f64) {
+        let c = 3.0 * (self.v0 + self.v1 - 2.0 * self.mean);
+        let b = self.v1 - self.v0 - c;
+        (b / self.h, 2.0 * c / (self.h * self.h))
+    }
+
+    /// Slope of the line from v0 whose mean over the step is the window's.
+    pub fn linear_slope(&self) -> f64 {
+        2.0 * (self.mean - self.v0) / self.h
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Kind {
     Fixed { tau: f64 },
@@ -309,6 +352,66 @@ impl DelayBuffer {
         }
     }
 
+    /// The delayed signal over the step [now.t, now.t + h] ([`Window`]). The present angle is
+    /// extrapolated over the step by its Taylor polynomial, a + a'·τ + a''·τ²/2 with the
+    /// source's rate a' and the curvature `dda` (the caller's estimate; error O(h³) in the
+    /// angle with an O(h) estimate); a fixed delay needs neither.
+    pub fn window(&self, now: &Sample, dda: f64, h: f64) -> Window {
+        let at = |dt: f64| {
+            let s = Sample {
+                t: now.t + dt,
+                a: now.a + now.da * dt + 0.5 * dda * dt * dt,
+                da: now.da + dda * dt,
+                ..*now
+            };
+            self.value(&s).0
+        };
+        let simpson = |a: f64, va: f64, b: f64, vb: f64| (va + 4.0 * at(0.5 * (a + b)) + vb) / 6.0;
+        let (v0, v1) = (at(0.0), at(h));
+        let mean = match self.leaves_start(now, dda, h) {
+            Some(k) => {
+                let vk = at(k);
+                (k * simpson(0.0, v0, k, vk) + (h - k) * simpson(k, vk, h, v1)) / h
+            }
+            None => simpson(0.0, v0, h, v1),
+        };
+        Window { v0, mean, v1, h }
+    }
+
+    /// Where inside (0, h) after now.t the lookup leaves the held first value (a slope break
+    /// of the delayed signal): the fixed delay's t − τ passing the first sample, or the latest
+    /// rule's extrapolated a − Δ passing the first angle while the first sample is kept.
+    fn leaves_start(&self, now: &Sample, dda: f64, h: f64) -> Option<f64> {
+        if self.samples[0].t != self.first.t {
+            return None;
+        }
+        let k = match self.kind {
+            Kind::Fixed { tau } => self.first.t + tau - now.t,
+            Kind::Angle {
+                delta,
+                rule: Rule::Latest,
+                ..
+            } => {
+                // a(τ) − Δ − a_first = 0 by Newton from the linear estimate.
+                let g = now.a - delta - self.first.a;
+                if g >= 0.0 || now.da <= 0.0 {
+                    return None;
+                }
+                let mut k = -g / now.da;
+                for _ in 0..4 {
+                    let d = now.da + dda * k;
+                    if d <= 0.0 {
+                        return None;
+                    }
+                    k -= (g + now.da * k + 0.5 * dda * k * k) / d;
+                }
+                k
+            }
+            Kind::Angle { .. } => return None,
+        };
+        (k > 1e-9 * h && k < h * (1.0 - 1e-9)).then_some(k)
+    }
+
     /// The extremum of y over every earlier pass at coordinate `a` modulo Δ (module docs),
     /// with its slope: the winning crossing's dy·da_now/da, 0 for the held first value and the
     /// folded table. Each segment is solved only for the images a − kΔ its Hermite angle can
@@ -479,7 +582,19 @@ fn roots(s0: &Sample, s1: &Sample, target: f64) -> Vec<f64> {
         -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1,
         2.0 * p0 + m0 - 2.0 * p1 + m1,
     ];
-    let f = |s: f64| c[0] + s * (c[1] + s * (c[2] + s * c[3]));
+    // At the segment ends the samples' own angles, not the rounded cubic: consecutive
+    // segments then agree on the sign at their shared sample, so a target equal to a sample's
+    // angle up to rounding is found in one of them (the polynomial's ±1 ulp at s = 1 could
+    // leave the crossing between the two).
+    let f = |s: f64| {
+        if s == 0.0 {
+            p0 - target
+        } else if s == 1.0 {
+            p1 - target
+        } else {
+            c[0] + s * (c[1] + s * (c[2] + s * c[3]))
+        }
+    };
     // Stationary points: 3 c3 s² + 2 c2 s + c1 = 0.
     let mut knots = vec![0.0];
     let (qa, qb, qc) = (3.0 * c[3], 2.0 * c[2], c[1]);
@@ -828,6 +943,30 @@ mod tests {
             None,
             "below the minimum: no crossing"
         );
+    }
+
+    #[test]
+    fn a_target_on_a_sample_angle_is_found() {
+        // a = 2π t sampled every 10 ms, y = 1 − t: targets a(t + 1) − 2π land on sample
+        // angles up to rounding; each must find its crossing (the cubic's value at the
+        // segment end, off by an ulp, once left it between two segments: the held first value
+        // came back).
+        let w = std::f64::consts::TAU;
+        let kind = Kind::Angle {
+            delta: w,
+            reach: w,
+            rule: Rule::Latest,
+        };
+        let at = |t: f64| sample(t, 1.0 - t, -1.0, w * t, w);
+        let mut b = DelayBuffer::new(kind, at(0.0));
+        for k in 1..=200 {
+            b.push(at(k as f64 * 0.01));
+        }
+        for k in 1..=100 {
+            let t = 1.0 + k as f64 * 0.01;
+            let (y, _) = b.value(&sample(t, 0.0, 0.0, w * t, w));
+            assert!((y - (2.0 - t)).abs() < 1e-12, "t = {t}: {y}");
+        }
     }
 
     #[test]

@@ -34,6 +34,8 @@ pub struct Interface {
     pub can_serialize_fmu_state: bool,
     #[serde(rename = "@canInterpolateInputs", default)]
     pub can_interpolate_inputs: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder", default)]
+    pub max_output_derivative_order: u32,
 }
 
 #[derive(Clone, Debug, Default, Deserialize)]

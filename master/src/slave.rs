@@ -107,6 +107,17 @@ impl Vars {
         let real: Vec<f64> = self.real_pos.iter().map(|&k| slopes[k]).collect();
         unit.set_slopes(&self.real, &real)
     }
+
+    /// Time derivatives of order `order` ≥ 2 of the Real variables (same order as all).
+    pub fn write_derivatives<U: Unit + ?Sized>(
+        &self,
+        unit: &mut U,
+        order: u32,
+        values: &[f64],
+    ) -> Result<(), String> {
+        let real: Vec<f64> = self.real_pos.iter().map(|&k| values[k]).collect();
+        unit.set_derivatives(&self.real, order, &real)
+    }
 }
 
 /// What the step loop needs from a co-simulation unit (libcosim's slave abstraction): the master
@@ -128,6 +139,23 @@ pub trait Unit {
     /// Slopes of real inputs over the coming step; ignored by units that cannot interpolate.
     fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String>;
     fn can_interpolate(&self) -> bool;
+    /// The highest order of input time derivatives the unit uses: 0 where it cannot interpolate
+    /// inputs, else 1 (slopes) unless it says more ([`Unit::set_derivatives`]).
+    fn input_order(&self) -> u32 {
+        u32::from(self.can_interpolate())
+    }
+    /// Time derivatives of order `order` of real inputs over the coming step (order 1: the
+    /// slopes); called only up to [`Unit::input_order`].
+    fn set_derivatives(&mut self, vrs: &[u32], order: u32, values: &[f64]) -> Result<(), String> {
+        if order == 1 {
+            self.set_slopes(vrs, values)
+        } else {
+            Err(format!(
+                "{}: input derivatives of order {order} are not supported",
+                self.name()
+            ))
+        }
+    }
     /// Steps from `t` to `t + h`. A unit that ends the simulation itself (FMI 2.0: fmi2Discard
     /// with fmi2Terminated) returns an error and reports the time it reached in
     /// [`Unit::stopped_at`].
@@ -194,6 +222,10 @@ pub struct Slave {
     /// Kept for the instance's lifetime: FMI lets an FMU keep the pointer it was given.
     _callbacks: Box<fmi2CallbackFunctions>,
     interpolates: bool,
+    /// [`Unit::input_order`]: FMI 2.0 declares no order for input derivatives, so an FMU that
+    /// interpolates takes order 2 only where it declares maxOutputDerivativeOrder ≥ 2 (it
+    /// computes polynomial signals to that order), else order 1.
+    input_order: u32,
     states: [fmi2FMUstate; 2],
     /// fmi2LastSuccessfulTime of an FMU that asked to terminate.
     stopped_at: Option<f64>,
@@ -234,6 +266,13 @@ impl Slave {
                 .co_simulation
                 .as_ref()
                 .is_some_and(|c| c.can_interpolate_inputs),
+            input_order: md.co_simulation.as_ref().map_or(0, |c| {
+                match (c.can_interpolate_inputs, c.max_output_derivative_order) {
+                    (false, _) => 0,
+                    (true, 0 | 1) => 1,
+                    (true, _) => 2,
+                }
+            }),
             states: [std::ptr::null_mut(); 2],
             stopped_at: None,
         };
@@ -422,11 +461,28 @@ impl Unit for Slave {
     }
 
     fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String> {
-        if !self.interpolates || vrs.is_empty() {
+        if !self.interpolates {
             return Ok(());
         }
+        self.set_derivatives(vrs, 1, slopes)
+    }
+
+    fn input_order(&self) -> u32 {
+        self.input_order
+    }
+
+    fn set_derivatives(&mut self, vrs: &[u32], order: u32, slopes: &[f64]) -> Result<(), String> {
+        if vrs.is_empty() {
+            return Ok(());
+        }
+        if order > self.input_order {
+            return Err(format!(
+                "{}: input derivatives of order {order} exceed the FMU's {}",
+                self.name, self.input_order
+            ));
+        }
         same_len(&self.name, vrs.len(), slopes.len())?;
-        let order = vec![1i32; vrs.len()];
+        let order = vec![order as i32; vrs.len()];
         let s = unsafe {
             (self.api.set_real_input_derivatives)(
                 self.c,
@@ -553,6 +609,12 @@ impl<U: Unit> Unit for Timed<U> {
     }
     fn can_interpolate(&self) -> bool {
         self.inner.can_interpolate()
+    }
+    fn input_order(&self) -> u32 {
+        self.inner.input_order()
+    }
+    fn set_derivatives(&mut self, vrs: &[u32], order: u32, values: &[f64]) -> Result<(), String> {
+        self.time(|u| u.set_derivatives(vrs, order, values))
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
         self.time(|u| u.do_step(t, h))

@@ -2,6 +2,8 @@
 //! references, on small exact test units (the algorithms are generic over `Unit`, so these
 //! isolate the coupling from any FMU's integrator).
 
+mod common;
+
 use drillcosim::algorithm::{run, Coupling, Elements};
 use drillcosim::recorder::Observer;
 use drillcosim::scenario::{
@@ -134,24 +136,6 @@ fn integrator(x0: f64) -> Exact {
     }
 }
 
-/// Method of steps for ẋ = −x(t − 1), x = 1 for t ≤ 0:
-/// x(t) = Σ_{k=0}^{n} (−1)^k (t − (k−1))^k / k! on [n−1, n].
-fn method_of_steps(t: f64) -> f64 {
-    let n = t.floor() as i32 + 1;
-    let mut sum = 0.0;
-    let mut fact = 1.0;
-    for k in 0..=n {
-        if k > 0 {
-            fact *= k as f64;
-        }
-        let s = t - (k - 1) as f64;
-        if s >= 0.0 {
-            sum += (-1f64).powi(k) * s.powi(k) / fact;
-        }
-    }
-    sum
-}
-
 fn fixed_delay_error(h: f64, extrapolation: Extrapolation) -> f64 {
     let mut units = [integrator(1.0)];
     let delays = [Delay {
@@ -172,7 +156,7 @@ fn fixed_delay_error(h: f64, extrapolation: Extrapolation) -> f64 {
     };
     let rows = go(&mut units, &e, &sim(5.0, h, extrapolation));
     rows.iter()
-        .map(|(t, v)| (v[0] - method_of_steps(*t)).abs())
+        .map(|(t, v)| (v[0] - common::method_of_steps(*t)).abs())
         .fold(0.0, f64::max)
 }
 
@@ -180,7 +164,8 @@ fn fixed_delay_error(h: f64, extrapolation: Extrapolation) -> f64 {
 fn fixed_delay_matches_the_method_of_steps() {
     // Sanity of the reference: continuity at the knots and the known x(2) = −1/2 ... x(1) = 0.
     assert!(
-        (method_of_steps(1.0) - 0.0).abs() < 1e-15 && (method_of_steps(2.0) + 0.5).abs() < 1e-15
+        (common::method_of_steps(1.0) - 0.0).abs() < 1e-15
+            && (common::method_of_steps(2.0) + 0.5).abs() < 1e-15
     );
     let zoh: Vec<f64> = [0.02, 0.01, 0.005]
         .iter()
@@ -196,11 +181,15 @@ fn fixed_delay_matches_the_method_of_steps() {
         order(&zoh),
         order(&foh)
     );
-    // Holding the delayed input over a step is first order in h; extrapolating it linearly is
-    // second order (the buffer's cubic Hermite adds O(h⁴)). Orders asserted to ±0.3.
-    assert!((order(&zoh) - 1.0).abs() < 0.3, "zoh order {}", order(&zoh));
-    assert!((order(&foh) - 2.0).abs() < 0.3, "foh order {}", order(&foh));
-    assert!(foh[2] < 1e-4, "foh error at h = 5 ms: {}", foh[2]);
+    // A delayed input is not extrapolated (its signal over the step is in the buffer), so zoh
+    // and foh are the same: the line from the delayed value at t_k with the buffer's mean over
+    // the step (Simpson, exact on the Hermite segment the aligned window spans). The unit
+    // integrates it exactly, so x advances by the segment's Hermite integral, h(x_j + x_j+1)/2
+    // + h²(m_j − m_j+1)/12: trapezoid plus its end correction, O(h⁵) per step with slopes m
+    // accurate to O(h²) (the unit's ẋ output is the line's end value) — order 4, ±0.3.
+    assert_eq!(zoh, foh);
+    assert!((order(&zoh) - 4.0).abs() < 0.3, "order {}", order(&zoh));
+    assert!(zoh[2] < 1e-10, "error at h = 5 ms: {}", zoh[2]);
 }
 
 /// ω(t) = 1 + ½ sin t, a(t) = t + ½(1 − cos t): a unit with vr 0 = a, 1 = ω, 2 = x, 3 = ẋ
@@ -301,9 +290,13 @@ fn state_dependent_delay_matches_a_fine_monolithic_solution() {
         .collect();
     let order = ((errs[0] / errs[1]).log2() + (errs[1] / errs[2]).log2()) / 2.0;
     eprintln!("ẋ = −x(t*), a(t*) = a(t) − 1.5 over 6 s, foh: errors {errs:?}, order {order:.2}");
-    // The reference's own error (Heun at 1e-5, linear history) is ~1e-10: far below these.
-    assert!((order - 2.0).abs() < 0.3, "order {order}");
-    assert!(errs[2] < 1e-4, "error at 5 ms: {}", errs[2]);
+    // The angle is extrapolated over each step by its rate and the difference of its last two
+    // rates (O(h³)); the delayed signal's integral over the step is then off by O(h⁴), the run
+    // by O(h³): order 3, ±0.3. The slope break where the lookup leaves the held start value
+    // (a(t) = Δ) is located, else it alone would leave O(h²). The reference's own error (Heun at
+    // 1e-5, linear history) is ~1e-10: below these.
+    assert!((order - 3.0).abs() < 0.3, "order {order}");
+    assert!(errs[2] < 2e-8, "error at 5 ms: {}", errs[2]);
 }
 
 /// m ẍ = F + λ, exact for F and λ linear over the step: vr 0 = x, 1 = v, inputs 2 = F, 3 = λ.

@@ -63,3 +63,21 @@ pub fn build_c_fmu(out: &Path, dir: &str, c_file: &str, identifier: &str) -> Pat
     z.finish().unwrap();
     fmu
 }
+
+/// Method of steps for ẋ = −x(t − 1), x = 1 for t ≤ 0, exact:
+/// x(t) = Σ_{k=0}^{n} (−1)^k (t − (k−1))^k / k! on [n−1, n].
+pub fn method_of_steps(t: f64) -> f64 {
+    let n = t.floor() as i32 + 1;
+    let mut sum = 0.0;
+    let mut fact = 1.0;
+    for k in 0..=n {
+        if k > 0 {
+            fact *= k as f64;
+        }
+        let s = t - (k - 1) as f64;
+        if s >= 0.0 {
+            sum += (-1f64).powi(k) * s.powi(k) / fact;
+        }
+    }
+    sum
+}
