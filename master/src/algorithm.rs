@@ -96,6 +96,11 @@ impl Coupling {
         let mut slot = |unit: usize, vr: u32| typed_slot(unit, Type::Real, vr);
         let mut delays = Vec::new();
         for (d, x) in e.delays.iter().enumerate() {
+            assert!(
+                x.params.is_empty(),
+                "{}: parameter fields must be evaluated first (Delay::evaluated)",
+                x.label
+            );
             let y = slot(x.from.0, x.from.1);
             let dy = x.from_rate.map(|vr| slot(x.from.0, vr));
             let (kind, angle) = match &x.kind {

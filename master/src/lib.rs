@@ -167,8 +167,25 @@ fn run_units<U: slave::Unit>(
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
+    // Delay times and angles given by parameters likewise.
+    let delays = plan
+        .delays
+        .iter()
+        .map(|d| {
+            d.evaluated(&mut |u, vr, ty| {
+                if ty == model_description::Type::Real {
+                    let mut x = [0.0];
+                    units[u].get(&[vr], &mut x)?;
+                    Ok(x[0])
+                } else {
+                    units[u].get_discrete(ty, vr)
+                }
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let mut elements = plan.elements();
     elements.constraints = &constraints;
+    elements.delays = &delays;
     let coupling = algorithm::Coupling::new(units.len(), &elements);
     let names = |i: usize, vr: u32| plan.variable_name(i, vr);
     let result = algorithm::run(

@@ -441,18 +441,23 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             for d in &plan.delays {
                 let how = match &d.kind {
-                    scenario::DelayKind::Time(tau) => format!("fixed delay {tau} s"),
+                    scenario::DelayKind::Time(tau) => format!(
+                        "fixed delay {} s",
+                        d.field_text(scenario::DelayField::Time, *tau)
+                    ),
                     scenario::DelayKind::Angle {
                         var, delta, rule, ..
                     } => match rule {
                         drillcosim::delay::Rule::Latest => format!(
-                            "latest time {} was {delta} rad behind",
-                            plan.variable_name(var.0, var.1)
+                            "latest time {} was {} rad behind",
+                            plan.variable_name(var.0, var.1),
+                            d.field_text(scenario::DelayField::Delta, *delta)
                         ),
                         drillcosim::delay::Rule::Extremum { max, .. } => format!(
-                            "{} over every earlier pass of {} at the same angle modulo {delta} rad",
+                            "{} over every earlier pass of {} at the same angle modulo {} rad",
                             if *max { "maximum" } else { "minimum" },
-                            plan.variable_name(var.0, var.1)
+                            plan.variable_name(var.0, var.1),
+                            d.field_text(scenario::DelayField::Delta, *delta)
                         ),
                     },
                 };

@@ -46,10 +46,10 @@ struct ConnectionTable {
 struct DelayTable {
     from: String,
     to: String,
-    time: Option<f64>,
+    time: Option<Quantity>,
     angle: Option<String>,
-    delta: Option<f64>,
-    reach: Option<f64>,
+    delta: Option<Quantity>,
+    reach: Option<Quantity>,
     /// Angle delays: "latest" (default) or "extremum" (every earlier pass at a(t) mod delta).
     rule: Option<String>,
     /// With rule = "extremum": "max" (default) or "min".
@@ -64,6 +64,72 @@ struct DelayTable {
 
 fn unit_gain() -> f64 {
     1.0
+}
+
+/// A delay's `time`, `delta` or `reach` as written: a number, or a product such as
+/// `"2 * pi / bit.z"` of numbers, `pi` and model parameters ([`ParamProduct`]).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(untagged)]
+enum Quantity {
+    Number(f64),
+    Text(String),
+}
+
+/// A quantity c · Π pᵢ^±1 over model parameters (Real or Integer), evaluated once the start
+/// values and `--set` are applied ([`Delay::evaluated`]), so it follows the model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamProduct {
+    pub coef: f64,
+    /// (unit, value reference, type, exponent ±1).
+    pub factors: Vec<(usize, u32, Type, i32)>,
+    pub text: String,
+}
+
+/// Which field of a delay a [`ParamProduct`] gives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DelayField {
+    Time,
+    Delta,
+    Reach,
+}
+
+/// `"2 * pi / bit.z"` → (2π, [("bit.z", −1)]): numbers, `pi` and `instance.variable` names
+/// joined by `*` and `/`.
+pub fn parse_product(text: &str) -> Result<(f64, Vec<(String, i32)>), String> {
+    let mut coef = 1.0;
+    let mut names = Vec::new();
+    let mut power = 1;
+    let mut rest = text.trim();
+    loop {
+        let end = rest.find(['*', '/']).unwrap_or(rest.len());
+        let factor = rest[..end].trim();
+        let value = match factor {
+            "pi" => Some(std::f64::consts::PI),
+            _ => factor.parse::<f64>().ok(),
+        };
+        match value {
+            Some(x) if power > 0 => coef *= x,
+            Some(x) => coef /= x,
+            None if factor.contains('.')
+                && !factor.starts_with('.')
+                && !factor.ends_with('.')
+                && !factor.contains(char::is_whitespace) =>
+            {
+                names.push((factor.to_string(), power))
+            }
+            None => {
+                return Err(format!(
+                    "{text:?}: {factor:?} is not a number, pi or instance.parameter (products and quotients only)"
+                ))
+            }
+        }
+        if end == rest.len() {
+            break;
+        }
+        power = if rest.as_bytes()[end] == b'*' { 1 } else { -1 };
+        rest = &rest[end + 1..];
+    }
+    Ok((coef, names))
 }
 
 /// `[[constraint]]`: `expression = 0` enforced through the multiplier inputs.
@@ -188,6 +254,63 @@ pub struct Delay {
     pub gain: f64,
     pub offset: f64,
     pub label: String,
+    /// Fields given by model parameters: the kind holds NaN there until [`Delay::evaluated`].
+    pub params: Vec<(DelayField, ParamProduct)>,
+}
+
+impl Delay {
+    /// The delay with its parameter fields replaced by their values (`read` gives a
+    /// parameter's value, as f64, in the initialised FMU), checked like numbers at load.
+    pub fn evaluated(
+        &self,
+        read: &mut dyn FnMut(usize, u32, Type) -> Result<f64, String>,
+    ) -> Result<Delay, String> {
+        let mut out = self.clone();
+        for (field, p) in &self.params {
+            let mut x = p.coef;
+            for &(u, vr, ty, power) in &p.factors {
+                let v = read(u, vr, ty)?;
+                x = if power > 0 { x * v } else { x / v };
+            }
+            let ok = match field {
+                DelayField::Reach => x.is_finite() && x >= 0.0,
+                _ => x.is_finite() && x > 0.0,
+            };
+            let name = match field {
+                DelayField::Time => "time",
+                DelayField::Delta => "delta",
+                DelayField::Reach => "reach",
+            };
+            if !ok {
+                return Err(format!(
+                    "{}: {name} = {:?} = {x} must be {}",
+                    self.label,
+                    p.text,
+                    if *field == DelayField::Reach {
+                        "finite and ≥ 0"
+                    } else {
+                        "finite and > 0"
+                    }
+                ));
+            }
+            match (&mut out.kind, field) {
+                (DelayKind::Time(t), DelayField::Time) => *t = x,
+                (DelayKind::Angle { delta, .. }, DelayField::Delta) => *delta = x,
+                (DelayKind::Angle { reach, .. }, DelayField::Reach) => *reach = x,
+                _ => unreachable!("{name} does not belong to this kind of delay"),
+            }
+        }
+        out.params.clear();
+        Ok(out)
+    }
+
+    /// How a field is given: its expression if a parameter product, else its number.
+    pub fn field_text(&self, field: DelayField, value: f64) -> String {
+        self.params
+            .iter()
+            .find(|(f, _)| *f == field)
+            .map_or_else(|| value.to_string(), |(_, p)| format!("{:?}", p.text))
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -607,16 +730,70 @@ pub fn load(path: &Path) -> Result<Plan, String> {
         if tvar.ty() != Type::Real || tvar.causality != "input" {
             return Err(ctx.err(&at("to"), format!("{label}: {} must be a Real input", d.to)));
         }
-        let kind = match (d.time, &d.angle, d.delta) {
-            (Some(tau), None, None) if tau.is_finite() && tau > 0.0 => DelayKind::Time(tau),
-            (None, Some(a), Some(delta)) if delta.is_finite() && delta > 0.0 => {
+        // A field given by parameters holds NaN here and its product in `params`.
+        let mut params = Vec::new();
+        let mut quantity =
+            |q: &Option<Quantity>, field: DelayField, key: &str| -> Result<Option<f64>, String> {
+                let text = match q {
+                    None => return Ok(None),
+                    Some(Quantity::Number(x)) => return Ok(Some(*x)),
+                    Some(Quantity::Text(t)) => t,
+                };
+                let (coef, names) = parse_product(text)
+                    .map_err(|e| ctx.err(&at(key), format!("{label}: {key} = {e}")))?;
+                let mut factors = Vec::new();
+                for (name, power) in names {
+                    let (i, v) = resolve(&ctx, &instances, &name, &at(key))?;
+                    let var = variable(&instances, i, v);
+                    let parameter =
+                        matches!(var.causality.as_str(), "parameter" | "calculatedParameter")
+                            || var.variability == "constant";
+                    if !parameter || !matches!(var.ty(), Type::Real | Type::Integer) {
+                        return Err(ctx.err(
+                            &at(key),
+                            format!("{label}: {key}: {name} must be a Real or Integer parameter"),
+                        ));
+                    }
+                    factors.push((i, var.value_reference, var.ty(), power));
+                }
+                if factors.is_empty() {
+                    return Ok(Some(coef));
+                }
+                params.push((
+                    field,
+                    ParamProduct {
+                        coef,
+                        factors,
+                        text: text.clone(),
+                    },
+                ));
+                Ok(Some(f64::NAN))
+            };
+        let time = quantity(&d.time, DelayField::Time, "time")?;
+        let delta_q = quantity(&d.delta, DelayField::Delta, "delta")?;
+        let reach_q = quantity(&d.reach, DelayField::Reach, "reach")?;
+        // NaN (a parameter product) passes here and is checked when evaluated.
+        let positive = |x: f64| x.is_nan() || (x.is_finite() && x > 0.0);
+        let kind = match (time, &d.angle, delta_q) {
+            (Some(tau), None, None) if positive(tau) => DelayKind::Time(tau),
+            (None, Some(a), Some(delta)) if positive(delta) => {
                 let (ai, av) = resolve(&ctx, &instances, a, &at("angle"))?;
                 let avar = variable(&instances, ai, av);
                 if avar.ty() != Type::Real {
                     return Err(ctx.err(&at("angle"), format!("{label}: angle {a} must be a Real")));
                 }
-                let reach = d.reach.unwrap_or(delta);
-                if !(reach.is_finite() && reach >= 0.0) {
+                let reach = match reach_q {
+                    Some(r) => r,
+                    None => {
+                        // The default reach is delta, parameters included.
+                        if let Some((_, p)) = params.iter().find(|(f, _)| *f == DelayField::Delta) {
+                            let p = p.clone();
+                            params.push((DelayField::Reach, p));
+                        }
+                        delta
+                    }
+                };
+                if !(reach.is_nan() || (reach.is_finite() && reach >= 0.0)) {
                     return Err(ctx.err(&at("reach"), format!("{label}: reach = {reach} must be ≥ 0")));
                 }
                 let rule = match (d.rule.as_deref(), d.extremum.as_deref(), d.bins) {
@@ -661,6 +838,7 @@ pub fn load(path: &Path) -> Result<Plan, String> {
             gain: d.gain,
             offset: d.offset,
             label,
+            params,
         });
     }
 

@@ -146,6 +146,7 @@ fn fixed_delay_error(h: f64, extrapolation: Extrapolation) -> f64 {
         gain: -1.0,
         offset: 0.0,
         label: "x(t-1) -> u".into(),
+        params: Vec::new(),
     }];
     let e = Elements {
         connections: &[],
@@ -267,6 +268,7 @@ fn state_dependent_error(h: f64, reference: &dyn Fn(f64) -> f64) -> f64 {
         gain: -1.0,
         offset: 0.0,
         label: "x(t*) -> u".into(),
+        params: Vec::new(),
     }];
     let e = Elements {
         connections: &[],

@@ -25,19 +25,27 @@ fn error(dir: &Path, fmu: &Path, delay: Delay, h: f64) -> f64 {
         Delay::Fixed => "time = 1.0".to_string(),
         Delay::Angle => format!("angle = \"m.a\"\ndelta = {:?}", std::f64::consts::TAU),
     };
+    run_error(dir, fmu, &tau, std::f64::consts::TAU, h, &[])
+}
+
+/// As [`error`] with the delay's own lines, the FMU's w and `--set` overrides.
+fn run_error(dir: &Path, fmu: &Path, tau: &str, w: f64, h: f64, set: &[(&str, f64)]) -> f64 {
     let text = format!(
         "[simulation]\nstop = 5.0\nstep = {h:?}\nalgorithm = \"jacobi\"\n\n\
-         [fmus.m]\npath = '{}'\n[fmus.m.start]\nw = {:?}\n\n\
+         [fmus.m]\npath = '{}'\n[fmus.m.start]\nw = {w:?}\n\n\
          [[delay]]\nfrom = \"m.x\"\nto = \"m.u\"\n{tau}\ngain = -1.0\n\n\
          [output]\nvariables = [\"m.x\"]\n",
         fmu.display(),
-        std::f64::consts::TAU
     );
     let scen = dir.join("delay.toml");
     std::fs::write(&scen, text).unwrap();
     let plan = drillcosim::scenario::load(&scen).unwrap();
+    let overrides: Vec<_> = set
+        .iter()
+        .map(|(name, x)| plan.override_start(name, *x).unwrap())
+        .collect();
     let csv = dir.join("delay.csv");
-    drillcosim::run(&plan, &csv, &mut |_| {}).unwrap();
+    drillcosim::run_with(&plan, &overrides, &csv, &mut |_| {}).unwrap();
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut rows = 0;
     let err = text
@@ -141,4 +149,122 @@ fn an_angle_delay_equals_the_fixed_one_when_the_angle_is_time() {
             "{kind}: {fixed:e} vs {angle:e}"
         );
     }
+}
+
+#[test]
+fn delay_fields_follow_parameters_and_set() {
+    // delta = m.w (written as a product and quotient) with a = w t: the delay is delta / w =
+    // 1 s for every w only if delta is read from the FMU after --set (w = 2π in the scenario,
+    // then 3 by --set).
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::build_c_fmu(dir.path(), "delayed_hold", "hold.c", "DelayedHold");
+    let lines = "angle = \"m.a\"\ndelta = \"m.w * 2 / 2.0\"\nreach = \"m.w\"";
+    let tau = std::f64::consts::TAU;
+    for w in [tau, 3.0] {
+        let e = run_error(dir.path(), &fmu, lines, tau, 0.01, &[("m.w", w)]);
+        // The exact solution at h = 0.01 (hold: 7e-8, delay_convergence_orders).
+        assert!(e < 1e-7, "w = {w}: error {e:e}");
+    }
+    // A number stays a number: delta = 2π with w = 3 is a delay of 2.09 s, far off.
+    let e = run_error(
+        dir.path(),
+        &fmu,
+        &format!("angle = \"m.a\"\ndelta = {tau:?}"),
+        tau,
+        0.01,
+        &[("m.w", 3.0)],
+    );
+    assert!(e > 0.1, "{e}");
+    // A fixed time from a product of numbers and pi only.
+    let e = run_error(dir.path(), &fmu, "time = \"pi / pi\"", tau, 0.01, &[]);
+    assert!(e < 1e-7, "{e:e}");
+}
+
+#[test]
+fn delay_field_errors_name_the_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::build_c_fmu(dir.path(), "delayed_hold", "hold.c", "DelayedHold");
+    for (lines, needle) in [
+        (
+            "time = \"m.x * 2\"",
+            "m.x must be a Real or Integer parameter",
+        ),
+        (
+            "time = \"2 + m.w\"",
+            "is not a number, pi or instance.parameter",
+        ),
+        ("time = \"m.nope\"", "has no variable \"nope\""),
+    ] {
+        let text = format!(
+            "[simulation]\nstop = 1.0\nstep = 0.01\n\n[fmus.m]\npath = '{}'\n\n\
+             [[delay]]\nfrom = \"m.x\"\nto = \"m.u\"\n{lines}\n",
+            fmu.display()
+        );
+        let scen = dir.path().join("bad.toml");
+        std::fs::write(&scen, text).unwrap();
+        let err = drillcosim::scenario::load(&scen).err().unwrap();
+        assert!(
+            err.contains(needle) && err.contains("bad.toml:11:"),
+            "{err}"
+        );
+    }
+    // A parameter product that evaluates to 0 is refused when evaluated.
+    let text = format!(
+        "[simulation]\nstop = 1.0\nstep = 0.01\n\n[fmus.m]\npath = '{}'\n[fmus.m.start]\nw = 0.0\n\n\
+         [[delay]]\nfrom = \"m.x\"\nto = \"m.u\"\ntime = \"m.w\"\n",
+        fmu.display()
+    );
+    let scen = dir.path().join("zero.toml");
+    std::fs::write(&scen, text).unwrap();
+    let plan = drillcosim::scenario::load(&scen).unwrap();
+    let err = drillcosim::run(&plan, &dir.path().join("zero.csv"), &mut |_| {})
+        .err()
+        .unwrap();
+    assert!(
+        err.contains("time = \"m.w\" = 0 must be finite and > 0"),
+        "{err}"
+    );
+}
+
+/// seed000_external.toml's delay reads `delta = "2 * pi / bit.z"` (an Integer parameter):
+/// with `--set bit.z=2` the master's cutter pitch follows the bit's, so the depth of cut the
+/// bit reports agrees with seed000_internal.toml, where BitRock keeps its own profile memory
+/// with its own z; the hard-coded π/2 of before does not.
+#[test]
+fn the_seed000_cutter_pitch_follows_set_bit_z() {
+    let dir = tempfile::tempdir().unwrap();
+    let dist = common::root().join("dist/fmi2");
+    common::dist_fmu("BitRock.fmu");
+    let mean_h = |name: &str, edit: &dyn Fn(String) -> String| {
+        let text = std::fs::read_to_string(common::root().join("scenarios").join(name)).unwrap();
+        let text = edit(text)
+            .replace("\nstop = 60.0", "\nstop = 1.0")
+            .replace("\"../dist/fmi2/", &format!("\"{}/", dist.display()));
+        let scen = dir.path().join(name);
+        std::fs::write(&scen, text).unwrap();
+        let plan = drillcosim::scenario::load(&scen).unwrap();
+        let set = plan.override_start("bit.z", 2.0).unwrap();
+        let csv = dir.path().join("z.csv");
+        drillcosim::run_with(&plan, &[set], &csv, &mut |_| {}).unwrap();
+        let series = drillcosim_analysis::csv_series::Series::read(&csv).unwrap();
+        let h = series.values("bit.h").unwrap();
+        let late: Vec<f64> = series
+            .time
+            .iter()
+            .zip(h)
+            .filter(|(t, _)| **t >= 0.5)
+            .map(|(_, h)| *h)
+            .collect();
+        late.iter().sum::<f64>() / late.len() as f64
+    };
+    let internal = mean_h("seed000_internal.toml", &|t| t);
+    let external = mean_h("seed000_external.toml", &|t| t);
+    let fixed = mean_h("seed000_external.toml", &|t| {
+        t.replace("delta = \"2 * pi / bit.z\"", "delta = 1.5707963267948966")
+    });
+    eprintln!("z = 2: mean depth of cut over 0.5-1 s: internal {internal:e}, external {external:e}, hard-coded pi/2 {fixed:e}");
+    // Measured: internal 9.7574e-4, external 9.7588e-4 m (1.5e-4 apart: two first-order
+    // couplings of one problem, seed000_reference), hard-coded 6.85e-4 m (30 % off).
+    assert!((external / internal - 1.0).abs() < 0.01, "{external} vs {internal}");
+    assert!((fixed / internal - 1.0).abs() > 0.1, "{fixed} vs {internal}");
 }
