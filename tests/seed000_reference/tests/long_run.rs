@@ -151,6 +151,36 @@ fn energy_residual(tb: &Table) -> (f64, f64) {
     ((e[n] - e[0] - work).abs() / flow, flow)
 }
 
+/// The external coupling's energy residual split (see `energy_balance_closes_at_the_coupling_order`):
+/// the residual with the λ·ġ trapezoid left out, that trapezoid, and its a-priori bound
+/// max|λ|·(tol/h)·T (constraint tolerance 1e-10 m), all over the throughput.
+fn energy_residual_without_multiplier_work(tb: &Table, h: f64) -> (f64, f64, f64) {
+    let c = Cols(tb);
+    let t = &tb.times;
+    let (v1, w1) = (c.c("tool.v1"), c.c("tool.w1"));
+    let (fb, tbit) = (c.c("tool.F_bit"), c.c("tool.T_bit"));
+    let (ft, tt) = (c.c("tool.F_top"), c.c("tool.T_top"));
+    let (pd, lam, gd) = (c.c("tool.P_diss"), c.c("tool.lambda"), c.c("tool.g_dot"));
+    let (_, flow) = energy_residual(tb);
+    let power = |i: usize| fb[i] * v1[i] + tbit[i] * w1[i] - ft[i] * V3 - tt[i] * W3 - pd[i];
+    let trapezoid = |f: &dyn Fn(usize) -> f64| {
+        (1..t.len())
+            .map(|i| 0.5 * (f(i) + f(i - 1)) * (t[i] - t[i - 1]))
+            .sum::<f64>()
+    };
+    let work = trapezoid(&power);
+    let lam_work = trapezoid(&|i| lam[i] * gd[i]);
+    let n = t.len() - 1;
+    let de =
+        c.c("tool.E_kin")[n] + c.c("tool.E_pot")[n] - c.c("tool.E_kin")[0] - c.c("tool.E_pot")[0];
+    let lam_max = lam.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+    (
+        (de - work).abs() / flow,
+        lam_work / flow,
+        lam_max * (1e-10 / h) * (t[n] - t[0]) / flow,
+    )
+}
+
 /// The deepest cut of the recorded trajectory at angle θ modulo the pitch over the passes that
 /// ended at least `lag` rad of rotation before φ_now: rebuilt from (φ1, x1) alone, cells of
 /// `cells` per pitch, then checked against the reported surface x_ref.
@@ -299,18 +329,25 @@ fn sixty_seconds_stay_physical_and_both_couplings_agree() {
 /// The energy residual over 5 s at h = 4e-4, 2e-4, 1e-4 s, every communication point recorded.
 /// Internal coupling: measured 8.9e-8, 2.2e-8, 5.5e-9 of the throughput, second order (the
 /// trapezoid over the points; the Gauss–Seidel + foh loads are exact at them); asserted: each
-/// halving cuts it by 2^1.5 at least. External: measured 1.2e-6, 1.1e-6, 5.7e-7 — a floor from
-/// the master's constraint iteration (|g| ≤ 1e-10 m, so λ works on ġ ≠ 0 between points),
-/// halving only from 2e-4 to 1e-4 s; asserted: below 3e-6 everywhere and falling overall.
+/// halving cuts it by 2^1.5 at least. External: the residual is dominated by the trapezoid of
+/// λ·ġ, the work of the multiplier on the constraint's rate residual, which the master's solver
+/// leaves anywhere within its tolerance |ġ| ≤ tol/h (tol = 1e-10 m): a term of chaotic sign
+/// (measured 1.0e-6, −5.0e-6, 5.7e-7 of the throughput since the delays hold the step's mean,
+/// issue #14; 1.2e-6, 1.1e-6, 5.7e-7 before), bounded a priori by max|λ|·(tol/h)·T/throughput
+/// (2.6e-5, 5.2e-5, 1.0e-4) and asserted against that bound. The rest of the balance closes
+/// like the internal one: measured 1.1e-7, 2.2e-8, 1.5e-8; asserted below 3e-7 everywhere and
+/// falling overall.
 #[test]
 fn energy_balance_closes_at_the_coupling_order() {
     let tmp = tempfile_dir("energy");
     let dir = tmp.path();
     for name in ["seed000_internal.toml", "seed000_external.toml"] {
-        let res: Vec<f64> = [4e-4, 2e-4, 1e-4]
+        let steps = [4e-4, 2e-4, 1e-4];
+        let tables: Vec<Table> = steps
             .iter()
-            .map(|&h| energy_residual(&run(name, 5.0, h, 1, &[], dir)).0)
+            .map(|&h| run(name, 5.0, h, 1, &[], dir))
             .collect();
+        let res: Vec<f64> = tables.iter().map(|tb| energy_residual(tb).0).collect();
         let orders: Vec<f64> = res.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
         eprintln!("{name}: energy residual at h = 4e-4, 2e-4, 1e-4 s: {res:?}, orders {orders:?}");
         if name.contains("internal") {
@@ -318,9 +355,16 @@ fn energy_balance_closes_at_the_coupling_order() {
                 assert!(o > 1.5, "{name}: residuals {res:?}");
             }
         } else {
+            let mut rest = Vec::new();
+            for (tb, &h) in tables.iter().zip(&steps) {
+                let (without, work, bound) = energy_residual_without_multiplier_work(tb, h);
+                eprintln!("{name}: h = {h}: residual without λ·ġ {without:e}, λ·ġ work {work:e} (a-priori bound {bound:e})");
+                assert!(work.abs() <= bound, "{name}: λ·ġ work {work} above {bound}");
+                rest.push(without);
+            }
             assert!(
-                res.iter().all(|&r| r < 3e-6) && res[2] < res[0],
-                "{name}: residuals {res:?}"
+                rest.iter().all(|&r| r < 3e-7) && rest[2] < rest[0],
+                "{name}: residuals without λ·ġ {rest:?}"
             );
         }
     }
