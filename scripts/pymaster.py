@@ -566,6 +566,9 @@ class Master:
             self._set_inputs(i, {c: self._input_value(c, y) for c in cs}, None)
         for s in self.slaves:
             self._call(s, "fmi2ExitInitializationMode", sc.start, s.fmu.exitInitializationMode)
+        # The inputs' values at the start: where a Gauss-Seidel + foh step 0 interpolates from.
+        y0 = self._read_sources()
+        self.u_start = {c: self._input_value(c, y0) for c in range(len(sc.connections))}
 
     def step_jacobi(self, t: float, h: float) -> None:
         y = self._read_sources()
@@ -579,11 +582,25 @@ class Master:
             self._do_step(i, t, h)
 
     def step_gauss_seidel(self, t: float, h: float) -> None:
+        pos = {inst: k for k, inst in enumerate(self.sc.order)}
+        foh = self.sc.extrapolation == "foh"
         for i in self.sc.order:
             cs = self.inputs_of[i]
             y = self._read_sources(sorted({self.conn_source[c] for c in cs}))
             u = {c: self._input_value(c, y) for c in cs}
-            self._set_inputs(i, u, self._foh_slopes(cs, u, h))
+            # foh: an input whose source is already stepped (it holds its t_{k+1} value) runs
+            # from u(t_k) to u(t_{k+1}) where the FMU interpolates inputs (contract step 4).
+            stepped = [c for c in cs if pos[self.sc.connections[c].src] < pos[i]]
+            if foh and stepped and self.slaves[i].spec.can_interpolate:
+                start = dict(u)
+                slopes = self._foh_slopes(cs, u, h)
+                for c in stepped:
+                    u0 = self.u_start[c] if self.u_prev[c] is None else self.u_prev[c]
+                    start[c] = u0
+                    slopes[c] = (u[c] - u0) / h
+                self._set_inputs(i, start, slopes)
+            else:
+                self._set_inputs(i, u, self._foh_slopes(cs, u, h))
             for c in cs:
                 self.u_prev[c] = u[c]
             self._do_step(i, t, h)

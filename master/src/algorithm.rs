@@ -62,6 +62,9 @@ pub struct Coupling {
     order: Vec<usize>,
     /// Per unit: whether a delay drives one of its inputs.
     delayed_inputs: Vec<bool>,
+    /// Per unit and input: the source is stepped before the unit in the Gauss–Seidel order
+    /// (it holds its t_{k+1} value when the input is set).
+    stepped_before: Vec<Vec<bool>>,
 }
 
 /// The coupling elements of a scenario.
@@ -170,6 +173,25 @@ impl Coupling {
             .collect();
         coupled.sort_unstable();
         coupled.dedup();
+        // Gauss–Seidel position of each unit: the constraint group steps where its first
+        // member stands.
+        let mut pos = vec![usize::MAX; n];
+        let first_grouped = e.order.iter().position(|u| group.binary_search(u).is_ok());
+        for (k, &u) in e.order.iter().enumerate() {
+            pos[u] = if group.binary_search(&u).is_ok() {
+                first_grouped.unwrap_or(k)
+            } else {
+                k
+            };
+        }
+        let stepped_before = (0..n)
+            .map(|i| {
+                sources[i]
+                    .iter()
+                    .map(|src| matches!(*src, Src::Output { unit, .. } if pos[unit] < pos[i]))
+                    .collect()
+            })
+            .collect();
         Coupling {
             reads,
             inputs,
@@ -181,6 +203,7 @@ impl Coupling {
             group,
             order: e.order.to_vec(),
             delayed_inputs,
+            stepped_before,
         }
     }
 }
@@ -222,6 +245,7 @@ struct State {
     buf: Vec<f64>,
     scratch: Vec<f64>,
     slopes: Vec<f64>,
+    start_values: Vec<f64>,
 }
 
 /// Names a unit's read for messages.
@@ -275,8 +299,11 @@ fn input_values(c: &Coupling, s: &State, i: usize, order: u32) -> Vec<f64> {
     v
 }
 
-/// Sets unit `i`'s inputs; with first-order hold also their slopes since the last set. Delayed
-/// inputs need no extrapolation (their signal over the step is in the buffer): a unit that
+/// Sets unit `i`'s inputs; with first-order hold also their slopes since the last set. In a
+/// Gauss–Seidel step (`gs`) with first-order hold, an input whose source is already stepped is
+/// interpolated instead of extrapolated: value u(t_k) (the source's value the last set saw, or
+/// its value at the start for k = 0) and slope (u(t_{k+1}) − u(t_k))/h, where the unit
+/// interpolates inputs (else it holds u(t_{k+1})). Delayed inputs need no extrapolation (their signal over the step is in the buffer): a unit that
 /// interpolates gets the window's quadratic (or, taking slopes only, the line with the window's
 /// mean), one that does not holds the mean, whatever the extrapolation.
 fn set_inputs<U: Unit>(
@@ -286,6 +313,7 @@ fn set_inputs<U: Unit>(
     i: usize,
     h: f64,
     foh: bool,
+    gs: bool,
 ) -> Result<(), String> {
     if c.inputs[i].is_empty() {
         return Ok(());
@@ -294,13 +322,29 @@ fn set_inputs<U: Unit>(
     // The step loop's hot path: reuse the buffers, allocate nothing.
     let mut u = std::mem::take(&mut s.scratch);
     input_values_into(c, s, i, order, &mut u);
-    c.inputs[i].write(&mut units[i], &u)?;
+    let stepped = &c.stepped_before[i];
+    let interpolate = gs && foh && order > 0 && stepped.iter().any(|&b| b);
+    if interpolate {
+        // Stepped sources start the step at their t_k value (discrete inputs cannot ramp).
+        s.start_values.clear();
+        s.start_values.extend((0..u.len()).map(|j| {
+            if stepped[j] && c.inputs[i].is_real(j) {
+                s.last_in[i][j]
+            } else {
+                u[j]
+            }
+        }));
+        c.inputs[i].write(&mut units[i], &s.start_values)?;
+    } else {
+        c.inputs[i].write(&mut units[i], &u)?;
+    }
     let delayed = order > 0 && c.delayed_inputs[i];
     if foh || delayed {
         s.slopes.clear();
         let extrapolate = foh && s.have_last;
         for (j, src) in c.sources[i].iter().enumerate() {
             s.slopes.push(match *src {
+                Src::Output { .. } if interpolate && stepped[j] => (u[j] - s.last_in[i][j]) / h,
                 Src::Output { .. } if extrapolate => (u[j] - s.last_in[i][j]) / h,
                 Src::Output { .. } => 0.0,
                 Src::Delay { d, gain, .. } if order >= 2 => gain * s.windows[d].quadratic().0,
@@ -516,7 +560,7 @@ fn step<U: Unit>(
     match sim.algorithm {
         Algorithm::Jacobi => {
             for i in 0..n {
-                set_inputs(units, c, s, i, h, foh)?;
+                set_inputs(units, c, s, i, h, foh, false)?;
             }
             advance(units, c, s, t, h, names)?;
         }
@@ -526,14 +570,14 @@ fn step<U: Unit>(
                 if grouped(i) {
                     if !group_done {
                         for &g in &c.group {
-                            set_inputs(units, c, s, g, h, foh)?;
+                            set_inputs(units, c, s, g, h, foh, true)?;
                         }
                         solve_constraints(units, c, s, t, h, names)?;
                         group_done = true;
                     }
                     continue;
                 }
-                set_inputs(units, c, s, i, h, foh)?;
+                set_inputs(units, c, s, i, h, foh, true)?;
                 units[i].do_step(t, h)?;
                 read(units, c, s, i, t + h, names)?;
             }
@@ -567,6 +611,7 @@ pub fn run<U: Unit>(
         buf: Vec::new(),
         scratch: Vec::new(),
         slopes: Vec::new(),
+        start_values: Vec::new(),
     };
     // Initial propagation in Gauss–Seidel order, inside initialisation mode. A delayed input
     // starts from its source's present value (the history before the start is that value).
@@ -593,6 +638,13 @@ pub fn run<U: Unit>(
     for i in 0..n {
         read(units, c, &mut s, i, sim.start, names)?;
     }
+    // The inputs' values at the start: where a Gauss–Seidel + foh step interpolates from.
+    let start_in: Vec<Vec<f64>> = units
+        .iter()
+        .enumerate()
+        .map(|(i, u)| input_values(c, &s, i, u.input_order()))
+        .collect();
+    s.last_in = start_in;
     for d in 0..c.delays.len() {
         let x = sample(c, &s, d, sim.start);
         s.buffers.push(DelayBuffer::new(c.delays[d].kind, x));
@@ -700,13 +752,39 @@ fn iterate<U: Unit>(
                 if c.inputs[i].is_empty() {
                     continue;
                 }
-                ramp(&mut units[i], &c.inputs[i], &start_inputs[i], &target[i], h)?;
+                // Delayed inputs keep their signal over the step (not a ramp to themselves).
+                let order = units[i].input_order();
+                let mut target = target[i].clone();
+                if order > 0 {
+                    for (j, src) in c.sources[i].iter().enumerate() {
+                        if let Src::Delay { d, gain, .. } = *src {
+                            let w = &s.windows[d];
+                            let slope = if order >= 2 {
+                                w.quadratic().0
+                            } else {
+                                w.linear_slope()
+                            };
+                            target[j] = start_inputs[i][j] + gain * slope * h;
+                        }
+                    }
+                }
+                ramp(&mut units[i], &c.inputs[i], &start_inputs[i], &target, h)?;
+                if order >= 2 && c.delayed_inputs[i] {
+                    let second: Vec<f64> = c.sources[i]
+                        .iter()
+                        .map(|src| match *src {
+                            Src::Delay { d, gain, .. } => gain * s.windows[d].quadratic().1,
+                            Src::Output { .. } => 0.0,
+                        })
+                        .collect();
+                    c.inputs[i].write_derivatives(&mut units[i], 2, &second)?;
+                }
             }
         } else {
             // The first sweep is an ordinary step with the scenario's extrapolation.
             let foh = sim.extrapolation == Extrapolation::Foh;
             for i in 0..n {
-                set_inputs(units, c, s, i, h, foh)?;
+                set_inputs(units, c, s, i, h, foh, false)?;
             }
         }
         advance(units, c, s, t, h, names)?;
@@ -743,7 +821,7 @@ fn newton<U: Unit>(
     let foh = sim.extrapolation == Extrapolation::Foh;
     // Ordinary inputs first (values at t_k, foh slopes): the delayed ones keep these.
     for i in 0..n {
-        set_inputs(units, c, s, i, h, foh)?;
+        set_inputs(units, c, s, i, h, foh, false)?;
     }
     let start: Vec<Vec<f64>> = (0..n).map(|i| s.last_in[i].clone()).collect();
     // The unknowns: (unit, input index) of connection-driven inputs.

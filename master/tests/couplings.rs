@@ -137,6 +137,10 @@ fn integrator(x0: f64) -> Exact {
 }
 
 fn fixed_delay_error(h: f64, extrapolation: Extrapolation) -> f64 {
+    fixed_delay_error_iterated(h, extrapolation, 1)
+}
+
+fn fixed_delay_error_iterated(h: f64, extrapolation: Extrapolation, iterations: usize) -> f64 {
     let mut units = [integrator(1.0)];
     let delays = [Delay {
         from: (0, 0),
@@ -155,7 +159,9 @@ fn fixed_delay_error(h: f64, extrapolation: Extrapolation) -> f64 {
         recorded: &[rec(0, 0)],
         order: &[0],
     };
-    let rows = go(&mut units, &e, &sim(5.0, h, extrapolation));
+    let mut s = sim(5.0, h, extrapolation);
+    s.iterations = iterations;
+    let rows = go(&mut units, &e, &s);
     rows.iter()
         .map(|(t, v)| (v[0] - common::method_of_steps(*t)).abs())
         .fold(0.0, f64::max)
@@ -355,4 +361,84 @@ fn a_constraint_between_two_units_moves_them_as_one_body() {
     // The step map is affine in (λ₀, λ̇) and the units integrate exactly, so the constrained
     // motion is exact up to the solver's tolerance (1e-12 m) and rounding.
     assert!(worst < 1e-11, "{worst}");
+}
+
+/// A source whose output is sin t (vr 0), stepped exactly (no inputs).
+fn sine() -> Exact {
+    Exact {
+        name: "sine",
+        x: vec![],
+        u: vec![],
+        du: vec![],
+        update: |_x, _u, _du, _t, _h| {},
+        output: |_x, _u, t, _vr| t.sin(),
+        inputs_from: 100,
+        t: 0.0,
+        saved: [None, None],
+    }
+}
+
+/// Max |x − (1 − cos t)| over 5 s for ẋ = sin t with sin t from a source stepped first
+/// (Gauss–Seidel, foh).
+fn gauss_seidel_foh_error(h: f64) -> f64 {
+    let mut units = [sine(), integrator(0.0)];
+    let connections = [drillcosim::scenario::Connection {
+        from: (0, 0),
+        to: (1, 2),
+        types: (
+            drillcosim::model_description::Type::Real,
+            drillcosim::model_description::Type::Real,
+        ),
+        gain: 1.0,
+        offset: 0.0,
+        label: "sine.y -> int.u".into(),
+    }];
+    let e = Elements {
+        connections: &connections,
+        delays: &[],
+        constraints: &[],
+        recorded: &[rec(1, 0)],
+        order: &[0, 1],
+    };
+    let rows = go(&mut units, &e, &sim(5.0, h, Extrapolation::Foh));
+    rows.iter()
+        .map(|(t, v)| (v[0] - (1.0 - t.cos())).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn gauss_seidel_foh_interpolates_sources_already_stepped() {
+    // The source is stepped first, so the integrator's input is set with sin(t_{k+1}) in hand:
+    // it must run from sin t_k to sin t_{k+1} over the step (the trapezoid rule: error ≤
+    // h²/12 · ∫|sin| over 5 s ≈ 0.3 h², second order), not from sin t_{k+1} on with the
+    // backward slope (a lead of one step: O(h), first order).
+    let errs: Vec<f64> = [0.02, 0.01, 0.005]
+        .iter()
+        .map(|&h| gauss_seidel_foh_error(h))
+        .collect();
+    let order = ((errs[0] / errs[1]).log2() + (errs[1] / errs[2]).log2()) / 2.0;
+    eprintln!(
+        "Gauss–Seidel + foh, ẋ = sin t from a stepped source: errors {errs:?}, order {order:.2}"
+    );
+    assert!((order - 2.0).abs() < 0.3, "order {order}");
+    for (e, h) in errs.iter().zip([0.02, 0.01, 0.005]) {
+        assert!(*e <= 0.3 * h * h, "h = {h}: error {e:e} > 0.3 h²");
+    }
+}
+
+#[test]
+fn fixed_point_sweeps_keep_the_delayed_signal() {
+    // With no connection the second sweep converges at once; it redoes the step with the
+    // inputs restored. A delayed input must keep its signal over the step there (the line with
+    // the window's mean), not ramp from its t_k value to itself (slope 0: first order, 1e-3).
+    for h in [0.02, 0.01] {
+        let one = fixed_delay_error(h, Extrapolation::Foh);
+        let two = fixed_delay_error_iterated(h, Extrapolation::Foh, 2);
+        eprintln!("h = {h}: one sweep {one:e}, two sweeps {two:e}");
+        // The same step up to the rounding of slope·h/h (1e-16 relative on the ramp).
+        assert!(
+            (two - one).abs() <= 1e-3 * one + 1e-14,
+            "{one:e} vs {two:e}"
+        );
+    }
 }

@@ -265,6 +265,12 @@ fn the_seed000_cutter_pitch_follows_set_bit_z() {
     eprintln!("z = 2: mean depth of cut over 0.5-1 s: internal {internal:e}, external {external:e}, hard-coded pi/2 {fixed:e}");
     // Measured: internal 9.7574e-4, external 9.7588e-4 m (1.5e-4 apart: two first-order
     // couplings of one problem, seed000_reference), hard-coded 6.85e-4 m (30 % off).
-    assert!((external / internal - 1.0).abs() < 0.01, "{external} vs {internal}");
-    assert!((fixed / internal - 1.0).abs() > 0.1, "{fixed} vs {internal}");
+    assert!(
+        (external / internal - 1.0).abs() < 0.01,
+        "{external} vs {internal}"
+    );
+    assert!(
+        (fixed / internal - 1.0).abs() > 0.1,
+        "{fixed} vs {internal}"
+    );
 }
