@@ -106,10 +106,11 @@ pub struct Profile {
 /// overhead): for benchmarks.
 pub fn run_profiled(
     plan: &Plan,
+    overrides: &[scenario::Override],
     out: &Path,
     progress: &mut dyn FnMut(usize),
 ) -> Result<(algorithm::Stats, Profile), String> {
-    let mut units: Vec<Timed<Slave>> = instantiate(plan, &[])?
+    let mut units: Vec<Timed<Slave>> = instantiate(plan, overrides)?
         .into_iter()
         .map(Timed::new)
         .collect();

@@ -195,9 +195,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 })
                 .collect::<Result<Vec<_>, String>>()
                 .map_err(Failure::Input)?;
-            if profile && !overrides.is_empty() {
+            if profile && save_state.is_some() {
                 return Err(Failure::Input(
-                    "--profile and --set cannot be combined".into(),
+                    "--save-state is not written by a --profile run".into(),
                 ));
             }
             let out = out.unwrap_or_else(|| plan.output_file.clone());
@@ -229,8 +229,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 }
             };
             let (stats, busy) = if profile {
-                let (s, b) =
-                    drillcosim::run_profiled(&plan, &out, &mut tick).map_err(Failure::Run)?;
+                let (s, b) = drillcosim::run_profiled(&plan, &overrides, &out, &mut tick)
+                    .map_err(Failure::Run)?;
                 (s, Some(b))
             } else {
                 let (s, end) = drillcosim::run_with_end_state(&plan, &overrides, &out, &mut tick)

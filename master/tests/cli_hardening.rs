@@ -204,3 +204,44 @@ fn run_stop_and_step_overrides_are_bounded() {
         );
     }
 }
+
+/// One run path for every option: `--profile` takes `--set` like a plain run (it was refused),
+/// and the profiled result equals the plain one.
+#[test]
+fn profile_and_set_combine() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::build_c_fmu(dir.path(), "delayed_hold", "hold.c", "DelayedHold");
+    let scen = dir.path().join("p.toml");
+    std::fs::write(
+        &scen,
+        format!(
+            "[simulation]\nstop = 1.0\nstep = 0.01\n[fmus.m]\npath = '{}'\n[output]\nvariables = [\"m.a\"]\n",
+            fmu.display()
+        ),
+    )
+    .unwrap();
+    let run = |extra: &[&str], csv: &str| {
+        let out = dir.path().join(csv);
+        let r = Command::new(env!("CARGO_BIN_EXE_drillcosim"))
+            .arg("run")
+            .arg(&scen)
+            .arg("--out")
+            .arg(&out)
+            .args(["-q", "--set", "m.w=3"])
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        (
+            std::fs::read_to_string(out).unwrap(),
+            String::from_utf8_lossy(&r.stdout).to_string(),
+        )
+    };
+    let (plain, _) = run(&[], "plain.csv");
+    let (profiled, json) = run(&["--profile"], "profiled.csv");
+    assert_eq!(plain, profiled);
+    assert!(json.contains("\"steps\""), "{json}");
+    // a = w t with w = 3 by --set: 3 at t = 1 s.
+    let last = plain.lines().last().unwrap();
+    assert_eq!(last, "1.0,3.0", "{last}");
+}
