@@ -29,9 +29,15 @@ fn print(tag: &str, points: &[Point]) {
     }
 }
 
-/// Measured at STOP = 2 s with the physical defaults (issue #10), h = 4e-4, 2e-4, 1e-4, 5e-5:
-/// errors 9.96e-3, 4.98e-3, 2.49e-3, 1.25e-3 internal (pairwise orders 1.00, 1.00, 1.00) and
-/// 7.95e-3, 3.10e-3, 1.62e-3, 8.80e-4 external (1.36, 0.94, 0.88); overall 1.00 and 1.06.
+/// Measured at STOP = 2 s with the physical defaults (issue #10), h = 4e-4, 2e-4, 1e-4, 5e-5.
+/// Since Gauss–Seidel + foh interpolates the inputs from sources already stepped (issue #14; it
+/// extrapolated from their t_{k+1} values before, a one-step lead: first order, errors 9.96e-3 …
+/// 1.25e-3 internal and 7.95e-3 … 8.80e-4 external), the coupling is second order overall:
+/// internal 3.77e-4, 2.60e-4, 7.62e-5, 5.59e-6 (pairwise orders 0.53, 1.77, 3.77; overall
+/// 2.02), external 2.99e-3, 5.06e-4, 1.70e-4, 3.74e-5 (2.56, 1.57, 2.19; overall 2.11). The
+/// external run uses a constraint tolerance of 1e-13 m here: with the default 1e-10 m the
+/// multiplier's rate condition |ġ| ≤ tol/h loosens as h shrinks and leaves a floor (3.7e-4 at
+/// 5e-5 s, the error then grows) that is the solver's, not the coupling's.
 /// Asserted loosely: the error falls at every halving, each pairwise order is at least 0.7 of
 /// the smallest measured one (`pair`), the overall order at least 0.7 of the measured one
 /// (`overall`), and the finest error is below 3 % of the signal ranges.
@@ -92,6 +98,10 @@ fn cosimulation_converges_to_the_monolithic_reference() {
         "internal",
     )
     .unwrap();
+    // The solver's tolerance below the coupling error at every step (see above).
+    for k in &mut external.constraints {
+        k.tolerance = 1e-13;
+    }
     let tmp = out_dir("external");
     let dir = tmp.path();
     let pe = convergence(
@@ -104,6 +114,6 @@ fn cosimulation_converges_to_the_monolithic_reference() {
         "external",
     )
     .unwrap();
-    check("internal", &pi, 1.0, 1.0);
-    check("external", &pe, 0.88, 1.06);
+    check("internal", &pi, 0.53, 2.02);
+    check("external", &pe, 1.57, 2.11);
 }

@@ -332,11 +332,11 @@ fn sixty_seconds_stay_physical_and_both_couplings_agree() {
 /// halving cuts it by 2^1.5 at least. External: the residual is dominated by the trapezoid of
 /// λ·ġ, the work of the multiplier on the constraint's rate residual, which the master's solver
 /// leaves anywhere within its tolerance |ġ| ≤ tol/h (tol = 1e-10 m): a term of chaotic sign
-/// (measured 1.0e-6, −5.0e-6, 5.7e-7 of the throughput since the delays hold the step's mean,
-/// issue #14; 1.2e-6, 1.1e-6, 5.7e-7 before), bounded a priori by max|λ|·(tol/h)·T/throughput
-/// (2.6e-5, 5.2e-5, 1.0e-4) and asserted against that bound. The rest of the balance closes
-/// like the internal one: measured 1.1e-7, 2.2e-8, 1.5e-8; asserted below 3e-7 everywhere and
-/// falling overall.
+/// (measured 1.1e-6, 1.6e-6, 6.2e-7 of the throughput with issue #14's delay windows and
+/// Gauss–Seidel interpolation; −5.0e-6 at 2e-4 s with the windows alone; 1.2e-6, 1.1e-6,
+/// 5.7e-7 before both), bounded a priori by max|λ|·(tol/h)·T/throughput (2.6e-5, 5.2e-5,
+/// 1.0e-4) and asserted against that bound. The rest of the balance closes like the internal
+/// one: measured 1.2e-7, 6.5e-8, 1.7e-8; asserted below 3e-7 everywhere and falling overall.
 #[test]
 fn energy_balance_closes_at_the_coupling_order() {
     let tmp = tempfile_dir("energy");
