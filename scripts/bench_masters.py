@@ -12,10 +12,12 @@ the cost of its own timers (~40 ns a call): it is printed with and without that 
 lower bounds), and its unprofiled wall time beside it.
 
     .venv/bin/python scripts/bench_masters.py [--stop 10] [--repeat 3]
+    .venv/bin/python scripts/bench_masters.py --trivial   # the whole step, two trivial C FMUs
 """
 import argparse
 import json
 import pathlib
+import resource
 import statistics
 import subprocess
 import sys
@@ -82,14 +84,86 @@ def drillcosim(scenario: pathlib.Path, out: pathlib.Path, profile: bool) -> dict
     return json.loads(p.stdout) if profile else {"wall_s": wall}
 
 
+def trivial_fmu(work: pathlib.Path) -> pathlib.Path:
+    """master/tests/delayed/delayed.c as an FMU that cannot interpolate (x' = u, a hand-written
+    C FMU outside our Rust runtime): the trivial third-party-style FMU of the step benchmark."""
+    import zipfile
+
+    src = ROOT / "master" / "tests" / "delayed_hold"
+    so = work / "DelayedHold.so"
+    subprocess.run(["cc", "-shared", "-fPIC", "-O2", "-std=c99", "-o", str(so), str(src / "hold.c"), "-lm"],
+                   check=True)
+    fmu = work / "DelayedHold.fmu"
+    with zipfile.ZipFile(fmu, "w") as z:
+        z.write(src / "modelDescription.xml", "modelDescription.xml")
+        z.write(so, "binaries/linux64/DelayedHold.so")
+    return fmu
+
+
+def child_cpu() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def trivial(args) -> int:
+    """The whole communication step with two trivial FMUs (a.x -> b.u, b.x -> a.u, Jacobi,
+    zoh, 1 ms, one recorded output) in both masters: CPU per step from the difference of a run
+    of T and one of 2T (process start, FMU loading and instantiation cancel)."""
+    work = pathlib.Path(tempfile.mkdtemp(prefix="bench-trivial-"))
+    fmu = trivial_fmu(work)
+
+    def scenario(stop: float) -> pathlib.Path:
+        p = work / f"trivial_{stop:g}.toml"
+        p.write_text(
+            f'connections = ["a.x -> b.u", "b.x -> a.u"]\n[simulation]\nstop = {stop}\nstep = 1e-3\n'
+            f'algorithm = "jacobi"\n[fmus.a]\npath = "{fmu}"\n[fmus.b]\npath = "{fmu}"\n'
+            f'[fmus.b.start]\nx0 = 0.5\n[output]\nvariables = ["a.x"]\n'
+        )
+        return p
+
+    t1, t2 = args.trivial_stop, 2 * args.trivial_stop
+    steps = round((t2 - t1) / 1e-3)
+
+    def ours(stop: float) -> float:
+        c = child_cpu()
+        subprocess.run([str(DRILLCOSIM), "run", str(scenario(stop)), "--out", str(work / "o.csv"), "-q"],
+                       check=True, capture_output=True)
+        return child_cpu() - c
+
+    def theirs(stop: float) -> float:
+        sc = pymaster.load_scenario(scenario(stop))
+        package = work / f"t{stop:g}.ssp"
+        ssp.write_ssp(sc, package)
+        c = time.process_time()
+        ssp.run_ssp(sc, package, work / "f.csv")
+        return time.process_time() - c
+
+    o = [ours(t2) - ours(t1) for _ in range(args.repeat)]
+    f = [theirs(t2) - theirs(t1) for _ in range(max(1, args.repeat // 2))]
+    o_us = statistics.median(o) / steps * 1e6
+    f_us = statistics.median(f) / steps * 1e6
+    print(f"two trivial C FMUs (x' = u each, a.x -> b.u, b.x -> a.u), Jacobi, 1 ms, one recorded output; "
+          f"CPU per step from {t2:g} s minus {t1:g} s runs ({steps} steps)")
+    print(f"  drillcosim {o_us:.3f} us/step (runs {', '.join(f'{x / steps * 1e6:.3f}' for x in o)})")
+    print(f"  fmpy SSP   {f_us:.2f} us/step (runs {', '.join(f'{x / steps * 1e6:.2f}' for x in f)})")
+    print(f"  ratio {f_us / o_us:.0f}x")
+    return 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--stop", type=float, default=10.0, help="simulated seconds (1 ms steps)")
     ap.add_argument("--repeat", type=int, default=3, help="drillcosim repetitions (median)")
+    ap.add_argument("--trivial", action="store_true",
+                    help="instead: the whole step with two trivial C FMUs in both masters")
+    ap.add_argument("--trivial-stop", type=float, default=100.0,
+                    help="--trivial: the shorter run's simulated seconds (the longer is twice that)")
     args = ap.parse_args()
     if not DRILLCOSIM.is_file():
         print(f"{DRILLCOSIM} missing: run scripts/build_fmus.sh", file=sys.stderr)
         return 2
+    if args.trivial:
+        return trivial(args)
     work = pathlib.Path(tempfile.mkdtemp(prefix="bench-"))
     text = SCENARIO.read_text().replace('algorithm = "gauss-seidel"', 'algorithm = "jacobi"')
     text = text.replace("stop = 60.0", f"stop = {args.stop}").replace("../dist/", f"{ROOT}/dist/")

@@ -307,6 +307,19 @@ impl Slave {
             .unwrap_or_default()
     }
 
+    /// As [`Slave::check`], naming the call only on failure: the step loop's calls format
+    /// nothing when they succeed (a formatted float per step was a third of a trivial step).
+    fn check_lazy(
+        &self,
+        function: impl FnOnce() -> String,
+        status: fmi2Status,
+    ) -> Result<(), String> {
+        match status {
+            FMI2_OK | FMI2_WARNING => Ok(()),
+            s => self.check(&function(), s),
+        }
+    }
+
     fn check(&self, function: &str, status: fmi2Status) -> Result<(), String> {
         match status {
             FMI2_OK | FMI2_WARNING => Ok(()),
@@ -437,7 +450,7 @@ impl Unit for Slave {
                 }
             }
         };
-        self.check(&format!("reading {ty:?} {vr}"), s)?;
+        self.check_lazy(|| format!("reading {ty:?} {vr}"), s)?;
         Ok(if ty == Type::Boolean {
             (x != FMI2_FALSE) as i32 as f64
         } else {
@@ -457,7 +470,7 @@ impl Unit for Slave {
                 }
             }
         };
-        self.check(&format!("setting {ty:?} {vr} = {x}"), s)
+        self.check_lazy(|| format!("setting {ty:?} {vr} = {x}"), s)
     }
 
     fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String> {
@@ -510,7 +523,7 @@ impl Unit for Slave {
                 self.name,
                 self.last_message()
             )),
-            s => self.check(&format!("fmi2DoStep at t = {t} s"), s),
+            s => self.check_lazy(|| format!("fmi2DoStep at t = {t} s"), s),
         }
     }
 
