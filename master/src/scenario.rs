@@ -1130,6 +1130,28 @@ fn check_simulation(ctx: &Ctx, s: &Simulation) -> Result<(), String> {
             format!("simulation: tolerance = {} must be > 0", s.tolerance),
         ));
     }
+    // Meaningless combinations, refused rather than silently run as something else.
+    if s.iterations > 1
+        && ctx.lines.key("simulation.algorithm").is_some()
+        && s.algorithm == Algorithm::GaussSeidel
+    {
+        return Err(ctx.err(
+            "simulation.algorithm",
+            format!(
+                "simulation: algorithm = \"gauss-seidel\" with iterations = {}: iterated steps are Jacobi sweeps (contract step 6); write algorithm = \"jacobi\" or iterations = 1",
+                s.iterations
+            ),
+        ));
+    }
+    if s.iterations == 1
+        && ctx.lines.key("simulation.iteration").is_some()
+        && s.iteration == Iteration::Newton
+    {
+        return Err(ctx.err(
+            "simulation.iteration",
+            "simulation: iteration = \"newton\" needs iterations > 1 (the most Newton evaluations per step)",
+        ));
+    }
     Ok(())
 }
 

@@ -442,3 +442,39 @@ fn start_values_outside_their_bounds_and_special_files_are_refused_at_load() {
         assert!(e.contains("not a regular file"), "{e}");
     }
 }
+
+/// Meaningless algorithm combinations are refused at load with the line of the key: an
+/// explicit Gauss–Seidel with iterations > 1 (iterated steps are Jacobi sweeps) and Newton
+/// coupling with one iteration. The default algorithm with iterations > 1 stays valid.
+#[test]
+fn meaningless_algorithm_combinations_are_refused_with_their_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = dist_fmu("TwoMassTool.fmu");
+    let scn = dir.path().join("a.toml");
+    let write = |sim: &str| {
+        std::fs::write(
+            &scn,
+            format!(
+                "[simulation]\nstop = 1.0\nstep = 0.1\n{sim}\n[fmus.tool]\npath = {:?}\n",
+                fmu.display().to_string()
+            ),
+        )
+        .unwrap();
+    };
+    write("iterations = 3\nalgorithm = \"gauss-seidel\"");
+    let e = err_of(scenario::load(&scn).map(|_| ()));
+    assert!(
+        e.contains("a.toml:5:") && e.contains("gauss-seidel\" with iterations = 3"),
+        "{e}"
+    );
+    write("iteration = \"newton\"");
+    let e = err_of(scenario::load(&scn).map(|_| ()));
+    assert!(
+        e.contains("a.toml:4:") && e.contains("needs iterations > 1"),
+        "{e}"
+    );
+    write("iterations = 3\nalgorithm = \"jacobi\"");
+    scenario::load(&scn).unwrap();
+    write("iterations = 3");
+    scenario::load(&scn).unwrap();
+}
