@@ -195,9 +195,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 })
                 .collect::<Result<Vec<_>, String>>()
                 .map_err(Failure::Input)?;
-            if profile && !overrides.is_empty() {
+            if profile && save_state.is_some() {
                 return Err(Failure::Input(
-                    "--profile and --set cannot be combined".into(),
+                    "--save-state is not written by a --profile run".into(),
                 ));
             }
             let out = out.unwrap_or_else(|| plan.output_file.clone());
@@ -229,8 +229,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 }
             };
             let (stats, busy) = if profile {
-                let (s, b) =
-                    drillcosim::run_profiled(&plan, &out, &mut tick).map_err(Failure::Run)?;
+                let (s, b) = drillcosim::run_profiled(&plan, &overrides, &out, &mut tick)
+                    .map_err(Failure::Run)?;
                 (s, Some(b))
             } else {
                 let (s, end) = drillcosim::run_with_end_state(&plan, &overrides, &out, &mut tick)
@@ -441,18 +441,23 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             for d in &plan.delays {
                 let how = match &d.kind {
-                    scenario::DelayKind::Time(tau) => format!("fixed delay {tau} s"),
+                    scenario::DelayKind::Time(tau) => format!(
+                        "fixed delay {} s",
+                        d.field_text(scenario::DelayField::Time, *tau)
+                    ),
                     scenario::DelayKind::Angle {
                         var, delta, rule, ..
                     } => match rule {
                         drillcosim::delay::Rule::Latest => format!(
-                            "latest time {} was {delta} rad behind",
-                            plan.variable_name(var.0, var.1)
+                            "latest time {} was {} rad behind",
+                            plan.variable_name(var.0, var.1),
+                            d.field_text(scenario::DelayField::Delta, *delta)
                         ),
                         drillcosim::delay::Rule::Extremum { max, .. } => format!(
-                            "{} over every earlier pass of {} at the same angle modulo {delta} rad",
+                            "{} over every earlier pass of {} at the same angle modulo {} rad",
                             if *max { "maximum" } else { "minimum" },
-                            plan.variable_name(var.0, var.1)
+                            plan.variable_name(var.0, var.1),
+                            d.field_text(scenario::DelayField::Delta, *delta)
                         ),
                     },
                 };

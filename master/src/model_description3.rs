@@ -61,6 +61,8 @@ struct Interface3 {
     can_get_and_set_fmu_state: bool,
     #[serde(rename = "@canSerializeFMUState", default)]
     can_serialize_fmu_state: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder", default)]
+    max_output_derivative_order: u32,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -348,6 +350,7 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
             can_get_and_set_fmu_state: i.can_get_and_set_fmu_state,
             can_serialize_fmu_state: i.can_serialize_fmu_state,
             can_interpolate_inputs: interpolates,
+            max_output_derivative_order: i.max_output_derivative_order,
         })
     };
     Ok(ModelDescription {

@@ -2,6 +2,8 @@
 //! references, on small exact test units (the algorithms are generic over `Unit`, so these
 //! isolate the coupling from any FMU's integrator).
 
+mod common;
+
 use drillcosim::algorithm::{run, Coupling, Elements};
 use drillcosim::recorder::Observer;
 use drillcosim::scenario::{
@@ -134,25 +136,11 @@ fn integrator(x0: f64) -> Exact {
     }
 }
 
-/// Method of steps for ẋ = −x(t − 1), x = 1 for t ≤ 0:
-/// x(t) = Σ_{k=0}^{n} (−1)^k (t − (k−1))^k / k! on [n−1, n].
-fn method_of_steps(t: f64) -> f64 {
-    let n = t.floor() as i32 + 1;
-    let mut sum = 0.0;
-    let mut fact = 1.0;
-    for k in 0..=n {
-        if k > 0 {
-            fact *= k as f64;
-        }
-        let s = t - (k - 1) as f64;
-        if s >= 0.0 {
-            sum += (-1f64).powi(k) * s.powi(k) / fact;
-        }
-    }
-    sum
+fn fixed_delay_error(h: f64, extrapolation: Extrapolation) -> f64 {
+    fixed_delay_error_iterated(h, extrapolation, 1)
 }
 
-fn fixed_delay_error(h: f64, extrapolation: Extrapolation) -> f64 {
+fn fixed_delay_error_iterated(h: f64, extrapolation: Extrapolation, iterations: usize) -> f64 {
     let mut units = [integrator(1.0)];
     let delays = [Delay {
         from: (0, 0),
@@ -162,6 +150,7 @@ fn fixed_delay_error(h: f64, extrapolation: Extrapolation) -> f64 {
         gain: -1.0,
         offset: 0.0,
         label: "x(t-1) -> u".into(),
+        params: Vec::new(),
     }];
     let e = Elements {
         connections: &[],
@@ -170,9 +159,11 @@ fn fixed_delay_error(h: f64, extrapolation: Extrapolation) -> f64 {
         recorded: &[rec(0, 0)],
         order: &[0],
     };
-    let rows = go(&mut units, &e, &sim(5.0, h, extrapolation));
+    let mut s = sim(5.0, h, extrapolation);
+    s.iterations = iterations;
+    let rows = go(&mut units, &e, &s);
     rows.iter()
-        .map(|(t, v)| (v[0] - method_of_steps(*t)).abs())
+        .map(|(t, v)| (v[0] - common::method_of_steps(*t)).abs())
         .fold(0.0, f64::max)
 }
 
@@ -180,7 +171,8 @@ fn fixed_delay_error(h: f64, extrapolation: Extrapolation) -> f64 {
 fn fixed_delay_matches_the_method_of_steps() {
     // Sanity of the reference: continuity at the knots and the known x(2) = −1/2 ... x(1) = 0.
     assert!(
-        (method_of_steps(1.0) - 0.0).abs() < 1e-15 && (method_of_steps(2.0) + 0.5).abs() < 1e-15
+        (common::method_of_steps(1.0) - 0.0).abs() < 1e-15
+            && (common::method_of_steps(2.0) + 0.5).abs() < 1e-15
     );
     let zoh: Vec<f64> = [0.02, 0.01, 0.005]
         .iter()
@@ -196,11 +188,15 @@ fn fixed_delay_matches_the_method_of_steps() {
         order(&zoh),
         order(&foh)
     );
-    // Holding the delayed input over a step is first order in h; extrapolating it linearly is
-    // second order (the buffer's cubic Hermite adds O(h⁴)). Orders asserted to ±0.3.
-    assert!((order(&zoh) - 1.0).abs() < 0.3, "zoh order {}", order(&zoh));
-    assert!((order(&foh) - 2.0).abs() < 0.3, "foh order {}", order(&foh));
-    assert!(foh[2] < 1e-4, "foh error at h = 5 ms: {}", foh[2]);
+    // A delayed input is not extrapolated (its signal over the step is in the buffer), so zoh
+    // and foh are the same: the line from the delayed value at t_k with the buffer's mean over
+    // the step (Simpson, exact on the Hermite segment the aligned window spans). The unit
+    // integrates it exactly, so x advances by the segment's Hermite integral, h(x_j + x_j+1)/2
+    // + h²(m_j − m_j+1)/12: trapezoid plus its end correction, O(h⁵) per step with slopes m
+    // accurate to O(h²) (the unit's ẋ output is the line's end value) — order 4, ±0.3.
+    assert_eq!(zoh, foh);
+    assert!((order(&zoh) - 4.0).abs() < 0.3, "order {}", order(&zoh));
+    assert!(zoh[2] < 1e-10, "error at h = 5 ms: {}", zoh[2]);
 }
 
 /// ω(t) = 1 + ½ sin t, a(t) = t + ½(1 − cos t): a unit with vr 0 = a, 1 = ω, 2 = x, 3 = ẋ
@@ -278,6 +274,7 @@ fn state_dependent_error(h: f64, reference: &dyn Fn(f64) -> f64) -> f64 {
         gain: -1.0,
         offset: 0.0,
         label: "x(t*) -> u".into(),
+        params: Vec::new(),
     }];
     let e = Elements {
         connections: &[],
@@ -301,9 +298,13 @@ fn state_dependent_delay_matches_a_fine_monolithic_solution() {
         .collect();
     let order = ((errs[0] / errs[1]).log2() + (errs[1] / errs[2]).log2()) / 2.0;
     eprintln!("ẋ = −x(t*), a(t*) = a(t) − 1.5 over 6 s, foh: errors {errs:?}, order {order:.2}");
-    // The reference's own error (Heun at 1e-5, linear history) is ~1e-10: far below these.
-    assert!((order - 2.0).abs() < 0.3, "order {order}");
-    assert!(errs[2] < 1e-4, "error at 5 ms: {}", errs[2]);
+    // The angle is extrapolated over each step by its rate and the difference of its last two
+    // rates (O(h³)); the delayed signal's integral over the step is then off by O(h⁴), the run
+    // by O(h³): order 3, ±0.3. The slope break where the lookup leaves the held start value
+    // (a(t) = Δ) is located, else it alone would leave O(h²). The reference's own error (Heun at
+    // 1e-5, linear history) is ~1e-10: below these.
+    assert!((order - 3.0).abs() < 0.3, "order {order}");
+    assert!(errs[2] < 2e-8, "error at 5 ms: {}", errs[2]);
 }
 
 /// m ẍ = F + λ, exact for F and λ linear over the step: vr 0 = x, 1 = v, inputs 2 = F, 3 = λ.
@@ -360,4 +361,84 @@ fn a_constraint_between_two_units_moves_them_as_one_body() {
     // The step map is affine in (λ₀, λ̇) and the units integrate exactly, so the constrained
     // motion is exact up to the solver's tolerance (1e-12 m) and rounding.
     assert!(worst < 1e-11, "{worst}");
+}
+
+/// A source whose output is sin t (vr 0), stepped exactly (no inputs).
+fn sine() -> Exact {
+    Exact {
+        name: "sine",
+        x: vec![],
+        u: vec![],
+        du: vec![],
+        update: |_x, _u, _du, _t, _h| {},
+        output: |_x, _u, t, _vr| t.sin(),
+        inputs_from: 100,
+        t: 0.0,
+        saved: [None, None],
+    }
+}
+
+/// Max |x − (1 − cos t)| over 5 s for ẋ = sin t with sin t from a source stepped first
+/// (Gauss–Seidel, foh).
+fn gauss_seidel_foh_error(h: f64) -> f64 {
+    let mut units = [sine(), integrator(0.0)];
+    let connections = [drillcosim::scenario::Connection {
+        from: (0, 0),
+        to: (1, 2),
+        types: (
+            drillcosim::model_description::Type::Real,
+            drillcosim::model_description::Type::Real,
+        ),
+        gain: 1.0,
+        offset: 0.0,
+        label: "sine.y -> int.u".into(),
+    }];
+    let e = Elements {
+        connections: &connections,
+        delays: &[],
+        constraints: &[],
+        recorded: &[rec(1, 0)],
+        order: &[0, 1],
+    };
+    let rows = go(&mut units, &e, &sim(5.0, h, Extrapolation::Foh));
+    rows.iter()
+        .map(|(t, v)| (v[0] - (1.0 - t.cos())).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn gauss_seidel_foh_interpolates_sources_already_stepped() {
+    // The source is stepped first, so the integrator's input is set with sin(t_{k+1}) in hand:
+    // it must run from sin t_k to sin t_{k+1} over the step (the trapezoid rule: error ≤
+    // h²/12 · ∫|sin| over 5 s ≈ 0.3 h², second order), not from sin t_{k+1} on with the
+    // backward slope (a lead of one step: O(h), first order).
+    let errs: Vec<f64> = [0.02, 0.01, 0.005]
+        .iter()
+        .map(|&h| gauss_seidel_foh_error(h))
+        .collect();
+    let order = ((errs[0] / errs[1]).log2() + (errs[1] / errs[2]).log2()) / 2.0;
+    eprintln!(
+        "Gauss–Seidel + foh, ẋ = sin t from a stepped source: errors {errs:?}, order {order:.2}"
+    );
+    assert!((order - 2.0).abs() < 0.3, "order {order}");
+    for (e, h) in errs.iter().zip([0.02, 0.01, 0.005]) {
+        assert!(*e <= 0.3 * h * h, "h = {h}: error {e:e} > 0.3 h²");
+    }
+}
+
+#[test]
+fn fixed_point_sweeps_keep_the_delayed_signal() {
+    // With no connection the second sweep converges at once; it redoes the step with the
+    // inputs restored. A delayed input must keep its signal over the step there (the line with
+    // the window's mean), not ramp from its t_k value to itself (slope 0: first order, 1e-3).
+    for h in [0.02, 0.01] {
+        let one = fixed_delay_error(h, Extrapolation::Foh);
+        let two = fixed_delay_error_iterated(h, Extrapolation::Foh, 2);
+        eprintln!("h = {h}: one sweep {one:e}, two sweeps {two:e}");
+        // The same step up to the rounding of slope·h/h (1e-16 relative on the ramp).
+        assert!(
+            (two - one).abs() <= 1e-3 * one + 1e-14,
+            "{one:e} vs {two:e}"
+        );
+    }
 }
