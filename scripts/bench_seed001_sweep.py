@@ -134,28 +134,40 @@ def main():
                "--from", repr(args.lo), "--to", repr(args.hi), "--count", str(args.count),
                "--continuation", "both", "--periods", str(TRANSIENT + RECORDED),
                "--steps-per-period", str(SUB), "--jobs", str(args.jobs), "--out", str(out)]
+        load0 = os.getloadavg()[0]
+        c0 = os.times()
         t0 = time.perf_counter()
         r = subprocess.run(cmd, capture_output=True, text=True)
         t_ours = time.perf_counter() - t0
+        c1 = os.times()
+        cpu_ours = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
+        load_ours = (load0, os.getloadavg()[0])
         if r.returncode != 0:
             sys.exit(f"drillcosim sweep failed: {r.stderr.strip()}")
         runs = sorted(out.glob("*.csv"))
         runs = [p for p in runs if p.name != "index.csv"]
         rows = sum(sum(1 for _ in open(p)) - 1 for p in runs)
 
+    load0 = os.getloadavg()[0]
+    c0 = time.process_time()
     t0 = time.perf_counter()
     # Both branches: 2·COUNT lanes (the numpy side has no continuation; see the docstring).
     strobe, sub = numpy_sweep(np.concatenate([omegas, omegas[::-1]]))
     t_numpy = time.perf_counter() - t0
+    cpu_numpy = time.process_time() - c0
+    load_numpy = (load0, os.getloadavg()[0])
     assert np.isfinite(strobe).all()
 
     print(f"seed-001 sweep: {args.count} points ω ∈ [{args.lo:g}, {args.hi:g}], up and down, "
           f"{TRANSIENT} + {RECORDED} forcing periods per point")
     print(f"  drillcosim sweep (continuation, {args.jobs} jobs, {len(runs)} runs, {rows} rows "
-          f"written): {t_ours:.2f} s")
+          f"written): {t_ours:.2f} s wall, {cpu_ours:.2f} s CPU, load average "
+          f"{load_ours[0]:.1f} → {load_ours[1]:.1f}")
     print(f"  numpy RK4 ({2 * args.count} lanes vectorised, {sub} steps per period, one "
-          f"process): {t_numpy:.2f} s")
-    print(f"  ratio numpy / drillcosim: {t_numpy / t_ours:.1f}×")
+          f"process): {t_numpy:.2f} s wall, {cpu_numpy:.2f} s CPU, load average "
+          f"{load_numpy[0]:.1f} → {load_numpy[1]:.1f}")
+    print(f"  ratio numpy / drillcosim: {t_numpy / t_ours:.1f}× wall, "
+          f"{cpu_numpy / cpu_ours:.1f}× CPU")
 
 
 if __name__ == "__main__":

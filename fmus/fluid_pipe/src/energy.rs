@@ -27,6 +27,14 @@ pub struct Energy {
 
 /// Energy of state `x` at flow speed `u` (pass u = 0 for the purely structural energy).
 pub fn energy(p: &Params, x: &[f64], u: f64) -> Energy {
+    let q = &x[..p.n_modes];
+    energy_at(p, x, u, modal_sum(q, p.xi_a), modal_sum(q, p.xi_b))
+}
+
+#[inline]
+/// [`energy`] given the displacements η(ξ_a), η(ξ_b) at the constraints (the FMU has them
+/// from its precomputed mode shapes).
+pub(crate) fn energy_at(p: &Params, x: &[f64], u: f64, eta_a: f64, eta_b: f64) -> Energy {
     let n = p.n_modes;
     let (q, qd) = x.split_at(n);
     let kinetic = 0.5 * qd.iter().map(|v| v * v).sum::<f64>();
@@ -37,8 +45,7 @@ pub fn energy(p: &Params, x: &[f64], u: f64) -> Energy {
         s += l2 * qr * qr;
     }
     let membrane = 0.25 * p.kappa * s * s;
-    let constraints =
-        0.25 * (p.k_a * modal_sum(q, p.xi_a).powi(4) + p.k_b * modal_sum(q, p.xi_b).powi(4));
+    let constraints = 0.25 * (p.k_a * eta_a.powi(4) + p.k_b * eta_b.powi(4));
     let flow = -0.5 * u * u * s;
     Energy {
         kinetic,
@@ -52,6 +59,7 @@ pub fn energy(p: &Params, x: &[f64], u: f64) -> Energy {
 
 /// Power dissipated by Kelvin–Voigt damping, α Σ λ_r⁴ q̇_r² + ½ακ Ṡ² ≥ 0, so that with
 /// steady flow dE/dτ = −dissipation (E from `energy` with the same u).
+#[inline]
 pub fn dissipation(p: &Params, x: &[f64]) -> f64 {
     let n = p.n_modes;
     let (q, qd) = x.split_at(n);

@@ -48,6 +48,7 @@ pub struct Flow {
 /// u and u̇ at time τ = `t` according to `p.flow_mode`.
 /// In `Pulsating` mode the phase is ωτ with the current ω, so changing ω mid-run jumps the
 /// phase; drive the flow with `Direct` mode if that matters.
+#[inline]
 pub fn flow(p: &Params, t: f64, inp: &Inputs) -> Flow {
     match p.flow_mode {
         FlowMode::Pulsating => {

@@ -14,9 +14,9 @@
 //! [`VarId`] of [`Modal`] are those of the N = 2 binary; [`Modal::vr_in`] gives the value
 //! references of any N.
 
-use crate::{
-    derivatives, displacement, dissipation, energy, flow, velocity, FlowMode, Inputs, Params,
-};
+use crate::dynamics::{dot, shapes, Compiled};
+use crate::energy::energy_at;
+use crate::{dissipation, flow, FlowMode, Inputs, Params};
 use fmu_runtime::{variables, Experiment, Model, ModelInfo, Values, VarId, Variable};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -131,6 +131,7 @@ pub enum Modal {
 
 impl Modal {
     /// The value reference in the table of an `n`-mode binary.
+    #[inline]
     pub fn vr_in(self, n: usize) -> usize {
         let (block, r) = match self {
             Modal::Q(r) => (0, r),
@@ -255,6 +256,7 @@ pub fn params_of(v: &Values, n: usize) -> Params {
     }
 }
 
+#[inline]
 fn inputs_from(v: &Values) -> Inputs {
     Inputs {
         u0: v[V::u0],
@@ -265,13 +267,54 @@ fn inputs_from(v: &Values) -> Inputs {
     }
 }
 
-/// The FMU model for `S::N` modes: the parameters, fixed at initialisation.
+/// The FMU model for `S::N` modes: the parameters, fixed at initialisation, and what follows
+/// from them alone (the compiled right-hand side, the mode shapes at the output points), so
+/// an integrator stage costs one sin/cos of the forcing phase. Serialised as the parameters
+/// only (an FMU state); the rest is rebuilt on restore.
 #[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(bound = "")]
+#[serde(bound = "", from = "Saved", into = "Saved")]
 pub struct Pipe<S: Modes> {
     p: Params,
-    #[serde(skip)]
+    rhs: Compiled,
+    /// φ_r at ξ = 0.25, 0.5, 0.75, ξ_a, ξ_b.
+    at: [Vec<f64>; 5],
     size: PhantomData<S>,
+}
+
+/// What an FMU state holds of a [`Pipe`].
+#[derive(Serialize, Deserialize)]
+struct Saved {
+    p: Params,
+}
+
+impl<S: Modes> From<Saved> for Pipe<S> {
+    fn from(s: Saved) -> Self {
+        Pipe::new(s.p)
+    }
+}
+
+impl<S: Modes> From<Pipe<S>> for Saved {
+    fn from(m: Pipe<S>) -> Self {
+        Saved { p: m.p }
+    }
+}
+
+impl<S: Modes> Pipe<S> {
+    fn new(p: Params) -> Self {
+        let n = p.n_modes;
+        Pipe {
+            rhs: Compiled::new(&p),
+            at: [
+                shapes(n, 0.25),
+                shapes(n, 0.5),
+                shapes(n, 0.75),
+                shapes(n, p.xi_a),
+                shapes(n, p.xi_b),
+            ],
+            p,
+            size: PhantomData,
+        }
+    }
 }
 
 /// The N = 2 FMU (`FluidPipe`).
@@ -301,10 +344,7 @@ impl<S: Modes> Model for Pipe<S> {
     fn initialize(v: &mut Values) -> Result<Self, String> {
         let p = params_of(v, S::N);
         p.validate()?;
-        Ok(Pipe {
-            p,
-            size: PhantomData,
-        })
+        Ok(Pipe::new(p))
     }
 
     fn evaluate(&self, v: &mut Values, t: f64) -> Result<(), String> {
@@ -317,22 +357,25 @@ impl<S: Modes> Model for Pipe<S> {
             x[r - 1] = v[Id(Modal::Q(r).vr_in(n))];
             x[n + r - 1] = v[Id(Modal::QDot(r).vr_in(n))];
         }
-        derivatives(p, t, x, &inp, dx);
+        let fl = flow(p, t, &inp);
+        self.rhs.derivatives(fl, x, dx);
         let x = &*x;
         for r in 1..=n {
             v[Id(Modal::DerQ(r).vr_in(n))] = dx[r - 1];
             v[Id(Modal::DerQDot(r).vr_in(n))] = dx[n + r - 1];
         }
-        let fl = flow(p, t, &inp);
-        v[V::eta_025] = displacement(p, x, 0.25);
-        v[V::eta_050] = displacement(p, x, 0.5);
-        v[V::eta_075] = displacement(p, x, 0.75);
-        v[V::eta_dot_050] = velocity(p, x, 0.5);
-        v[V::eta_a] = displacement(p, x, p.xi_a);
-        v[V::eta_b] = displacement(p, x, p.xi_b);
+        let (q, qd) = x.split_at(n);
+        let [s25, s50, s75, sa, sb] = &self.at;
+        let (eta_a, eta_b) = (dot(sa, q), dot(sb, q));
+        v[V::eta_025] = dot(s25, q);
+        v[V::eta_050] = dot(s50, q);
+        v[V::eta_075] = dot(s75, q);
+        v[V::eta_dot_050] = dot(s50, qd);
+        v[V::eta_a] = eta_a;
+        v[V::eta_b] = eta_b;
         v[V::u] = fl.u;
         v[V::u_dot] = fl.u_dot;
-        v[V::E] = energy(p, x, fl.u).total;
+        v[V::E] = energy_at(p, x, fl.u, eta_a, eta_b).total;
         v[V::P_diss] = dissipation(p, x);
         Ok(())
     }

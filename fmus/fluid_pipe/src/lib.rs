@@ -12,7 +12,7 @@ pub mod galerkin;
 mod outputs;
 mod params;
 
-pub use dynamics::{derivatives, initial_state, linear_matrices, n_states};
+pub use dynamics::{derivatives, initial_state, linear_matrices, n_states, shapes, Compiled};
 pub use energy::{dissipation, energy, Energy};
 pub use flow::{flow, Flow, Inputs};
 pub use fmu::{

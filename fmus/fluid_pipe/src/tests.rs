@@ -589,3 +589,57 @@ fn validation_names_the_parameter() {
         Ok(())
     );
 }
+
+#[test]
+fn compiled_rhs_equals_the_reference() {
+    // The FMU's precomputed right-hand side against `derivatives` (which evaluates every
+    // Galerkin integral and mode shape per call), for several N, with and without supports and
+    // in both flow modes. They differ only in how constant products are grouped, so they agree
+    // to rounding: 1e-13 of the largest acceleration (terms here are ≤ 1e3 times it at most:
+    // λ_5⁴ q ≈ 6e4·0.02 against accelerations of O(10³)).
+    for n in 1..=5 {
+        for (k_a, k_b, mode) in [
+            (0.0, 0.0, FlowMode::Pulsating),
+            (2e5, 3e3, FlowMode::Pulsating),
+            (1e4, 0.0, FlowMode::Direct),
+        ] {
+            let p = Params {
+                n_modes: n,
+                beta: 0.35,
+                alpha: 0.002,
+                kappa: 5000.0,
+                xi_a: 0.3,
+                xi_b: 0.8,
+                k_a,
+                k_b,
+                flow_mode: mode,
+                ..Params::default()
+            };
+            let inp = Inputs {
+                u0: 4.0,
+                mu: 0.4,
+                omega: 21.0,
+                u: 3.1,
+                u_dot: -2.5,
+            };
+            let compiled = Compiled::new(&p);
+            for (s, t) in [(1.0, 0.0), (-0.7, 0.37), (0.3, 11.2)] {
+                let x: Vec<f64> = (0..2 * n)
+                    .map(|k| s * 0.02 * (1.0 + k as f64).sin() * if k < n { 1.0 } else { 20.0 })
+                    .collect();
+                let (mut a, mut b) = (vec![0.0; 2 * n], vec![0.0; 2 * n]);
+                derivatives(&p, t, &x, &inp, &mut a);
+                compiled.derivatives(flow(&p, t, &inp), &x, &mut b);
+                let scale = a.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+                for k in 0..2 * n {
+                    assert!(
+                        (a[k] - b[k]).abs() <= 1e-13 * scale,
+                        "N {n}, k_a {k_a}, {mode:?}, t {t}, component {k}: {} vs {}",
+                        a[k],
+                        b[k]
+                    );
+                }
+            }
+        }
+    }
+}

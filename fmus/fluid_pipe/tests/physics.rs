@@ -174,3 +174,65 @@ fn direct_flow_mode_follows_its_inputs() {
     assert_eq!(a.value(V::eta_050), b.value(V::eta_050));
     assert!(a.value(V::eta_050).abs() > 1e-4, "the pipe must move");
 }
+
+/// Every output of the FMU equals the physics crate's functions at the same state (the FMU
+/// evaluates them from precomputed mode shapes): supports active so η(ξ_a), η(ξ_b) and the
+/// constraint energy matter. Rounding only: 1e-13 relative.
+#[test]
+fn outputs_equal_the_physics_functions() {
+    use fluid_pipe::{displacement, dissipation, energy, flow, velocity, Inputs, Params};
+    let x = [0.013, -0.006, 0.21, -0.4];
+    let named = [
+        (V::u0, 4.0),
+        (V::mu, 0.4),
+        (V::omega, 21.0),
+        (V::beta, 0.35),
+        (V::alpha, 0.002),
+        (V::k_a, 2e5),
+        (V::k_b, 3e3),
+        (V::xi_a, 0.27),
+        (V::xi_b, 0.81),
+    ];
+    let mut set = with(&named, &x[..N]);
+    for r in 1..=N {
+        set.push((Modal::QDot(r).into(), x[N + r - 1]));
+    }
+    let mut f = fmu(1e-10, &set);
+    let p = Params {
+        n_modes: N,
+        beta: 0.35,
+        alpha: 0.002,
+        k_a: 2e5,
+        k_b: 3e3,
+        xi_a: 0.27,
+        xi_b: 0.81,
+        q1_init: x[0],
+        ..Params::default()
+    };
+    let inp = Inputs {
+        u0: 4.0,
+        mu: 0.4,
+        omega: 21.0,
+        u: 0.0,
+        u_dot: 0.0,
+    };
+    let fl = flow(&p, 0.0, &inp);
+    let mut close = |v: V, want: f64| {
+        let got = f.value(v);
+        assert!(
+            (got - want).abs() <= 1e-13 * want.abs().max(1e-3),
+            "{v:?}: {got} vs {want}"
+        );
+    };
+    close(V::eta_025, displacement(&p, &x, 0.25));
+    close(V::eta_050, displacement(&p, &x, 0.5));
+    close(V::eta_075, displacement(&p, &x, 0.75));
+    close(V::eta_dot_050, velocity(&p, &x, 0.5));
+    close(V::eta_a, displacement(&p, &x, 0.27));
+    close(V::eta_b, displacement(&p, &x, 0.81));
+    close(V::u, fl.u);
+    close(V::u_dot, fl.u_dot);
+    close(V::E, energy(&p, &x, fl.u).total);
+    close(V::P_diss, dissipation(&p, &x));
+    assert!(f.step(0.01).is_ok());
+}
