@@ -9,7 +9,7 @@ What is identified (the seed states none of it):
   (u0, μ, β, α) from stage 1 (with supports only the ratios k/κ matter, κ kept at 5000).
 
 How one named point (parameter value v, wanted class) is simulated: one `drillcosim sweep` over
-five values centred on v (v ± 2Δ, v ± Δ, v), `--continuation both` and `--ensemble M` (member 0
+three values centred on v (v − 2Δ, v, v + 2Δ), `--continuation both` and `--ensemble M` (member 0
 from q = (0.01, 0), the others drawn from the --perturb ranges, seed 1), `--periods 400
 --steps-per-period 50` for ω sweeps (one recorded row per forcing period: the stroboscopic
 points; a fixed ω, the seed's, for the others). At v every branch and member gives one attractor
@@ -43,6 +43,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import numpy as np
@@ -62,12 +63,19 @@ PAPER_BETA = [(0.218, "P2"), (0.521, "Q"), (0.752, "C")]        # Fig. 8a: k_a 2
 PAPER_U0 = [(2.0, "P1"), (3.384, "Q"), (4.018, "P"), (4.386, "C")]  # Fig. 10a: k_a 2.6e6
 
 KAPPA = 5000.0
-START = dict(u0=4.0, mu=0.4, beta=0.35, alpha=0.002)   # the 36-point grid's optimum (5/10)
-BOUNDS1 = dict(u0=(3.2, 5.0), mu=(0.2, 0.7), beta=(0.02, 0.6), alpha=(0.0005, 0.01))
+START = dict(u0=4.0, mu=0.4, beta=0.35, alpha=0.002,   # the 36-point grid's optimum (5/10)
+             omega_scale=1.0)
+# omega_scale s: the model is run at s·ω for the paper's ω (its τ may differ from ours by a
+# constant factor; our resonances sit at its landmarks 2ω1 ≈ 21, 2ω2 ≈ 70 to a few %, hence the
+# narrow range).
+BOUNDS1 = dict(u0=(3.2, 5.0), mu=(0.2, 0.7), beta=(0.02, 0.6), alpha=(0.0005, 0.01),
+               omega_scale=(0.85, 1.15))
 # stage 2 in log10 of the paper's k over κ scaled by s: k/κ = s·k_paper/κ_paper-free; we search
 # log10 s_a, log10 s_b (one factor for every figure's k_a, one for k_b) and ξ_a, ξ_b.
-BOUNDS2 = dict(log_sa=(-3.0, 1.0), log_sb=(-3.0, 1.0), xi_a=(0.1, 0.9), xi_b=(0.1, 0.9))
-START2 = dict(log_sa=0.0, log_sb=0.0, xi_a=0.3, xi_b=0.7)
+# omega_fix: the (unstated) ω of the μ, β and u0 sweeps of Figs. 6a, 8a, 10a.
+BOUNDS2 = dict(log_sa=(-3.0, 1.0), log_sb=(-3.0, 1.0), xi_a=(0.1, 0.9), xi_b=(0.1, 0.9),
+               omega_fix=(5.0, 60.0))
+START2 = dict(log_sa=0.0, log_sb=0.0, xi_a=0.3, xi_b=0.7, omega_fix=21.0)
 
 
 def scenario(path, fmu, params, omega):
@@ -172,9 +180,9 @@ def named_point(fmu, params, name, value, want, delta, members, work, tag, jobs)
     p = {k: v for k, v in params.items() if k != "omega"}
     toml = d / "point.toml"
     scenario(toml, fmu, p, omega)
-    values = [value - 2 * delta, value - delta, value, value + delta, value + 2 * delta]
+    values = [float(value - 2 * delta), float(value), float(value + 2 * delta)]
     cmd = [str(MASTER), "sweep", str(toml), "--parameter", f"pipe.{name}",
-           "--from", repr(values[0]), "--to", repr(values[-1]), "--count", "5",
+           "--from", repr(values[0]), "--to", repr(values[-1]), "--count", "3",
            "--continuation", "both", "--ensemble", str(members), "--seed", "1",
            "--perturb", "pipe.q[1]=-0.08:0.08", "--perturb", "pipe.q[2]=-0.03:0.03",
            "--perturb", "pipe.q_dot[1]=-1:1", "--jobs", str(jobs), "--out", str(d / "sweep")]
@@ -187,7 +195,7 @@ def named_point(fmu, params, name, value, want, delta, members, work, tag, jobs)
     lines = (d / "sweep" / "index.csv").read_text().splitlines()
     for line in lines[1:]:
         point, _v, branch, member, file, err = line.split(",", 5)
-        if int(point) != 2:
+        if int(point) != 1:
             continue
         if err.strip('"'):
             out.append((branch, int(member), np.array([np.nan])))
@@ -198,14 +206,18 @@ def named_point(fmu, params, name, value, want, delta, members, work, tag, jobs)
     return out
 
 
-def evaluate(fmu, params, points, name, delta, members, work, tag, jobs):
+def evaluate(fmu, params, points, name, delta, members, work, tag, jobs, scale=1.0):
+    """Sum of the soft scores over `points` ((paper value, class)); an ω point is run at
+    scale·ω (scale·Δ around it)."""
     rows = []
     for i, (v, want) in enumerate(points):
-        atts = named_point(fmu, params, name, v, want, delta, members, work, f"{tag}_{i}", jobs)
+        atts = named_point(fmu, params, name, v * scale, want, delta * scale, members, work,
+                           f"{tag}_{i}", jobs)
         scores = [soft(x, want) for *_, x in atts]
         codes = [discrete(x) if np.isfinite(x).all() else "fail" for *_, x in atts]
         up0 = next(c for (b, m, _), c in zip(atts, codes) if b == "up" and m == 0)
-        rows.append(dict(value=v, want=want, score=max(scores), codes=codes, up0=up0,
+        rows.append(dict(value=v, run_at=v * scale, want=want, score=max(scores), codes=codes,
+                         scores=scores, attractors=[f"{b}/m{m}" for b, m, _ in atts], up0=up0,
                          any=any(match(c, want) for c in codes), plain=match(up0, want)))
     return sum(r["score"] for r in rows), rows
 
@@ -214,7 +226,7 @@ def fmt(x):
     return ", ".join(f"{k} = {float(v):.4g}" for k, v in x.items())
 
 
-def compass(f, x0, bounds, steps, budget, log, first=None):
+def compass(f, x0, bounds, steps, budget, log, first=None, on_best=None):
     """Maximise f over the box by compass search in coordinates normalised to [0, 1];
     `first` = f(x0) when already known."""
     keys = list(x0)
@@ -243,12 +255,49 @@ def compass(f, x0, bounds, steps, budget, log, first=None):
                 log(f"eval {evals}: {fmt(to_x(zz))}: {val:.3f} (best {best:.3f})")
                 if val > best + 1e-9:
                     best, best_rows, z, improved = val, rows, zz, True
+                    if on_best:
+                        on_best(to_x(z), best, best_rows, evals)
                     break
             if improved:
                 break
         if not improved:
             step /= 2
     return to_x(z), best, best_rows, evals
+
+
+CLASS = {"C": "chaotic", "Q": "quasi-periodic", "P": "periodic"}
+
+
+def regime_table(result):
+    """Markdown: one row per named point of the stages run, with every attractor's class."""
+    def cls(c):
+        return CLASS.get(c, f"period-{c[1:]}" if c.startswith("P") else c)
+
+    lines = []
+    for stage, title in (("stage1", "Fig. 3/5: the ten named ω regimes (k_a = k_b = 0)"),
+                         ("stage2", "Figs. 4b, 6a, 8a, 10a (supports)")):
+        if stage not in result:
+            continue
+        r = result[stage]
+        lines += [f"### {title}", "",
+                  "parameters: " + fmt(r["params"]) + f"; objective {r['objective']:.3f}", "",
+                  "| figure | paper value | run at | paper | attractors found (2 branches × "
+                  "members) | plain up sweep, member 0 | matched |",
+                  "|---|---|---|---|---|---|---|"]
+        for row in r["rows"]:
+            counts = {}
+            for c in row["codes"]:
+                counts[c] = counts.get(c, 0) + 1
+            found = ", ".join(f"{cls(c)} ×{n}" for c, n in sorted(counts.items(),
+                                                                    key=lambda kv: -kv[1]))
+            lines.append(f"| {row.get('figure', 'omega')} | {row['value']:g} | "
+                         f"{row.get('run_at', row['value']):.4g} | {cls(row['want'])} | {found} | "
+                         f"{cls(row['up0'])} | {'yes' if row['any'] else 'no'} |")
+        n_any = sum(x["any"] for x in r["rows"])
+        n_plain = sum(x["plain"] for x in r["rows"])
+        lines += ["", f"matched by some attractor: **{n_any} of {len(r['rows'])}**; by the plain "
+                  f"upward sweep from q = (0.01, 0) alone: {n_plain} of {len(r['rows'])}", ""]
+    return "\n".join(lines) + "\n"
 
 
 def main():
@@ -259,6 +308,8 @@ def main():
     ap.add_argument("--fmu", default=str(ROOT / "dist" / "fmi2" / "FluidPipe.fmu"))
     ap.add_argument("--stage", choices=["1", "2", "both"], default="both")
     ap.add_argument("--budget", type=int, default=None, help="evaluations per stage")
+    ap.add_argument("--budget2", type=int, default=None, help="evaluations of stage 2 "
+                    "(default: --budget)")
     ap.add_argument("--members", type=int, default=None)
     args = ap.parse_args()
     out = Path(args.out)
@@ -290,11 +341,20 @@ def main():
 
         def f1(x):
             counter[0] += 1
-            return evaluate(fmu, dict(base, **x), PAPER_OMEGA, "omega", 0.25, members, work,
-                            f"s1e{counter[0]}", args.jobs)
+            p = dict(base, **{k: v for k, v in x.items() if k != "omega_scale"})
+            t0 = time.time()
+            v = evaluate(fmu, p, PAPER_OMEGA, "omega", 0.25, members, work,
+                         f"s1e{counter[0]}", args.jobs, scale=x["omega_scale"])
+            log(f"  ({time.time() - t0:.0f} s; matched {sum(r['any'] for r in v[1])}/10)")
+            return v
+
+        def keep1(x, v, rows, n):
+            result["stage1_best_so_far"] = dict(params=x, objective=v, evaluations=n, rows=rows)
+            json_path.write_text(json.dumps(result, indent=1, default=float))
         start_val, start_rows = f1(START)
+        log(f"start objective {start_val:.3f}")
         x1, v1, rows1, n1 = compass(f1, START, BOUNDS1, 0.25, budget, log,
-                                    first=(start_val, start_rows))
+                                    first=(start_val, start_rows), on_best=keep1)
         stage1 = x1
         result["stage1"] = dict(params=x1, objective=v1, evaluations=n1,
                                 start_objective=start_val, rows=rows1, start_rows=start_rows)
@@ -302,38 +362,52 @@ def main():
             f"regimes matched by some attractor: {sum(r['any'] for r in rows1)}/10, "
             f"by the plain upward sweep: {sum(r['plain'] for r in rows1)}/10 "
             f"(start: {sum(r['any'] for r in start_rows)}/10, {sum(r['plain'] for r in start_rows)}/10)")
+        json_path.write_text(json.dumps(result, indent=1, default=float))
 
     if args.stage in ("2", "both"):
         # Each figure's (k_a, k_b) as printed, scaled by the searched factors, and the fixed
         # parameter of the sweep: ω for the μ/β/u0 sweeps is not stated; 21 (the centre of
         # the period-2 plateau) is used.
-        figs = [("omega", PAPER_OMEGA_KAB, 2.8e5, 2e3, {}, 0.25),
-                ("mu", PAPER_MU, 3.1e6, 0.0, {"omega": 21.0}, 0.003),
-                ("beta", PAPER_BETA, 2.1e6, 8.6e4, {"omega": 21.0}, 0.005),
-                ("u0", PAPER_U0, 2.6e6, 0.0, {"omega": 21.0}, 0.02)]
+        figs = [("omega", PAPER_OMEGA_KAB, 2.8e5, 2e3, 0.25),
+                ("mu", PAPER_MU, 3.1e6, 0.0, 0.003),
+                ("beta", PAPER_BETA, 2.1e6, 8.6e4, 0.005),
+                ("u0", PAPER_U0, 2.6e6, 0.0, 0.02)]
         counter = [0]
+        scale = stage1.get("omega_scale", 1.0)
+        model1 = {k: v for k, v in stage1.items() if k != "omega_scale"}
 
         def f2(x):
             counter[0] += 1
             total, rows = 0.0, []
-            for name, pts, ka, kb, extra, delta in figs:
-                p = dict(base, **stage1, **extra, xi_a=x["xi_a"], xi_b=x["xi_b"],
+            t0 = time.time()
+            for name, pts, ka, kb, delta in figs:
+                p = dict(base, **model1, xi_a=x["xi_a"], xi_b=x["xi_b"],
                          k_a=ka * 10 ** x["log_sa"], k_b=kb * 10 ** x["log_sb"])
                 if name != "omega":
                     p.pop(name, None)
-                    p.setdefault("omega", 21.0)
+                    p["omega"] = x["omega_fix"] * scale
                 v, r = evaluate(fmu, p, pts, name, delta, members, work,
-                                f"s2e{counter[0]}{name}", args.jobs)
+                                f"s2e{counter[0]}{name}", args.jobs,
+                                scale=scale if name == "omega" else 1.0)
                 total += v
                 rows += [dict(r_, figure=name) for r_ in r]
+            log(f"  ({time.time() - t0:.0f} s; matched {sum(r['any'] for r in rows)}/13)")
             return total, rows
-        x2, v2, rows2, n2 = compass(f2, START2, BOUNDS2, 0.25, budget, log)
+
+        def keep2(x, v, rows, n):
+            result["stage2_best_so_far"] = dict(params=x, objective=v, evaluations=n, rows=rows)
+            json_path.write_text(json.dumps(result, indent=1, default=float))
+        x2, v2, rows2, n2 = compass(f2, START2, BOUNDS2, 0.25, args.budget2 or budget, log,
+                                    on_best=keep2)
         result["stage2"] = dict(params=x2, objective=v2, evaluations=n2, rows=rows2)
         log(f"stage 2: {fmt(x2)} objective {v2:.3f}; named points matched by some attractor: "
             f"{sum(r['any'] for r in rows2)}/{len(rows2)}, plain upward sweep "
             f"{sum(r['plain'] for r in rows2)}/{len(rows2)}")
     json_path.write_text(json.dumps(result, indent=1, default=float))
     log(f"wrote {json_path}")
+    table = regime_table(result)
+    (out / f"regimes_{fmu.stem}.md").write_text(table)
+    log(f"wrote {out / f'regimes_{fmu.stem}.md'}")
 
 
 if __name__ == "__main__":
