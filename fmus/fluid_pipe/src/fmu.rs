@@ -323,9 +323,6 @@ pub type FluidPipe = Pipe<N2>;
 /// The N = 4 FMU (`FluidPipe_N4`).
 pub type FluidPipeN4 = Pipe<N4>;
 
-/// Room for the largest truncation, so evaluation never allocates.
-const MAX_STATES: usize = 2 * crate::params::MAX_MODES;
-
 impl<S: Modes> Model for Pipe<S> {
     const INFO: ModelInfo = ModelInfo {
         name: S::NAME,
@@ -351,32 +348,31 @@ impl<S: Modes> Model for Pipe<S> {
         let p = &self.p;
         let inp = inputs_from(v);
         let n = S::N;
-        let (mut xb, mut dxb) = ([0.0; MAX_STATES], [0.0; MAX_STATES]);
-        let (x, dx) = (&mut xb[..2 * n], &mut dxb[..2 * n]);
-        for r in 1..=n {
-            x[r - 1] = v[Id(Modal::Q(r).vr_in(n))];
-            x[n + r - 1] = v[Id(Modal::QDot(r).vr_in(n))];
-        }
+        // The table holds q[1..N], q_dot[1..N], der(q), der(q_dot) contiguously from
+        // Modal::Q(1) (build_table): the state and its derivative are slices of the values.
+        let base = Modal::Q(1).vr_in(n);
+        let (x, dx) = v.0[base..base + 4 * n].split_at_mut(2 * n);
+        let x = &*x;
         let fl = flow(p, t, &inp);
         self.rhs.derivatives(fl, x, dx);
-        let x = &*x;
-        for r in 1..=n {
-            v[Id(Modal::DerQ(r).vr_in(n))] = dx[r - 1];
-            v[Id(Modal::DerQDot(r).vr_in(n))] = dx[n + r - 1];
-        }
         let (q, qd) = x.split_at(n);
         let [s25, s50, s75, sa, sb] = &self.at;
         let (eta_a, eta_b) = (dot(sa, q), dot(sb, q));
-        v[V::eta_025] = dot(s25, q);
-        v[V::eta_050] = dot(s50, q);
-        v[V::eta_075] = dot(s75, q);
-        v[V::eta_dot_050] = dot(s50, qd);
-        v[V::eta_a] = eta_a;
-        v[V::eta_b] = eta_b;
-        v[V::u] = fl.u;
-        v[V::u_dot] = fl.u_dot;
-        v[V::E] = energy_at(p, x, fl.u, eta_a, eta_b).total;
-        v[V::P_diss] = dissipation(p, x);
+        let out = [
+            (V::eta_025, dot(s25, q)),
+            (V::eta_050, dot(s50, q)),
+            (V::eta_075, dot(s75, q)),
+            (V::eta_dot_050, dot(s50, qd)),
+            (V::eta_a, eta_a),
+            (V::eta_b, eta_b),
+            (V::u, fl.u),
+            (V::u_dot, fl.u_dot),
+            (V::E, energy_at(p, x, fl.u, eta_a, eta_b).total),
+            (V::P_diss, dissipation(p, x)),
+        ];
+        for (var, value) in out {
+            v[var] = value;
+        }
         Ok(())
     }
 }
