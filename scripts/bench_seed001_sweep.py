@@ -3,8 +3,9 @@
 of the same equations on the same points, in one run on one machine; prints both wall times
 and their ratio.
 
-The sweep: FluidPipe (N = 2) at the identified point (u0 4, mu 0.4, beta 0.35, alpha 0.002,
-kappa 5000, k_a = k_b = 0), omega over COUNT points of [LO, HI] (default 240 points, 0.5 … 120,
+The sweep: FluidPipe (N = 2) at the identified point of scenarios/seed001_bench.toml (read from
+it for both sides; the runs below were at u0 4, mu 0.4, beta 0.35, alpha 0.002; kappa 5000,
+k_a = k_b = 0), omega over COUNT points of [LO, HI] (default 240 points, 0.5 … 120,
 the seed's Fig. 3 range), continuation up and down (480 runs), each run 300 transient + 100
 recorded forcing periods, one recorded row per period (the stroboscopic points), 50
 communication steps per period.
@@ -25,12 +26,19 @@ the 100 stroboscopic points per lane; the numpy side keeps them in memory, drill
 
     .venv/bin/python scripts/bench_seed001_sweep.py [--count 240] [--lo 0.5] [--hi 120] [--jobs 2]
 
-Measured 2026-12-17 on the shared 2-core machine under a load average of ~10 (three other
-engineers building and testing; both sides equally affected, neither had a free core):
-drillcosim 625 s (480 runs, 192 480 rows written), numpy 1385 s (1985 steps per period):
-2.2×. The ≥ 10× goal is not shown by that run; repeat on an idle machine before drawing
-conclusions, and profile the master's per-communication-step cost (50 steps per period,
-9.6 million communication steps in all) first.
+Measured 2026-12-17 on the shared 2-core machine, other engineers building (load average ~7
+throughout, neither side had a free core; CPU times are the less load-dependent figure):
+- before (FluidPipe evaluating every Galerkin integral and ~25 sines per stage), load ~10:
+  drillcosim 625 s, numpy 1385 s: 2.2×;
+- after (precompiled right-hand side, one sin/cos per stage; commit 832f7a7), one run, load
+  6.2-7.1: drillcosim 78.2 s wall / 39.0 s CPU, numpy 1534 s wall / 562 s CPU
+  (1985 steps per period): **19.6× wall, 14.4× CPU**.
+  Profile of the drillcosim side (perf, one sweep point): the FMU's Dormand-Prince and the
+  model's evaluation ~85 %, libm sin/cos ~10 %, the master, recorder and CSV < 6 %; the FMU
+  is loaded once per point (~1 ms). `--steps-per-period 1` (the FMU's adaptive integrator
+  sets the accuracy; the section agrees to ~1e-8 on periodic attractors) halves the
+  drillcosim time at ω > 20, where 50 communication steps per period force steps smaller than
+  the integrator's own.
 """
 import argparse
 import math
@@ -40,6 +48,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import tomllib
 
 import numpy as np
 
@@ -47,7 +56,10 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 DRILLCOSIM = ROOT / "target" / "release" / "drillcosim"
 SCENARIO = ROOT / "scenarios" / "seed001_bench.toml"
 
-U0, MU, BETA, ALPHA, KAPPA = 4.0, 0.4, 0.35, 0.002, 5000.0
+# The numpy side integrates the scenario's own point (k_a = k_b = 0, κ the FMU's default).
+_START = tomllib.loads(SCENARIO.read_text())["fmus"]["pipe"]["start"]
+U0, MU, BETA, ALPHA = (float(_START[k]) for k in ("u0", "mu", "beta", "alpha"))
+KAPPA = 5000.0
 TRANSIENT, RECORDED, SUB = 300, 100, 50
 MAX_STEP = 0.25 / (2 * math.pi) ** 2
 
@@ -123,6 +135,11 @@ def main():
     ap.add_argument("--lo", type=float, default=0.5)
     ap.add_argument("--hi", type=float, default=120.0)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    ap.add_argument("--steps-per-period", type=int, default=SUB,
+                    help="drillcosim's communication steps per forcing period (default 50; the "
+                    "FMU's adaptive integrator sets the accuracy, so 1 gives the same section to "
+                    "~1e-8 on periodic attractors with fewer forced internal steps at high ω)")
+    ap.add_argument("--no-numpy", action="store_true", help="time the drillcosim side only")
     args = ap.parse_args()
     if not DRILLCOSIM.exists() or not (ROOT / "dist/fmi2/FluidPipe.fmu").exists():
         sys.exit("build first: scripts/build_fmus.sh")
@@ -133,7 +150,15 @@ def main():
         cmd = [str(DRILLCOSIM), "sweep", str(SCENARIO), "--parameter", "pipe.omega",
                "--from", repr(args.lo), "--to", repr(args.hi), "--count", str(args.count),
                "--continuation", "both", "--periods", str(TRANSIENT + RECORDED),
-               "--steps-per-period", str(SUB), "--jobs", str(args.jobs), "--out", str(out)]
+               "--steps-per-period", str(args.steps_per_period), "--jobs", str(args.jobs),
+               "--out", str(out)]
+        if args.steps_per_period != SUB:
+            # One recorded row per period: a copy of the scenario recording every step.
+            text = SCENARIO.read_text().replace("every = 50", f"every = {args.steps_per_period}")
+            text = text.replace('"../', f'"{ROOT}/')
+            alt = pathlib.Path(tmp) / "bench.toml"
+            alt.write_text(text)
+            cmd[2] = str(alt)
         load0 = os.getloadavg()[0]
         c0 = os.times()
         t0 = time.perf_counter()
@@ -148,6 +173,12 @@ def main():
         runs = [p for p in runs if p.name != "index.csv"]
         rows = sum(sum(1 for _ in open(p)) - 1 for p in runs)
 
+    if args.no_numpy:
+        print(f"drillcosim sweep ({args.count} points up and down, {args.steps_per_period} "
+              f"communication steps per period, {args.jobs} jobs, {len(runs)} runs, {rows} rows): "
+              f"{t_ours:.2f} s wall, {cpu_ours:.2f} s CPU, load average {load_ours[0]:.1f} → "
+              f"{load_ours[1]:.1f}")
+        return
     load0 = os.getloadavg()[0]
     c0 = time.process_time()
     t0 = time.perf_counter()

@@ -63,8 +63,10 @@ PAPER_BETA = [(0.218, "P2"), (0.521, "Q"), (0.752, "C")]        # Fig. 8a: k_a 2
 PAPER_U0 = [(2.0, "P1"), (3.384, "Q"), (4.018, "P"), (4.386, "C")]  # Fig. 10a: k_a 2.6e6
 
 KAPPA = 5000.0
-START = dict(u0=4.0, mu=0.4, beta=0.35, alpha=0.002,   # the 36-point grid's optimum (5/10)
-             omega_scale=1.0)
+# The identified point (2026-12-17: stage 1 from the 36-point grid's optimum u0 4, μ 0.4,
+# β 0.35, α 0.002 (5/10), 18 + 20 compass evaluations, 4 members: objective 4.51 → 5.78, 6/10;
+# results/seed001_id*/identify.log). --resume starts from an earlier run instead.
+START = dict(u0=3.55, mu=0.4, beta=0.4225, alpha=0.004375, omega_scale=1.0)
 # omega_scale s: the model is run at s·ω for the paper's ω (its τ may differ from ours by a
 # constant factor; our resonances sit at its landmarks 2ω1 ≈ 21, 2ω2 ≈ 70 to a few %, hence the
 # narrow range).
@@ -73,13 +75,17 @@ BOUNDS1 = dict(u0=(3.2, 5.0), mu=(0.2, 0.7), beta=(0.02, 0.6), alpha=(0.0005, 0.
 # stage 2 in log10 of the paper's k over κ scaled by s: k/κ = s·k_paper/κ_paper-free; we search
 # log10 s_a, log10 s_b (one factor for every figure's k_a, one for k_b) and ξ_a, ξ_b.
 # omega_fix: the (unstated) ω of the μ, β and u0 sweeps of Figs. 6a, 8a, 10a.
-BOUNDS2 = dict(log_sa=(-3.0, 1.0), log_sb=(-3.0, 1.0), xi_a=(0.1, 0.9), xi_b=(0.1, 0.9),
-               omega_fix=(5.0, 60.0))
-START2 = dict(log_sa=0.0, log_sb=0.0, xi_a=0.3, xi_b=0.7, omega_fix=21.0)
+# (omega_fix first: the compass polls in this order, and ω decides most of those regimes.)
+BOUNDS2 = dict(omega_fix=(5.0, 60.0), log_sa=(-3.0, 1.0), log_sb=(-3.0, 1.0), xi_a=(0.1, 0.9),
+               xi_b=(0.1, 0.9))
+# Identified 2026-12-17 (10 + 8 evaluations from omega_fix 21, log_sa = log_sb = 0, ξ 0.3/0.7:
+# objective 3.00 → 5.99, 3/13 → 6/13, with stage 1's u0 3.55, β 0.495).
+START2 = dict(omega_fix=34.75, log_sa=0.0, log_sb=0.0, xi_a=0.5, xi_b=0.7)
 
 
 def scenario(path, fmu, params, omega):
     start = "\n".join(f"{k} = {float(v)!r}" for k, v in params.items())
+    omega = float(omega)
     period = 2 * math.pi / omega
     path.write_text(f"""description = "seed 001 identification point (scripts/seed001_identify.py)"
 [simulation]
@@ -233,7 +239,7 @@ def compass(f, x0, bounds, steps, budget, log, first=None, on_best=None):
     lo = np.array([bounds[k][0] for k in keys])
     hi = np.array([bounds[k][1] for k in keys])
     z = (np.array([x0[k] for k in keys]) - lo) / (hi - lo)
-    to_x = lambda z: dict(zip(keys, lo + np.clip(z, 0, 1) * (hi - lo)))  # noqa: E731
+    to_x = lambda z: dict(zip(keys, map(float, lo + np.clip(z, 0, 1) * (hi - lo))))  # noqa: E731
     best, best_rows = first if first is not None else f(to_x(z))
     seen = {tuple(np.round(z, 6)): best}
     evals = 1
@@ -311,6 +317,10 @@ def main():
     ap.add_argument("--budget2", type=int, default=None, help="evaluations of stage 2 "
                     "(default: --budget)")
     ap.add_argument("--members", type=int, default=None)
+    ap.add_argument("--resume", help="identify_*.json of an earlier run: start stage 1 (and 2) "
+                    "from its results instead of START (START2)")
+    ap.add_argument("--step", type=float, default=0.25, help="initial compass step (fraction "
+                    "of each parameter's range)")
     args = ap.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -330,6 +340,14 @@ def main():
     json_path = out / f"identify_{fmu.stem}.json"
     result = {"fmu": fmu.name, "members": members}
     stage1 = dict(START)
+    start2 = dict(START2)
+    if args.resume:
+        prev = json.loads(Path(args.resume).read_text())
+        if "stage1" in prev:
+            stage1 = dict(START, **prev["stage1"]["params"])
+        if "stage2" in prev:
+            start2 = {k: float(prev["stage2"]["params"].get(k, v)) for k, v in START2.items()}
+        log(f"resuming from {args.resume}: {fmt(stage1)}; {fmt(start2)}")
     if args.stage == "2" and json_path.exists():
         # Stage 2 alone continues from the stage-1 result of an earlier run.
         result = json.loads(json_path.read_text())
@@ -351,9 +369,10 @@ def main():
         def keep1(x, v, rows, n):
             result["stage1_best_so_far"] = dict(params=x, objective=v, evaluations=n, rows=rows)
             json_path.write_text(json.dumps(result, indent=1, default=float))
-        start_val, start_rows = f1(START)
+        start1 = dict(stage1)
+        start_val, start_rows = f1(start1)
         log(f"start objective {start_val:.3f}")
-        x1, v1, rows1, n1 = compass(f1, START, BOUNDS1, 0.25, budget, log,
+        x1, v1, rows1, n1 = compass(f1, start1, BOUNDS1, args.step, budget, log,
                                     first=(start_val, start_rows), on_best=keep1)
         stage1 = x1
         result["stage1"] = dict(params=x1, objective=v1, evaluations=n1,
@@ -397,7 +416,7 @@ def main():
         def keep2(x, v, rows, n):
             result["stage2_best_so_far"] = dict(params=x, objective=v, evaluations=n, rows=rows)
             json_path.write_text(json.dumps(result, indent=1, default=float))
-        x2, v2, rows2, n2 = compass(f2, START2, BOUNDS2, 0.25, args.budget2 or budget, log,
+        x2, v2, rows2, n2 = compass(f2, start2, BOUNDS2, args.step, args.budget2 or budget, log,
                                     on_best=keep2)
         result["stage2"] = dict(params=x2, objective=v2, evaluations=n2, rows=rows2)
         log(f"stage 2: {fmt(x2)} objective {v2:.3f}; named points matched by some attractor: "

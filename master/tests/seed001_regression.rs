@@ -65,3 +65,43 @@ fn omega_21_is_period_2_with_the_documented_amplitude() {
         );
     }
 }
+
+/// |η(0.5)| on the section at the identified point of scenarios/seed001_bench.toml (u0 = 3.55,
+/// μ = 0.4, β = 0.4225, α = 0.004375, scripts/seed001_identify.py), from `drillcosim run` at
+/// tolerance 1e-8 after 200 periods.
+const ETA_STAR_IDENTIFIED: f64 = 0.031_615_33;
+
+/// The identified point (the scenario the continuation diagrams and the benchmark run) keeps
+/// the seed's period-2 at ω = 21 (Fig. 5b), at its own amplitude. The scenario records one row
+/// per forcing period (every = 50 of 50 steps per period), i.e. the section itself.
+#[test]
+fn identified_point_omega_21_is_period_2() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../scenarios/seed001_bench.toml");
+    let mut plan = scenario::load(&path).unwrap();
+    let period = 2.0 * std::f64::consts::PI / 21.0;
+    assert!((plan.sim.step - period / 50.0).abs() < 1e-15 && plan.every == 50);
+    plan.sim.stop = 200.0 * period;
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("seed001_identified.csv");
+    drillcosim::run_with(&plan, &[], &csv, &mut |_| {}).unwrap();
+    let s = Series::read(&csv).unwrap();
+    let x = s.values("pipe.eta_050").unwrap();
+    // Rows 0..=200 are the forcing phases 0; the last 100 are the attractor.
+    assert_eq!(x.len(), 201);
+    let section: Vec<[f64; 2]> = x[101..].iter().map(|&v| [v, 0.0]).collect();
+    let tol = Tolerance::relative(1e-3, &x[101..], &x[101..]);
+    assert_eq!(classify_motion(&section, tol, 32), Motion::Periodic(2));
+    // ±η*, alternating. Tolerance 1e-6 absolute, as above: a stable period-2 orbit integrated
+    // at relative tolerance 1e-8, while a 1 % change of μ moves η* by 8.0e-5 and of u0 by
+    // 2.5e-4 (drillcosim run --set pipe.mu=0.404: 0.0316957; pipe.u0=3.5855: 0.0318619).
+    for w in x[101..].windows(2) {
+        assert!(w[0] * w[1] < 0.0, "no sign alternation: {w:?}");
+    }
+    for v in &x[101..] {
+        assert!(
+            (v.abs() - ETA_STAR_IDENTIFIED).abs() < 1e-6,
+            "|η(0.5)| on the section = {} (expected {ETA_STAR_IDENTIFIED})",
+            v.abs()
+        );
+    }
+}
