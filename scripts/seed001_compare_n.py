@@ -92,7 +92,8 @@ def figure(png, sweeps, verdicts, labels, scale, recorded):
     ax = axes[2]
     rows = []
     for v, label in zip(verdicts, labels):
-        for k in keys:
+        present = {(b, m) for _, b, m in v}
+        for k in (k for k in keys if k in present):
             rows.append((f"{label.split(' (')[0]} {k[0]} m{k[1]}", v, k))
     for y, (name, v, k) in enumerate(rows):
         for (w, b, m), kind in v.items():
@@ -130,7 +131,7 @@ def main():
         sys.exit("no common points")
     same = sum(a[k] == b[k] for k in keys)
     same_coarse = sum(coarse(a[k]) == coarse(b[k]) for k in keys)
-    print(f"{len(keys)} (ω, branch) points in both sweeps: the same verdict at {same} "
+    print(f"{len(keys)} (ω, branch, member) runs in both sweeps: the same verdict at {same} "
           f"({100 * same / len(keys):.0f} %), the same class (periodic / quasi-periodic / "
           f"chaotic) at {same_coarse} ({100 * same_coarse / len(keys):.0f} %).")
     print()
@@ -152,8 +153,8 @@ def main():
     # Where the two differ in class: intervals.
     diff = [k for k in keys if coarse(a[k]) != coarse(b[k])]
     if diff:
-        print("Points where the class differs (ω, branch: N = 2 → N = 4): " + ", ".join(
-            f"{k[0]:g} {k[1]}: {a[k]} → {b[k]}" for k in diff[:40])
+        print("Points where the class differs (ω, branch, member: N = 2 → N = 4): " + ", ".join(
+            f"{k[0]:g} {k[1]} m{k[2]}: {a[k]} → {b[k]}" for k in diff[:40])
             + (" …" if len(diff) > 40 else ""))
     if args.png:
         if not args.sweeps:
