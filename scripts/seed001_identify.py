@@ -78,9 +78,10 @@ BOUNDS1 = dict(u0=(3.2, 5.0), mu=(0.2, 0.7), beta=(0.02, 0.6), alpha=(0.0005, 0.
 # (omega_fix first: the compass polls in this order, and ω decides most of those regimes.)
 BOUNDS2 = dict(omega_fix=(5.0, 60.0), log_sa=(-3.0, 1.0), log_sb=(-3.0, 1.0), xi_a=(0.1, 0.9),
                xi_b=(0.1, 0.9))
-# Identified 2026-12-17 (10 + 8 evaluations from omega_fix 21, log_sa = log_sb = 0, ξ 0.3/0.7:
-# objective 3.00 → 5.99, 3/13 → 6/13, with stage 1's u0 3.55, β 0.495).
-START2 = dict(omega_fix=34.75, log_sa=0.0, log_sb=0.0, xi_a=0.5, xi_b=0.7)
+# Identified 2026-12-17 (10 + 8 evaluations from omega_fix 21, log_sa = log_sb = 0, ξ 0.3/0.7
+# with stage 1's intermediate u0 3.55, β 0.495: objective 3.00 → 5.99, 3/13 → 6/13; then 8 more
+# at the final stage-1 point above, where that point gave 5.11 (4/13): log_sb −1, 5.85, 5/13).
+START2 = dict(omega_fix=34.75, log_sa=0.0, log_sb=-1.0, xi_a=0.5, xi_b=0.7)
 
 
 def scenario(path, fmu, params, omega):
