@@ -14,13 +14,34 @@
 #   --identify first re-runs the identification itself (scripts/seed001_identify.py --budget 18
 #   --budget2 10 --members 4: about 25 evaluations of ~30-45 s CPU each) into results/seed001_id.
 #   --quick: 60 omega points, fewer members (a smoke run, not for conclusions).
-# Runtime of the full run (no --identify), 2026-12-17 on the shared 2-core machine under a load
-# average of ~8 (other engineers building): see results/seed001/report.md's last line; the run
-# recorded in the commit that added this note took the time written in FINDINGS below.
+# Runtime of the full run (no --identify), 2026-12-17, shared 2-core machine, load average ~7-8
+# (other engineers building): 534 s (sweeps + diagrams 416 s, N-comparison 13 s, regime
+# tables 105 s); the report's last line gives each run's own.
 #
-# FINDINGS are in results/seed001/report.md and, summarised, in the commit history and the
-# README; the identified point is the one in scenarios/seed001_bench.toml and
-# scripts/seed001_identify.py (START, START2).
+# FINDINGS, 2026-12-17 (identification: results/seed001_id*/identify.log, 18 + 20 stage-1 and
+# 10 + 8 + 8 stage-2 compass evaluations, 4 members, continuation from ±0.5 on both sides):
+# - Identified point: u0 3.55, mu 0.4, beta 0.4225, alpha 0.004375, kappa 5000, the model's
+#   omega = the seed's (omega_scale searched over 0.85-1.15: 0.925 and 1.075 both score lower).
+#   Fig. 5's ten named regimes: 6 of 10 on some attractor (8 C, 21 P2, 47.5 P4, 59.5 C, 89.5 QP,
+#   119 P2), 3 of 10 on the plain upward sweep from q = (0.01, 0); the earlier grid optimum
+#   (u0 4, beta 0.35, alpha 0.002) scores 5 of 10 under the same evaluation.
+# - The four misses: 29.9 QP: period-2 on every attractor of the ±0.5 approach (the paper's own
+#   text puts 29.9 inside its inverse-period-doubling range 10.55-33.1; the diagram's downward
+#   member 2 shows the toolkit's quasi-periodic verdict at 22-30: a coexisting attractor the
+#   short approach misses). 35 C: period-2/4/6/12 — a period-doubling cascade that does not
+#   complete at N = 2 (N = 4 finds one chaotic attractor there: a truncation effect). 46.35 P8:
+#   period-4/2 — the period-4 band (down branch 30-51) has no period-8 stage at either N.
+#   110 C: period-2/1 — the large-amplitude chaos the seed reports over [66.25, 120] sits at
+#   72-89 here and ends before 110 (range shift; N = 4: 72-85).
+# - N = 4 at the same point: also 6 of 10, not the same six (gains 35 C, loses 89.5 QP); the
+#   diagrams agree in class at 78 % of the (omega, branch, member) runs; they differ at
+#   omega < 7, on the down branch at 49-82 (N = 4's period-4 band ends at 49, its QP band at 72)
+#   and in the up branch's chaotic band, 72-85 at N = 4 against 72-89 at N = 2.
+# - Supports (Figs. 4b, 6a, 8a, 10a; k as printed scaled by 10^log_sa, 10^log_sb — only k/kappa
+#   matters —, xi_a, xi_b and the unstated omega of the mu/beta/u0 sweeps): omega 34.75,
+#   log_sa 0, log_sb -1, xi_a 0.5, xi_b 0.7: 5 of 13 (6 of 13 at the intermediate beta 0.495).
+#   Most misses are period-2 where the seed reports chaos or QP: at any omega tried (21, 34.75,
+#   48.5) the mu/beta/u0 sweeps stay periodic over most of their range.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 T0=$(date +%s)
