@@ -9,7 +9,7 @@ What is identified (the seed states none of it):
   (u0, μ, β, α) from stage 1 (with supports only the ratios k/κ matter, κ kept at 5000).
 
 How one named point (parameter value v, wanted class) is simulated: one `drillcosim sweep` over
-five values centred on v (v ± 2Δ, v ± Δ, v), `--continuation both` and `--ensemble M` (member 0
+three values centred on v (v − 2Δ, v, v + 2Δ), `--continuation both` and `--ensemble M` (member 0
 from q = (0.01, 0), the others drawn from the --perturb ranges, seed 1), `--periods 400
 --steps-per-period 50` for ω sweeps (one recorded row per forcing period: the stroboscopic
 points; a fixed ω, the seed's, for the others). At v every branch and member gives one attractor
@@ -43,6 +43,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import numpy as np
@@ -62,16 +63,30 @@ PAPER_BETA = [(0.218, "P2"), (0.521, "Q"), (0.752, "C")]        # Fig. 8a: k_a 2
 PAPER_U0 = [(2.0, "P1"), (3.384, "Q"), (4.018, "P"), (4.386, "C")]  # Fig. 10a: k_a 2.6e6
 
 KAPPA = 5000.0
-START = dict(u0=4.0, mu=0.4, beta=0.35, alpha=0.002)   # the 36-point grid's optimum (5/10)
-BOUNDS1 = dict(u0=(3.2, 5.0), mu=(0.2, 0.7), beta=(0.02, 0.6), alpha=(0.0005, 0.01))
+# The identified point (2026-12-17: stage 1 from the 36-point grid's optimum u0 4, μ 0.4,
+# β 0.35, α 0.002 (5/10), 18 + 20 compass evaluations, 4 members: objective 4.51 → 5.78, 6/10;
+# results/seed001_id*/identify.log). --resume starts from an earlier run instead.
+START = dict(u0=3.55, mu=0.4, beta=0.4225, alpha=0.004375, omega_scale=1.0)
+# omega_scale s: the model is run at s·ω for the paper's ω (its τ may differ from ours by a
+# constant factor; our resonances sit at its landmarks 2ω1 ≈ 21, 2ω2 ≈ 70 to a few %, hence the
+# narrow range).
+BOUNDS1 = dict(u0=(3.2, 5.0), mu=(0.2, 0.7), beta=(0.02, 0.6), alpha=(0.0005, 0.01),
+               omega_scale=(0.85, 1.15))
 # stage 2 in log10 of the paper's k over κ scaled by s: k/κ = s·k_paper/κ_paper-free; we search
 # log10 s_a, log10 s_b (one factor for every figure's k_a, one for k_b) and ξ_a, ξ_b.
-BOUNDS2 = dict(log_sa=(-3.0, 1.0), log_sb=(-3.0, 1.0), xi_a=(0.1, 0.9), xi_b=(0.1, 0.9))
-START2 = dict(log_sa=0.0, log_sb=0.0, xi_a=0.3, xi_b=0.7)
+# omega_fix: the (unstated) ω of the μ, β and u0 sweeps of Figs. 6a, 8a, 10a.
+# (omega_fix first: the compass polls in this order, and ω decides most of those regimes.)
+BOUNDS2 = dict(omega_fix=(5.0, 60.0), log_sa=(-3.0, 1.0), log_sb=(-3.0, 1.0), xi_a=(0.1, 0.9),
+               xi_b=(0.1, 0.9))
+# Identified 2026-12-17 (10 + 8 evaluations from omega_fix 21, log_sa = log_sb = 0, ξ 0.3/0.7
+# with stage 1's intermediate u0 3.55, β 0.495: objective 3.00 → 5.99, 3/13 → 6/13; then 8 more
+# at the final stage-1 point above, where that point gave 5.11 (4/13): log_sb −1, 5.85, 5/13).
+START2 = dict(omega_fix=34.75, log_sa=0.0, log_sb=-1.0, xi_a=0.5, xi_b=0.7)
 
 
 def scenario(path, fmu, params, omega):
     start = "\n".join(f"{k} = {float(v)!r}" for k, v in params.items())
+    omega = float(omega)
     period = 2 * math.pi / omega
     path.write_text(f"""description = "seed 001 identification point (scripts/seed001_identify.py)"
 [simulation]
@@ -172,9 +187,9 @@ def named_point(fmu, params, name, value, want, delta, members, work, tag, jobs)
     p = {k: v for k, v in params.items() if k != "omega"}
     toml = d / "point.toml"
     scenario(toml, fmu, p, omega)
-    values = [value - 2 * delta, value - delta, value, value + delta, value + 2 * delta]
+    values = [float(value - 2 * delta), float(value), float(value + 2 * delta)]
     cmd = [str(MASTER), "sweep", str(toml), "--parameter", f"pipe.{name}",
-           "--from", repr(values[0]), "--to", repr(values[-1]), "--count", "5",
+           "--from", repr(values[0]), "--to", repr(values[-1]), "--count", "3",
            "--continuation", "both", "--ensemble", str(members), "--seed", "1",
            "--perturb", "pipe.q[1]=-0.08:0.08", "--perturb", "pipe.q[2]=-0.03:0.03",
            "--perturb", "pipe.q_dot[1]=-1:1", "--jobs", str(jobs), "--out", str(d / "sweep")]
@@ -187,7 +202,7 @@ def named_point(fmu, params, name, value, want, delta, members, work, tag, jobs)
     lines = (d / "sweep" / "index.csv").read_text().splitlines()
     for line in lines[1:]:
         point, _v, branch, member, file, err = line.split(",", 5)
-        if int(point) != 2:
+        if int(point) != 1:
             continue
         if err.strip('"'):
             out.append((branch, int(member), np.array([np.nan])))
@@ -198,14 +213,18 @@ def named_point(fmu, params, name, value, want, delta, members, work, tag, jobs)
     return out
 
 
-def evaluate(fmu, params, points, name, delta, members, work, tag, jobs):
+def evaluate(fmu, params, points, name, delta, members, work, tag, jobs, scale=1.0):
+    """Sum of the soft scores over `points` ((paper value, class)); an ω point is run at
+    scale·ω (scale·Δ around it)."""
     rows = []
     for i, (v, want) in enumerate(points):
-        atts = named_point(fmu, params, name, v, want, delta, members, work, f"{tag}_{i}", jobs)
+        atts = named_point(fmu, params, name, v * scale, want, delta * scale, members, work,
+                           f"{tag}_{i}", jobs)
         scores = [soft(x, want) for *_, x in atts]
         codes = [discrete(x) if np.isfinite(x).all() else "fail" for *_, x in atts]
         up0 = next(c for (b, m, _), c in zip(atts, codes) if b == "up" and m == 0)
-        rows.append(dict(value=v, want=want, score=max(scores), codes=codes, up0=up0,
+        rows.append(dict(value=v, run_at=v * scale, want=want, score=max(scores), codes=codes,
+                         scores=scores, attractors=[f"{b}/m{m}" for b, m, _ in atts], up0=up0,
                          any=any(match(c, want) for c in codes), plain=match(up0, want)))
     return sum(r["score"] for r in rows), rows
 
@@ -214,14 +233,14 @@ def fmt(x):
     return ", ".join(f"{k} = {float(v):.4g}" for k, v in x.items())
 
 
-def compass(f, x0, bounds, steps, budget, log, first=None):
+def compass(f, x0, bounds, steps, budget, log, first=None, on_best=None):
     """Maximise f over the box by compass search in coordinates normalised to [0, 1];
     `first` = f(x0) when already known."""
     keys = list(x0)
     lo = np.array([bounds[k][0] for k in keys])
     hi = np.array([bounds[k][1] for k in keys])
     z = (np.array([x0[k] for k in keys]) - lo) / (hi - lo)
-    to_x = lambda z: dict(zip(keys, lo + np.clip(z, 0, 1) * (hi - lo)))  # noqa: E731
+    to_x = lambda z: dict(zip(keys, map(float, lo + np.clip(z, 0, 1) * (hi - lo))))  # noqa: E731
     best, best_rows = first if first is not None else f(to_x(z))
     seen = {tuple(np.round(z, 6)): best}
     evals = 1
@@ -243,12 +262,49 @@ def compass(f, x0, bounds, steps, budget, log, first=None):
                 log(f"eval {evals}: {fmt(to_x(zz))}: {val:.3f} (best {best:.3f})")
                 if val > best + 1e-9:
                     best, best_rows, z, improved = val, rows, zz, True
+                    if on_best:
+                        on_best(to_x(z), best, best_rows, evals)
                     break
             if improved:
                 break
         if not improved:
             step /= 2
     return to_x(z), best, best_rows, evals
+
+
+CLASS = {"C": "chaotic", "Q": "quasi-periodic", "P": "periodic"}
+
+
+def regime_table(result):
+    """Markdown: one row per named point of the stages run, with every attractor's class."""
+    def cls(c):
+        return CLASS.get(c, f"period-{c[1:]}" if c.startswith("P") else c)
+
+    lines = []
+    for stage, title in (("stage1", "Fig. 3/5: the ten named ω regimes (k_a = k_b = 0)"),
+                         ("stage2", "Figs. 4b, 6a, 8a, 10a (supports)")):
+        if stage not in result:
+            continue
+        r = result[stage]
+        lines += [f"### {title}", "",
+                  "parameters: " + fmt(r["params"]) + f"; objective {r['objective']:.3f}", "",
+                  "| figure | paper value | run at | paper | attractors found (2 branches × "
+                  "members) | plain up sweep, member 0 | matched |",
+                  "|---|---|---|---|---|---|---|"]
+        for row in r["rows"]:
+            counts = {}
+            for c in row["codes"]:
+                counts[c] = counts.get(c, 0) + 1
+            found = ", ".join(f"{cls(c)} ×{n}" for c, n in sorted(counts.items(),
+                                                                    key=lambda kv: -kv[1]))
+            lines.append(f"| {row.get('figure', 'omega')} | {row['value']:g} | "
+                         f"{row.get('run_at', row['value']):.4g} | {cls(row['want'])} | {found} | "
+                         f"{cls(row['up0'])} | {'yes' if row['any'] else 'no'} |")
+        n_any = sum(x["any"] for x in r["rows"])
+        n_plain = sum(x["plain"] for x in r["rows"])
+        lines += ["", f"matched by some attractor: **{n_any} of {len(r['rows'])}**; by the plain "
+                  f"upward sweep from q = (0.01, 0) alone: {n_plain} of {len(r['rows'])}", ""]
+    return "\n".join(lines) + "\n"
 
 
 def main():
@@ -259,7 +315,13 @@ def main():
     ap.add_argument("--fmu", default=str(ROOT / "dist" / "fmi2" / "FluidPipe.fmu"))
     ap.add_argument("--stage", choices=["1", "2", "both"], default="both")
     ap.add_argument("--budget", type=int, default=None, help="evaluations per stage")
+    ap.add_argument("--budget2", type=int, default=None, help="evaluations of stage 2 "
+                    "(default: --budget)")
     ap.add_argument("--members", type=int, default=None)
+    ap.add_argument("--resume", help="identify_*.json of an earlier run: start stage 1 (and 2) "
+                    "from its results instead of START (START2)")
+    ap.add_argument("--step", type=float, default=0.25, help="initial compass step (fraction "
+                    "of each parameter's range)")
     args = ap.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -279,6 +341,14 @@ def main():
     json_path = out / f"identify_{fmu.stem}.json"
     result = {"fmu": fmu.name, "members": members}
     stage1 = dict(START)
+    start2 = dict(START2)
+    if args.resume:
+        prev = json.loads(Path(args.resume).read_text())
+        if "stage1" in prev:
+            stage1 = dict(START, **prev["stage1"]["params"])
+        if "stage2" in prev:
+            start2 = {k: float(prev["stage2"]["params"].get(k, v)) for k, v in START2.items()}
+        log(f"resuming from {args.resume}: {fmt(stage1)}; {fmt(start2)}")
     if args.stage == "2" and json_path.exists():
         # Stage 2 alone continues from the stage-1 result of an earlier run.
         result = json.loads(json_path.read_text())
@@ -290,11 +360,21 @@ def main():
 
         def f1(x):
             counter[0] += 1
-            return evaluate(fmu, dict(base, **x), PAPER_OMEGA, "omega", 0.25, members, work,
-                            f"s1e{counter[0]}", args.jobs)
-        start_val, start_rows = f1(START)
-        x1, v1, rows1, n1 = compass(f1, START, BOUNDS1, 0.25, budget, log,
-                                    first=(start_val, start_rows))
+            p = dict(base, **{k: v for k, v in x.items() if k != "omega_scale"})
+            t0 = time.time()
+            v = evaluate(fmu, p, PAPER_OMEGA, "omega", 0.25, members, work,
+                         f"s1e{counter[0]}", args.jobs, scale=x["omega_scale"])
+            log(f"  ({time.time() - t0:.0f} s; matched {sum(r['any'] for r in v[1])}/10)")
+            return v
+
+        def keep1(x, v, rows, n):
+            result["stage1_best_so_far"] = dict(params=x, objective=v, evaluations=n, rows=rows)
+            json_path.write_text(json.dumps(result, indent=1, default=float))
+        start1 = dict(stage1)
+        start_val, start_rows = f1(start1)
+        log(f"start objective {start_val:.3f}")
+        x1, v1, rows1, n1 = compass(f1, start1, BOUNDS1, args.step, budget, log,
+                                    first=(start_val, start_rows), on_best=keep1)
         stage1 = x1
         result["stage1"] = dict(params=x1, objective=v1, evaluations=n1,
                                 start_objective=start_val, rows=rows1, start_rows=start_rows)
@@ -302,38 +382,52 @@ def main():
             f"regimes matched by some attractor: {sum(r['any'] for r in rows1)}/10, "
             f"by the plain upward sweep: {sum(r['plain'] for r in rows1)}/10 "
             f"(start: {sum(r['any'] for r in start_rows)}/10, {sum(r['plain'] for r in start_rows)}/10)")
+        json_path.write_text(json.dumps(result, indent=1, default=float))
 
     if args.stage in ("2", "both"):
         # Each figure's (k_a, k_b) as printed, scaled by the searched factors, and the fixed
         # parameter of the sweep: ω for the μ/β/u0 sweeps is not stated; 21 (the centre of
         # the period-2 plateau) is used.
-        figs = [("omega", PAPER_OMEGA_KAB, 2.8e5, 2e3, {}, 0.25),
-                ("mu", PAPER_MU, 3.1e6, 0.0, {"omega": 21.0}, 0.003),
-                ("beta", PAPER_BETA, 2.1e6, 8.6e4, {"omega": 21.0}, 0.005),
-                ("u0", PAPER_U0, 2.6e6, 0.0, {"omega": 21.0}, 0.02)]
+        figs = [("omega", PAPER_OMEGA_KAB, 2.8e5, 2e3, 0.25),
+                ("mu", PAPER_MU, 3.1e6, 0.0, 0.003),
+                ("beta", PAPER_BETA, 2.1e6, 8.6e4, 0.005),
+                ("u0", PAPER_U0, 2.6e6, 0.0, 0.02)]
         counter = [0]
+        scale = stage1.get("omega_scale", 1.0)
+        model1 = {k: v for k, v in stage1.items() if k != "omega_scale"}
 
         def f2(x):
             counter[0] += 1
             total, rows = 0.0, []
-            for name, pts, ka, kb, extra, delta in figs:
-                p = dict(base, **stage1, **extra, xi_a=x["xi_a"], xi_b=x["xi_b"],
+            t0 = time.time()
+            for name, pts, ka, kb, delta in figs:
+                p = dict(base, **model1, xi_a=x["xi_a"], xi_b=x["xi_b"],
                          k_a=ka * 10 ** x["log_sa"], k_b=kb * 10 ** x["log_sb"])
                 if name != "omega":
                     p.pop(name, None)
-                    p.setdefault("omega", 21.0)
+                    p["omega"] = x["omega_fix"] * scale
                 v, r = evaluate(fmu, p, pts, name, delta, members, work,
-                                f"s2e{counter[0]}{name}", args.jobs)
+                                f"s2e{counter[0]}{name}", args.jobs,
+                                scale=scale if name == "omega" else 1.0)
                 total += v
                 rows += [dict(r_, figure=name) for r_ in r]
+            log(f"  ({time.time() - t0:.0f} s; matched {sum(r['any'] for r in rows)}/13)")
             return total, rows
-        x2, v2, rows2, n2 = compass(f2, START2, BOUNDS2, 0.25, budget, log)
+
+        def keep2(x, v, rows, n):
+            result["stage2_best_so_far"] = dict(params=x, objective=v, evaluations=n, rows=rows)
+            json_path.write_text(json.dumps(result, indent=1, default=float))
+        x2, v2, rows2, n2 = compass(f2, start2, BOUNDS2, args.step, args.budget2 or budget, log,
+                                    on_best=keep2)
         result["stage2"] = dict(params=x2, objective=v2, evaluations=n2, rows=rows2)
         log(f"stage 2: {fmt(x2)} objective {v2:.3f}; named points matched by some attractor: "
             f"{sum(r['any'] for r in rows2)}/{len(rows2)}, plain upward sweep "
             f"{sum(r['plain'] for r in rows2)}/{len(rows2)}")
     json_path.write_text(json.dumps(result, indent=1, default=float))
     log(f"wrote {json_path}")
+    table = regime_table(result)
+    (out / f"regimes_{fmu.stem}.md").write_text(table)
+    log(f"wrote {out / f'regimes_{fmu.stem}.md'}")
 
 
 if __name__ == "__main__":
