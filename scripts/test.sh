@@ -13,7 +13,7 @@ echo "== cargo fmt / clippy"
 cargo fmt --all -- --check || status=1
 cargo clippy --release --workspace --all-targets --quiet -- -D warnings || status=1
 echo "== Rust tests"
-cargo test --release --workspace 2>&1 | tee target/cargo-test.log
+cargo test --release --workspace --no-fail-fast 2>&1 | tee target/cargo-test.log
 [ "${PIPESTATUS[0]}" -eq 0 ] || status=1
 echo "== Rust test summary"
 grep -E "^test result:" target/cargo-test.log | awk '{p+=$4; f+=$6; i+=$8} END {printf "%d passed, %d failed, %d skipped\n", p, f, i}'

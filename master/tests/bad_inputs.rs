@@ -83,12 +83,24 @@ fn malformed_xml_names_the_file() {
     zip_with(&p, &[("modelDescription.xml", b"<fmiModelDescription fmiVersion=\"2.0\" modelName=\"x\"><ModelVariables/></fmiModelDescription>")]);
     let e = err_of(FmuFile::open(&p));
     assert!(e.contains("guid"), "{e}");
-    // FMI 3.0 is not this importer's.
+    // An FMI 2.0 description relabelled 3.0 is read as FMI 3.0, which it is not: the FMI 3.0
+    // requirement it misses is named.
     let v3 = String::from_utf8(model_description())
         .unwrap()
         .replace("fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"");
     zip_with(&p, &[("modelDescription.xml", v3.as_bytes())]);
-    assert!(err_of(FmuFile::open(&p)).contains("fmiVersion=\"3.0\""));
+    let e = err_of(FmuFile::open(&p));
+    assert!(
+        e.contains("invalid FMI 3.0 modelDescription.xml") && e.contains("instantiationToken"),
+        "{e}"
+    );
+    // A version this importer does not know.
+    let v4 = String::from_utf8(model_description())
+        .unwrap()
+        .replace("fmiVersion=\"2.0\"", "fmiVersion=\"4.0\"");
+    zip_with(&p, &[("modelDescription.xml", v4.as_bytes())]);
+    let e = err_of(FmuFile::open(&p));
+    assert!(e.contains("fmiVersion=\"4.0\" is not supported (FMI 2.0 and 3.0)"), "{e}");
 }
 
 #[test]
