@@ -14,9 +14,10 @@
 #   --identify first re-runs the identification itself (scripts/seed001_identify.py --budget 18
 #   --budget2 10 --members 4: about 25 evaluations of ~30-45 s CPU each) into results/seed001_id.
 #   --quick: 60 omega points, fewer members (a smoke run, not for conclusions).
-# Runtime of the full run (no --identify), 2026-12-17, shared 2-core machine, load average ~7-8
-# (other engineers building): 534 s (sweeps + diagrams 416 s, N-comparison 13 s, regime
-# tables 105 s); the report's last line gives each run's own.
+# Runtime of the full run (no --identify), 2026-12-17, shared 2-core machine (other engineers
+# building): 303 s at a load average falling from ~6 to ~4 (sweeps + diagrams 231 s, N-comparison
+# 10 s, regime tables 62 s), 534 s in an earlier run at a load of ~8; the report's last line
+# gives each run's own.
 #
 # FINDINGS, 2026-12-17 (identification: results/seed001_id*/identify.log, 18 + 20 stage-1 and
 # 10 + 8 + 8 stage-2 compass evaluations, 4 members, continuation from ±0.5 on both sides):
