@@ -32,7 +32,11 @@ throughout, neither side had a free core; CPU times are the less load-dependent 
   drillcosim 625 s, numpy 1385 s: 2.2×;
 - after (precompiled right-hand side, one sin/cos per stage; commit 832f7a7), one run, load
   6.2-7.1: drillcosim 78.2 s wall / 39.0 s CPU, numpy 1534 s wall / 562 s CPU
-  (1985 steps per period): **19.6× wall, 14.4× CPU**.
+  (1985 steps per period): **19.6× wall, 14.4× CPU**;
+- again at the re-identified point (u0 3.55, beta 0.4225, alpha 0.004375; commit dc4ca70,
+  FluidPipe without scratch copies), load 2.0-2.7: drillcosim 25.8 s wall / 25.6 s CPU, numpy
+  558 s wall / 516 s CPU: **21.6× wall, 20.2× CPU**. The drillcosim side used about one core
+  on average (CPU ≈ wall: the up and down chains did not both get a core; not examined).
   Profile of the drillcosim side (perf, one sweep point): the FMU's Dormand-Prince and the
   model's evaluation ~85 %, libm sin/cos ~10 %, the master, recorder and CSV < 6 %; the FMU
   is loaded once per point (~1 ms). `--steps-per-period 1` (the FMU's adaptive integrator
