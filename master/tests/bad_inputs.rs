@@ -100,7 +100,10 @@ fn malformed_xml_names_the_file() {
         .replace("fmiVersion=\"2.0\"", "fmiVersion=\"4.0\"");
     zip_with(&p, &[("modelDescription.xml", v4.as_bytes())]);
     let e = err_of(FmuFile::open(&p));
-    assert!(e.contains("fmiVersion=\"4.0\" is not supported (FMI 2.0 and 3.0)"), "{e}");
+    assert!(
+        e.contains("fmiVersion=\"4.0\" is not supported (FMI 2.0 and 3.0)"),
+        "{e}"
+    );
 }
 
 #[test]

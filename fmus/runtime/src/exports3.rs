@@ -346,7 +346,7 @@ macro_rules! export_fmi3 {
             }
             $crate::fmi3_no_clocks! {
                 fmi3GetIntervalDecimal(_a: *mut fmi3Float64, _b: *mut std::ffi::c_int),
-                fmi3GetIntervalFraction(_a: *mut u64, _b: *mut u64, _c: *mut std::ffi::c_int),
+                fmi3GetIntervalFraction(_a: *mut u64, _b: *mut u64, _d: *mut std::ffi::c_int),
                 fmi3GetShiftDecimal(_a: *mut fmi3Float64),
                 fmi3GetShiftFraction(_a: *mut u64, _b: *mut u64),
                 fmi3SetIntervalDecimal(_a: *const fmi3Float64),
