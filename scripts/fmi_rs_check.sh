@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Third-party import check: every dist/fmi2/*.fmu loaded, instantiated (CS and ME) and run by
 # the `fmi` crate (fmi-rs) and compared bit for bit with fmpy (tests/fmi_rs_check, a crate
-# outside the workspace); every dist/fmi3/*.fmu through fmi-rs's FMI 3.0 importer in CS, equal
-# bit for bit to its FMI 2.0 build. Installs libclang-dev (fmi-rs builds its bindings with bindgen) when
+# outside the workspace); every dist/fmi3/*.fmu through fmi-rs's FMI 3.0 importer in CS and ME,
+# equal bit for bit to its FMI 2.0 build. Installs libclang-dev (fmi-rs builds its bindings with bindgen) when
 # missing, builds the FMUs, runs the check with its own target dir.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -465,10 +465,6 @@ fn run_me(imp: &Fmi2Import, s: &Setup, g: &MeGrid) -> Result<Rows, String> {
         me.get_derivatives(&mut d).map_err(e("get_derivatives"))?;
         Ok(d)
     };
-    let axpy = |a: f64, k: &[f64], x: &[f64]| -> Vec<f64> {
-        x.iter().zip(k).map(|(xi, ki)| xi + a * ki).collect()
-    };
-
     let mut values = vec![0.0; s.vrs.len()];
     let mut rows = Rows::new();
     Common::get_real(&mut me, &s.vrs, &mut values).map_err(e("get_real"))?;
@@ -478,18 +474,10 @@ fn run_me(imp: &Fmi2Import, s: &Setup, g: &MeGrid) -> Result<Rows, String> {
             .collect(),
     );
     let h = g.h;
-    let h2 = 0.5 * h;
-    let h6 = h / 6.0;
     for n in 0..g.nsteps {
         let t = s.start + n as f64 * h;
         let t1 = s.start + (n + 1) as f64 * h;
-        let k1 = f(&mut me, t, &x)?;
-        let k2 = f(&mut me, t + h2, &axpy(h2, &k1, &x))?;
-        let k3 = f(&mut me, t + h2, &axpy(h2, &k2, &x))?;
-        let k4 = f(&mut me, t1, &axpy(h, &k3, &x))?;
-        for i in 0..nx {
-            x[i] += h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        }
+        rk4_step(&mut |t, xs| f(&mut me, t, xs), t, h, t1, &mut x)?;
         me.set_time(t1).map_err(e("set_time"))?;
         me.set_continuous_states(&x)
             .map_err(e("set_continuous_states"))?;
@@ -513,6 +501,93 @@ fn run_me(imp: &Fmi2Import, s: &Setup, g: &MeGrid) -> Result<Rows, String> {
         }
     }
     Common::terminate(&mut me).map_err(e("terminate"))?;
+    Ok(rows)
+}
+
+/// A right-hand side x' = f(t, x) evaluated through an importer.
+type Rhs<'a> = dyn FnMut(f64, &[f64]) -> Result<Vec<f64>, String> + 'a;
+
+/// One classic RK4 step of size `h` from t, its last stage at `t1` (the grid point, not t + h:
+/// the same arithmetic as `support/reference.py`), written once for the FMI 2.0 and FMI 3.0 runs.
+fn rk4_step(f: &mut Rhs, t: f64, h: f64, t1: f64, x: &mut [f64]) -> Result<(), String> {
+    let axpy = |a: f64, k: &[f64], x: &[f64]| -> Vec<f64> {
+        x.iter().zip(k).map(|(xi, ki)| xi + a * ki).collect()
+    };
+    let h2 = 0.5 * h;
+    let h6 = h / 6.0;
+    let k1 = f(t, x)?;
+    let k2 = f(t + h2, &axpy(h2, &k1, x))?;
+    let k3 = f(t + h2, &axpy(h2, &k2, x))?;
+    let k4 = f(t1, &axpy(h, &k3, x))?;
+    for i in 0..x.len() {
+        x[i] += h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    Ok(())
+}
+
+/// Model Exchange of an FMI 3.0 FMU through fmi-rs's FMI 3.0 importer with the same RK4 and grid
+/// as [`run_me`] (our FMUs have no events: an event or termination request is an error).
+fn run_me3(fmu: &Path, s: &Setup, g: &MeGrid) -> Result<Rows, String> {
+    use fmi::fmi3::{Common as _, Fmi3Model as _, GetSet as _, ModelExchange as _};
+    let imp = import::from_path::<fmi::fmi3::import::Fmi3Import>(fmu)
+        .map_err(|e| format!("fmi-rs cannot import {}: {e}", fmu.display()))?;
+    let e = |what: &'static str| move |err: fmi::fmi3::Fmi3Error| format!("{what}: {err:?}");
+    let mut me = imp
+        .instantiate_me("fmi_rs_me3", false, false)
+        .map_err(|err| format!("instantiate_me: {err}"))?;
+    me.enter_initialization_mode(s.tolerance, s.start, Some(s.stop))
+        .map_err(e("enter_initialization_mode"))?;
+    me.exit_initialization_mode()
+        .map_err(e("exit_initialization_mode"))?;
+    let mut flags = EventFlags::default();
+    me.update_discrete_states(&mut flags)
+        .map_err(e("update_discrete_states"))?;
+    me.enter_continuous_time_mode()
+        .map_err(e("enter_continuous_time_mode"))?;
+    let nx = me
+        .get_number_of_continuous_states()
+        .map_err(e("get_number_of_continuous_states"))?;
+    let mut x = vec![0.0; nx];
+    me.get_continuous_states(&mut x)
+        .map_err(e("get_continuous_states"))?;
+    let mut values = vec![0.0; s.vrs.len()];
+    let mut rows = Rows::new();
+    me.get_float64(&s.vrs, &mut values)
+        .map_err(e("get_float64"))?;
+    rows.push(
+        std::iter::once(s.start)
+            .chain(values.iter().copied())
+            .collect(),
+    );
+    for n in 0..g.nsteps {
+        let t = s.start + n as f64 * g.h;
+        let t1 = s.start + (n + 1) as f64 * g.h;
+        let mut f = |t: f64, xs: &[f64]| -> Result<Vec<f64>, String> {
+            let mut d = vec![0.0; nx];
+            me.set_time(t).map_err(e("set_time"))?;
+            me.set_continuous_states(xs)
+                .map_err(e("set_continuous_states"))?;
+            me.get_continuous_state_derivatives(&mut d)
+                .map_err(e("get_continuous_state_derivatives"))?;
+            Ok(d)
+        };
+        rk4_step(&mut f, t, g.h, t1, &mut x)?;
+        me.set_time(t1).map_err(e("set_time"))?;
+        me.set_continuous_states(&x)
+            .map_err(e("set_continuous_states"))?;
+        let (mut event, mut terminate) = (false, false);
+        me.completed_integrator_step(true, &mut event, &mut terminate)
+            .map_err(e("completed_integrator_step"))?;
+        if event || terminate {
+            return Err(format!("t = {t1}: event {event}, terminate {terminate}"));
+        }
+        if (n + 1) % g.every == 0 {
+            me.get_float64(&s.vrs, &mut values)
+                .map_err(e("get_float64"))?;
+            rows.push(std::iter::once(t1).chain(values.iter().copied()).collect());
+        }
+    }
+    me.terminate().map_err(e("terminate"))?;
     Ok(rows)
 }
 
@@ -651,10 +726,10 @@ fn model_exchange_rk4_matches_fmpy_bit_for_bit() {
 }
 
 /// Every dist/fmi3 FMU through fmi-rs's FMI 3.0 importer: Co-Simulation of the default
-/// experiment equals, bit for bit, fmi-rs's run of the FMI 2.0 build of the same model (one
-/// binary, one core; only the C ABI differs).
+/// experiment, and Model Exchange with the same RK4, equal bit for bit fmi-rs's runs of the
+/// FMI 2.0 build of the same model (one binary, one core; only the C ABI differs).
 #[test]
-fn fmi3_co_simulation_matches_the_fmi2_build_bit_for_bit() {
+fn fmi3_runs_match_the_fmi2_build_bit_for_bit() {
     let dir3 = repo_root().join("dist/fmi3");
     let mut failures = Vec::new();
     let mut checked = 0;
@@ -669,18 +744,23 @@ fn fmi3_co_simulation_matches_the_fmi2_build_bit_for_bit() {
         }
         let imp = load(&fmu2).unwrap();
         let s = setup(imp.model_description());
-        let result = run_cs(&imp, &s).and_then(|two| {
-            let three = run_cs3(&fmu3, &s)?;
-            let d = compare(&three, &two, &s.names)?;
+        let g = me_grid(&s);
+        let result = [
+            ("CS", run_cs(&imp, &s), run_cs3(&fmu3, &s)),
+            ("ME", run_me(&imp, &s, &g), run_me3(&fmu3, &s, &g)),
+        ]
+        .into_iter()
+        .try_for_each(|(kind, two, three)| {
+            let d = compare(&three?, &two?, &s.names)?;
             println!(
-                "{} {model} FMI 3.0 CS via fmi-rs vs FMI 2.0: {} rows, max {} ULP",
+                "{} {model} FMI 3.0 {kind} via fmi-rs vs FMI 2.0: {} rows, max {} ULP",
                 if d.max_ulps == 0 { "ok" } else { "FAIL" },
                 d.rows,
                 d.max_ulps
             );
             match d.max_ulps {
                 0 => Ok(()),
-                _ => Err(format!("{model}: {}", d.worst)),
+                _ => Err(format!("{model} {kind}: {}", d.worst)),
             }
         });
         checked += 1;
