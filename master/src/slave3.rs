@@ -163,6 +163,19 @@ impl Slave3 {
         }
     }
 
+    /// As [`Slave3::check`], naming the call only on failure: calls of the step loop format
+    /// nothing when they succeed (as `Slave::check_lazy` does for FMI 2.0).
+    fn check_lazy(
+        &self,
+        function: impl FnOnce() -> String,
+        status: fmi3Status,
+    ) -> Result<(), String> {
+        match status {
+            FMI3_OK | FMI3_WARNING => Ok(()),
+            s => self.check(&function(), s),
+        }
+    }
+
     /// FMI 3.0 passes the experiment to fmi3EnterInitializationMode: kept until then.
     pub fn setup(&mut self, start: f64) -> Result<(), String> {
         self.start = start;
@@ -226,11 +239,11 @@ impl Slave3 {
         vrs: &[u32],
         values: &[f64],
         call: impl Fn(&Self, &[u32], &[f64]) -> fmi3Status,
-        function: &str,
+        function: impl Fn() -> String,
     ) -> Result<(), String> {
         if self.elements.is_empty() {
             let s = call(self, vrs, values);
-            return self.check(function, s);
+            return self.check_lazy(function, s);
         }
         let mut refs: Vec<u32> = Vec::new();
         for (vr, &x) in vrs.iter().zip(values) {
@@ -256,7 +269,7 @@ impl Slave3 {
             }
         }
         let s = call(self, &refs, &flat);
-        self.check(function, s)
+        self.check_lazy(function, s)
     }
 }
 
@@ -315,7 +328,7 @@ impl Unit for Slave3 {
             |me, r, v| unsafe {
                 (me.api.set_float64)(me.c, r.as_ptr(), r.len(), v.as_ptr(), v.len())
             },
-            "fmi3SetFloat64",
+            || "fmi3SetFloat64".into(),
         )
     }
 
@@ -367,7 +380,7 @@ impl Unit for Slave3 {
                 }
             }
         };
-        self.check(&format!("reading {ty:?} {vr}"), s)?;
+        self.check_lazy(|| format!("reading {ty:?} {vr}"), s)?;
         Ok(all[at[0]])
     }
 
@@ -398,7 +411,7 @@ impl Unit for Slave3 {
             Type::Enumeration if enum_setter.is_none() => Err(format!(
                 "{name}: the FMU exports no fmi3SetInt64 for its Enumeration"
             )),
-            _ => self.set_typed(&[vr], &[x], call, &format!("setting {ty:?} {vr} = {x}")),
+            _ => self.set_typed(&[vr], &[x], call, || format!("setting {ty:?} {vr} = {x}")),
         }
     }
 
@@ -475,7 +488,7 @@ impl Unit for Slave3 {
                 self.name,
                 self.last_message()
             )),
-            s => self.check(&format!("fmi3DoStep at t = {t} s"), s),
+            s => self.check_lazy(|| format!("fmi3DoStep at t = {t} s"), s),
         }
     }
 

@@ -18,7 +18,7 @@ use crate::abi3::*;
 use crate::ffi::{cstr, guarded, slice, slice_mut, snapshot, store, with};
 use crate::handles;
 use crate::instance::{Callbacks, Fail, Fmi, Instance, Outcome, Snapshot};
-use crate::variables::{Causality, VarType};
+use crate::variables::VarType;
 use crate::Model;
 use std::ffi::c_char;
 
@@ -30,14 +30,18 @@ pub fn get_version() -> *const c_char {
     c"3.0".as_ptr()
 }
 
-/// The value reference of the k-th input's derivative variable `der(u)`.
-pub fn input_derivative_vrs<M: Model>() -> Vec<(u32, usize)> {
-    let table = M::INFO.vars();
-    (0..table.len())
-        .filter(|&i| table[i].causality == Causality::Input && table[i].ty == VarType::Real)
-        .enumerate()
-        .map(|(k, i)| ((table.len() + k) as u32, i))
+/// The `der(u)` variables as (value reference, input's table index): the rule of the
+/// description ([`crate::description3::input_derivatives`]), so the two cannot disagree.
+fn input_derivative_vrs<M: Model>() -> Vec<(u32, usize)> {
+    crate::description3::input_derivatives(&M::INFO)
+        .into_iter()
+        .map(|(vr, i)| (vr as u32, i))
         .collect()
+}
+
+/// Whether every reference is a table variable (no `der(u)`): the common, allocation-free case.
+fn plain<M: Model>(vrs: &[u32]) -> bool {
+    vrs.iter().all(|&v| (v as usize) < M::INFO.vars().len())
 }
 
 /// # Safety
@@ -234,10 +238,10 @@ pub unsafe fn get_float64<M: Model>(
         check_counts(name, nvr, nv)?;
         let vrs = slice("valueReferences", vr, nvr)?;
         let out = slice_mut("values", out, nv)?;
-        let ders = input_derivative_vrs::<M>();
-        if vrs.iter().all(|&v| (v as usize) < M::INFO.vars().len()) {
+        if plain::<M>(vrs) {
             return i.get(name, vrs, VarType::Real, out);
         }
+        let ders = input_derivative_vrs::<M>();
         // Mixed with input derivatives: one at a time (they are read from the core's store).
         for (o, &v) in out.iter_mut().zip(vrs) {
             match ders.iter().find(|d| d.0 == v) {
@@ -266,6 +270,9 @@ pub unsafe fn set_float64<M: Model>(
         check_counts(name, nvr, nv)?;
         let vrs = slice("valueReferences", vr, nvr)?;
         let vals = slice("values", vals, nv)?;
+        if plain::<M>(vrs) {
+            return i.set(name, vrs, VarType::Real, vals);
+        }
         let ders = input_derivative_vrs::<M>();
         let (mut plain, mut pv, mut dvr, mut dv) = (vec![], vec![], vec![], vec![]);
         for (&v, &x) in vrs.iter().zip(vals) {
