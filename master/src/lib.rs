@@ -6,6 +6,7 @@ pub mod algorithm;
 pub mod analyze;
 pub mod binary_check;
 pub mod constraint;
+pub mod coupling;
 pub mod delay;
 pub mod fmi2;
 pub mod fmi3;
@@ -21,82 +22,45 @@ pub mod sweep;
 pub mod toml_lines;
 
 use recorder::{CsvRecorder, Observer};
-use scenario::Plan;
-use slave::{AnySlave, Timed};
+use scenario::{Override, Plan};
+use slave::{AnySlave, Timed, Unit};
 use std::path::Path;
 
-/// Runs a resolved plan, streaming results to `out`. `progress(k)` after each step k.
-pub fn run(
-    plan: &Plan,
-    out: &Path,
-    progress: &mut dyn FnMut(usize),
-) -> Result<algorithm::Stats, String> {
-    run_with(plan, &[], out, progress)
+/// How to run a plan; the default runs the scenario as written.
+#[derive(Clone, Debug, Default)]
+pub struct RunOptions {
+    /// Start values on top of the scenario's (`--set`, a sweep's parameter point).
+    pub overrides: Vec<Override>,
+    /// Time grid and method in place of the scenario's (`--stop`/`--step`, a sweep point).
+    pub sim: Option<coupling::Simulation>,
+    /// Measure the time spent inside FMU calls (the rest is the master's own overhead).
+    pub profile: bool,
 }
 
-/// As [`run`], with start values overriding the scenario's (a sweep's parameter point).
-pub fn run_with(
-    plan: &Plan,
-    overrides: &[scenario::Override],
-    out: &Path,
-    progress: &mut dyn FnMut(usize),
-) -> Result<algorithm::Stats, String> {
-    run_with_end_state(plan, overrides, out, progress).map(|(stats, _)| stats)
-}
-
-/// As [`run_with`], and returns the end values of every instance's continuous states (the
-/// variables its `derivative` attributes name, i.e. the ModelStructure's states) as
-/// `("instance.variable", value)`: what a continuation sweep starts the next point from. Only
-/// the continuous states are carried: an FMU's other internal memory starts afresh.
-pub fn run_with_end_state(
-    plan: &Plan,
-    overrides: &[scenario::Override],
-    out: &Path,
-    progress: &mut dyn FnMut(usize),
-) -> Result<(algorithm::Stats, Vec<(String, f64)>), String> {
-    run_timed(plan, &plan.sim, overrides, out, progress)
-}
-
-/// As [`run_with_end_state`] with the simulation settings `sim` in place of the scenario's
-/// (a sweep point with its own step and stop time).
-pub fn run_timed(
-    plan: &Plan,
-    sim: &scenario::Simulation,
-    overrides: &[scenario::Override],
-    out: &Path,
-    progress: &mut dyn FnMut(usize),
-) -> Result<(algorithm::Stats, Vec<(String, f64)>), String> {
-    use slave::Unit;
-    let mut units = instantiate(plan, overrides)?;
-    let stats = run_units(plan, sim, &mut units, out, progress)?;
-    let mut end = Vec::new();
-    for (inst, u) in plan.instances.iter().zip(units.iter_mut()) {
-        let vars = inst.fmu.md().state_variables();
-        let vrs: Vec<u32> = vars.iter().map(|v| v.value_reference).collect();
-        let mut x = vec![0.0; vrs.len()];
-        u.get(&vrs, &mut x)?;
-        for (v, x) in vars.iter().zip(x) {
-            end.push((format!("{}.{}", inst.name, v.name), x));
+impl RunOptions {
+    /// The scenario as written with these start values on top.
+    pub fn overriding(overrides: &[Override]) -> Self {
+        RunOptions {
+            overrides: overrides.to_vec(),
+            ..Default::default()
         }
     }
-    for u in &mut units {
-        u.terminate()?;
-    }
-    Ok((stats, end))
 }
 
-/// Instantiates, sets up and initialises every FMU of the plan, then frees them: what
-/// `validate` checks beyond the scenario file (GUIDs, start values the FMUs accept, their own
-/// parameter checks at the end of initialisation).
-pub fn initialise_only(plan: &Plan) -> Result<(), String> {
-    let mut units = instantiate(plan, &[])?;
-    for u in &mut units {
-        slave::Unit::exit_initialization(u)?;
-    }
-    Ok(())
+/// What a run did and ended with.
+#[derive(Debug)]
+pub struct Outcome {
+    pub stats: algorithm::Stats,
+    /// The end values of every instance's continuous states (the variables its `derivative`
+    /// attributes name, i.e. the ModelStructure's states) as `("instance.variable", value)`:
+    /// what a continuation starts the next run from. Only the continuous states are carried:
+    /// an FMU's other internal memory starts afresh.
+    pub end_state: Vec<(String, f64)>,
+    /// With [`RunOptions::profile`].
+    pub profile: Option<Profile>,
 }
 
-/// What [`run_profiled`] measured.
+/// What a profiled run measured.
 #[derive(Clone, Copy, Debug)]
 pub struct Profile {
     /// Time inside FMU calls.
@@ -105,29 +69,80 @@ pub struct Profile {
     pub calls: u64,
 }
 
-/// As [`run`], also measuring the time spent inside FMU calls (the rest is the master's own
-/// overhead): for benchmarks.
-pub fn run_profiled(
+/// Runs a resolved plan, streaming results to the CSV file `out` (what was written is kept
+/// whatever happens). `progress(k)` after each step k.
+pub fn run(
     plan: &Plan,
-    overrides: &[scenario::Override],
+    options: &RunOptions,
     out: &Path,
     progress: &mut dyn FnMut(usize),
-) -> Result<(algorithm::Stats, Profile), String> {
-    let mut units: Vec<Timed<AnySlave>> = instantiate(plan, overrides)?
-        .into_iter()
-        .map(Timed::new)
+) -> Result<Outcome, String> {
+    let headers: Vec<String> = plan.recorded.iter().map(|r| r.header.clone()).collect();
+    let integer = plan
+        .recorded
+        .iter()
+        .map(|r| r.ty != model_description::Type::Real)
         .collect();
-    let stats = run_units(plan, &plan.sim, &mut units, out, progress)?;
-    let busy = units.iter().map(|u| u.busy).sum();
-    let calls = units.iter().map(|u| u.calls).sum();
-    for u in &mut units {
-        u.inner.terminate()?;
+    let mut csv = CsvRecorder::create(out, &headers)?.integer_columns(integer);
+    let result = run_observed(plan, options, &mut csv, progress);
+    // Keep what was written, whatever happened.
+    let flushed = csv.finish();
+    let outcome = result.map_err(|e| format!("{e} (results so far kept in {})", out.display()))?;
+    flushed?;
+    Ok(outcome)
+}
+
+/// As [`run`], handing each recorded row (the plan's `recorded` columns) to `obs`.
+pub fn run_observed(
+    plan: &Plan,
+    options: &RunOptions,
+    obs: &mut dyn Observer,
+    progress: &mut dyn FnMut(usize),
+) -> Result<Outcome, String> {
+    let sim = options.sim.as_ref().unwrap_or(&plan.sim);
+    let units = instantiate(plan, &options.overrides)?;
+    if options.profile {
+        let mut units: Vec<Timed<AnySlave>> = units.into_iter().map(Timed::new).collect();
+        let (stats, end_state) = run_units(plan, sim, &mut units, obs, progress)?;
+        let profile = Profile {
+            busy: units.iter().map(|u| u.busy).sum(),
+            calls: units.iter().map(|u| u.calls).sum(),
+        };
+        for u in &mut units {
+            u.inner.terminate()?;
+        }
+        Ok(Outcome {
+            stats,
+            end_state,
+            profile: Some(profile),
+        })
+    } else {
+        let mut units = units;
+        let (stats, end_state) = run_units(plan, sim, &mut units, obs, progress)?;
+        for u in &mut units {
+            u.terminate()?;
+        }
+        Ok(Outcome {
+            stats,
+            end_state,
+            profile: None,
+        })
     }
-    Ok((stats, Profile { busy, calls }))
+}
+
+/// Instantiates, sets up and initialises every FMU of the plan, then frees them: what
+/// `validate` checks beyond the scenario file (GUIDs, start values the FMUs accept, their own
+/// parameter checks at the end of initialisation).
+pub fn initialise_only(plan: &Plan) -> Result<(), String> {
+    let mut units = instantiate(plan, &[])?;
+    for u in &mut units {
+        u.exit_initialization()?;
+    }
+    Ok(())
 }
 
 /// Instantiates every FMU of the plan, sets its start values and enters initialisation.
-fn instantiate(plan: &Plan, overrides: &[scenario::Override]) -> Result<Vec<AnySlave>, String> {
+fn instantiate(plan: &Plan, overrides: &[Override]) -> Result<Vec<AnySlave>, String> {
     let mut units = Vec::with_capacity(plan.instances.len());
     for (i, inst) in plan.instances.iter().enumerate() {
         let mut s = AnySlave::instantiate(&inst.fmu, &inst.name)?;
@@ -144,20 +159,15 @@ fn instantiate(plan: &Plan, overrides: &[scenario::Override]) -> Result<Vec<AnyS
     Ok(units)
 }
 
-fn run_units<U: slave::Unit>(
+/// Couples the initialising units through the plan's elements, runs them and reads their end
+/// states.
+fn run_units<U: Unit>(
     plan: &Plan,
-    sim: &scenario::Simulation,
+    sim: &coupling::Simulation,
     units: &mut [U],
-    out: &Path,
+    obs: &mut dyn Observer,
     progress: &mut dyn FnMut(usize),
-) -> Result<algorithm::Stats, String> {
-    let headers: Vec<String> = plan.recorded.iter().map(|r| r.header.clone()).collect();
-    let integer = plan
-        .recorded
-        .iter()
-        .map(|r| r.ty != model_description::Type::Real)
-        .collect();
-    let mut csv = CsvRecorder::create(out, &headers)?.integer_columns(integer);
+) -> Result<(algorithm::Stats, Vec<(String, f64)>), String> {
     // Parameters in constraint coefficients take their values from the FMUs, now that the
     // start values and --set are applied (still in initialisation mode).
     let constraints = plan
@@ -190,14 +200,18 @@ fn run_units<U: slave::Unit>(
     let mut elements = plan.elements();
     elements.constraints = &constraints;
     elements.delays = &delays;
-    let coupling = algorithm::Coupling::new(units.len(), &elements);
+    let wiring = algorithm::Wiring::new(units.len(), &elements);
     let names = |i: usize, vr: u32| plan.variable_name(i, vr);
-    let result = algorithm::run(
-        units, &coupling, sim, plan.every, &mut csv, progress, &names,
-    );
-    // Keep what was written, whatever happened.
-    let flushed = csv.finish();
-    let stats = result.map_err(|e| format!("{e} (results so far kept in {})", out.display()))?;
-    flushed?;
-    Ok(stats)
+    let stats = algorithm::run(units, &wiring, sim, plan.every, obs, progress, &names)?;
+    let mut end = Vec::new();
+    for (inst, u) in plan.instances.iter().zip(units.iter_mut()) {
+        let vars = inst.fmu.md().state_variables();
+        let vrs: Vec<u32> = vars.iter().map(|v| v.value_reference).collect();
+        let mut x = vec![0.0; vrs.len()];
+        u.get(&vrs, &mut x)?;
+        for (v, x) in vars.iter().zip(x) {
+            end.push((format!("{}.{}", inst.name, v.name), x));
+        }
+    }
+    Ok((stats, end))
 }

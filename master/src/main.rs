@@ -3,7 +3,7 @@
 //! Exit codes: 0 success, 1 the simulation failed (results so far are kept), 2 bad input
 //! (arguments, scenario, FMU).
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 use drillcosim::model_description::ModelDescription;
 use drillcosim::scenario;
 use drillcosim::slave::Fmu;
@@ -24,81 +24,10 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Run a scenario and stream the results to CSV.
-    Run {
-        scenario: PathBuf,
-        /// Results file (default: the scenario's output.file, else results/<scenario>.csv).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// No progress bar.
-        #[arg(long, short)]
-        quiet: bool,
-        /// Measure the time inside FMU calls and the master's own overhead per step, and print
-        /// them as one JSON line on stdout (for benchmarks).
-        #[arg(long)]
-        profile: bool,
-        /// Override a start value: instance.variable=value (repeatable).
-        #[arg(long = "set", value_name = "INSTANCE.VARIABLE=VALUE")]
-        set: Vec<String>,
-        /// Write the end values of the continuous states to this file, one
-        /// `instance.variable=value` per line (exact digits): `--set` arguments for the next run
-        /// of a continuation (scripts/dask_sweep.py).
-        #[arg(long, value_name = "FILE")]
-        save_state: Option<PathBuf>,
-        /// Stop time in place of the scenario's.
-        #[arg(long, allow_negative_numbers = true)]
-        stop: Option<f64>,
-        /// Communication step in place of the scenario's.
-        #[arg(long, allow_negative_numbers = true)]
-        step: Option<f64>,
-    },
+    Run(RunArgs),
     /// Run a scenario once per value of one start value, in parallel; one CSV per point plus
     /// index.csv in the output folder.
-    Sweep {
-        scenario: PathBuf,
-        /// The start value to vary, "instance.variable" (a parameter, input or initial state).
-        #[arg(long)]
-        parameter: String,
-        #[arg(long, allow_negative_numbers = true)]
-        from: f64,
-        #[arg(long, allow_negative_numbers = true)]
-        to: f64,
-        /// Number of points, from and to included.
-        #[arg(long, default_value_t = 11)]
-        count: usize,
-        /// Output folder (default: results/<scenario>_sweep).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Parallel runs (default: all cores).
-        #[arg(long)]
-        jobs: Option<usize>,
-        /// Continuation: none (every point from the initial state), up, down or both (each
-        /// point from the previous point's end state; branches up and down show hysteresis).
-        #[arg(long, default_value = "none")]
-        continuation: drillcosim::sweep::Continuation,
-        /// Initial states per point (per branch with --continuation): member 0 the scenario's,
-        /// the others drawn from the --perturb ranges (seeded, reproducible).
-        #[arg(long, default_value_t = 1)]
-        ensemble: usize,
-        /// A start value drawn uniformly for ensemble members ≥ 1: instance.variable=lo:hi
-        /// (repeatable).
-        #[arg(
-            long,
-            value_name = "INSTANCE.VARIABLE=LO:HI",
-            allow_hyphen_values = true
-        )]
-        perturb: Vec<String>,
-        /// Seed of the ensemble draws.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// The swept parameter is an angular frequency ω: run each point for this many forcing
-        /// periods 2π/ω (ending at forcing phase 0, so a continuation starts in phase), with
-        /// --steps-per-period steps each, in place of the scenario's stop and step.
-        #[arg(long)]
-        periods: Option<usize>,
-        /// Communication steps per forcing period with --periods.
-        #[arg(long, default_value_t = 50, requires = "periods")]
-        steps_per_period: usize,
-    },
+    Sweep(SweepArgs),
     /// Analyse a results CSV or a sweep folder: spectra, spectrograms, bands, phase portraits,
     /// Poincaré sections, bifurcation diagrams (PNG + SVG plots).
     Analyze {
@@ -109,6 +38,83 @@ enum Command {
     Validate { scenario: PathBuf },
     /// Show an FMU's variables, units and capabilities.
     Info { fmu: PathBuf },
+}
+
+#[derive(Args)]
+struct RunArgs {
+    scenario: PathBuf,
+    /// Results file (default: the scenario's output.file, else results/<scenario>.csv).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// No progress bar.
+    #[arg(long, short)]
+    quiet: bool,
+    /// Measure the time inside FMU calls and the master's own overhead per step, and print
+    /// them as one JSON line on stdout (for benchmarks).
+    #[arg(long)]
+    profile: bool,
+    /// Override a start value: instance.variable=value (repeatable).
+    #[arg(long = "set", value_name = "INSTANCE.VARIABLE=VALUE")]
+    set: Vec<String>,
+    /// Write the end values of the continuous states to this file, one
+    /// `instance.variable=value` per line (exact digits): `--set` arguments for the next run
+    /// of a continuation (scripts/dask_sweep.py).
+    #[arg(long, value_name = "FILE")]
+    save_state: Option<PathBuf>,
+    /// Stop time in place of the scenario's.
+    #[arg(long, allow_negative_numbers = true)]
+    stop: Option<f64>,
+    /// Communication step in place of the scenario's.
+    #[arg(long, allow_negative_numbers = true)]
+    step: Option<f64>,
+}
+
+#[derive(Args)]
+struct SweepArgs {
+    scenario: PathBuf,
+    /// The start value to vary, "instance.variable" (a parameter, input or initial state).
+    #[arg(long)]
+    parameter: String,
+    #[arg(long, allow_negative_numbers = true)]
+    from: f64,
+    #[arg(long, allow_negative_numbers = true)]
+    to: f64,
+    /// Number of points, from and to included.
+    #[arg(long, default_value_t = 11)]
+    count: usize,
+    /// Output folder (default: results/<scenario>_sweep).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Parallel runs (default: all cores).
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// Continuation: none (every point from the initial state), up, down or both (each
+    /// point from the previous point's end state; branches up and down show hysteresis).
+    #[arg(long, default_value = "none")]
+    continuation: drillcosim::sweep::Continuation,
+    /// Initial states per point (per branch with --continuation): member 0 the scenario's,
+    /// the others drawn from the --perturb ranges (seeded, reproducible).
+    #[arg(long, default_value_t = 1)]
+    ensemble: usize,
+    /// A start value drawn uniformly for ensemble members ≥ 1: instance.variable=lo:hi
+    /// (repeatable).
+    #[arg(
+        long,
+        value_name = "INSTANCE.VARIABLE=LO:HI",
+        allow_hyphen_values = true
+    )]
+    perturb: Vec<String>,
+    /// Seed of the ensemble draws.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// The swept parameter is an angular frequency ω: run each point for this many forcing
+    /// periods 2π/ω (ending at forcing phase 0, so a continuation starts in phase), with
+    /// --steps-per-period steps each, in place of the scenario's stop and step.
+    #[arg(long)]
+    periods: Option<usize>,
+    /// Communication steps per forcing period with --periods.
+    #[arg(long, default_value_t = 50, requires = "periods")]
+    steps_per_period: usize,
 }
 
 enum Failure {
@@ -145,340 +151,348 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
-        Command::Run {
-            scenario,
-            out,
-            quiet,
-            profile,
-            set,
-            save_state,
-            stop,
-            step,
-        } => {
-            let mut plan = scenario::load(&scenario).map_err(Failure::Input)?;
-            if let Some(x) = stop {
-                plan.sim.stop = x;
-            }
-            if let Some(x) = step {
-                plan.sim.step = x;
-            }
-            let sim = &plan.sim;
-            if !(sim.stop.is_finite()
-                && sim.step.is_finite()
-                && sim.step > 0.0
-                && sim.stop > sim.start
-                && sim.step <= sim.stop - sim.start)
-            {
-                return Err(Failure::Input(format!(
-                    "--stop {} / --step {}: need finite values, step > 0, stop > start ({}) and step ≤ stop − start",
-                    sim.stop, sim.step, sim.start
-                )));
-            }
-            let steps = (sim.stop - sim.start) / sim.step;
-            if steps > scenario::MAX_STEPS {
-                return Err(Failure::Input(format!(
-                    "--stop/--step: {steps:.3e} steps, more than the {:e} a run may take",
-                    scenario::MAX_STEPS
-                )));
-            }
-            let overrides = set
-                .iter()
-                .map(|kv| {
-                    let (k, v) = kv
-                        .split_once('=')
-                        .ok_or_else(|| format!("--set {kv}: expected instance.variable=value"))?;
-                    let x: f64 = v
-                        .trim()
-                        .parse()
-                        .map_err(|_| format!("--set {kv}: {v:?} is not a number"))?;
-                    plan.override_start(k.trim(), x)
-                })
-                .collect::<Result<Vec<_>, String>>()
-                .map_err(Failure::Input)?;
-            if profile && save_state.is_some() {
-                return Err(Failure::Input(
-                    "--save-state is not written by a --profile run".into(),
-                ));
-            }
-            let out = out.unwrap_or_else(|| plan.output_file.clone());
-            let steps = plan.steps();
-            drillcosim::interrupt::install();
-            let bar = if quiet {
-                indicatif::ProgressBar::hidden()
-            } else {
-                let b = indicatif::ProgressBar::new(steps as u64);
-                b.set_style(
-                    indicatif::ProgressStyle::with_template(
-                        "{bar:40} {pos}/{len} steps, {elapsed} (eta {eta})",
-                    )
-                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-                );
-                b
-            };
-            let every = (steps / 200).max(1);
-            // Calibrated before the clock starts, so it does not count in the run's time.
-            let pair = if profile {
-                drillcosim::slave::clock_pair_cost()
-            } else {
-                Default::default()
-            };
-            let start = std::time::Instant::now();
-            let mut tick = |k: usize| {
-                if k.is_multiple_of(every) {
-                    bar.set_position(k as u64)
-                }
-            };
-            let (stats, busy) = if profile {
-                let (s, b) = drillcosim::run_profiled(&plan, &overrides, &out, &mut tick)
-                    .map_err(Failure::Run)?;
-                (s, Some(b))
-            } else {
-                let (s, end) = drillcosim::run_with_end_state(&plan, &overrides, &out, &mut tick)
-                    .map_err(Failure::Run)?;
-                if let Some(path) = &save_state {
-                    let text: String = end.iter().map(|(k, v)| format!("{k}={v:?}\n")).collect();
-                    std::fs::write(path, text)
-                        .map_err(|e| Failure::Run(format!("{}: {e}", path.display())))?;
-                }
-                (s, None)
-            };
-            let total = start.elapsed().as_secs_f64();
-            bar.finish_and_clear();
-            if stats.interrupted {
-                return Err(Failure::Interrupted(format!(
-                    "stopped after {} of {steps} steps (t = {} s); {} rows kept in {}",
-                    stats.steps,
-                    plan.sim.start + stats.steps as f64 * plan.sim.step,
-                    stats.rows + 1,
-                    out.display()
-                )));
-            }
-            if let Some((instance, at)) = &stats.stopped {
-                eprintln!(
-                    "{instance} ended the simulation at t = {at} s (fmi2Discard with \
-                     fmi2Terminated); {} rows in {}",
-                    stats.rows + 1,
-                    out.display()
-                );
-            }
-            if let Some(p) = busy {
-                let busy = p.busy.as_secs_f64();
-                let timers = pair.as_secs_f64() * p.calls as f64;
-                let over = total - busy;
-                let n = stats.steps.max(1) as f64;
-                println!(
-                    "{{\"steps\": {}, \"total_s\": {total:.6}, \"fmu_s\": {busy:.6}, \"overhead_s\": {over:.6}, \"overhead_per_step_us\": {:.4}, \"fmu_calls\": {}, \"timer_cost_s\": {timers:.6}, \"overhead_without_timers_per_step_us\": {:.4}}}",
-                    stats.steps,
-                    over / n * 1e6,
-                    p.calls,
-                    (over - timers).max(0.0) / n * 1e6
-                );
-            }
-            eprintln!(
-                "{}: {} steps, {} rows written to {} in {:.2} s",
-                scenario.display(),
-                stats.steps,
-                stats.rows + 1,
-                out.display(),
-                total
-            );
-            if stats.constraint_unconverged > 0 {
-                eprintln!(
-                    "warning: the constraint solver ended {} of {} steps above its tolerance",
-                    stats.constraint_unconverged, stats.steps
-                );
-            }
-            if stats.delay_truncated > 0 {
-                eprintln!(
-                    "warning: {} delay buffer(s) hit their memory cap and dropped history a lookup may have needed",
-                    stats.delay_truncated
-                );
-            }
-            if stats.unconverged > 0 {
-                eprintln!(
-                    "warning: the iterative coupling hit its cap of {} sweeps without converging in {} of {} steps",
-                    plan.sim.iterations, stats.unconverged, stats.steps
-                );
-            }
-            Ok(())
-        }
-        Command::Sweep {
-            scenario,
-            parameter,
-            from,
-            to,
-            count,
-            out,
-            jobs,
-            continuation,
-            ensemble,
-            perturb,
-            seed,
-            periods,
-            steps_per_period,
-        } => {
-            check_sweep_size(count, jobs).map_err(Failure::Input)?;
-            check_sweep_runs(count, ensemble, periods, steps_per_period).map_err(Failure::Input)?;
-            let timing = periods.map(|periods| drillcosim::sweep::PeriodTiming {
-                periods,
-                steps_per_period,
-            });
-            let plan = scenario::load(&scenario).map_err(Failure::Input)?;
-            let ensemble = drillcosim::sweep::Ensemble {
-                members: ensemble.max(1),
-                ranges: perturb
-                    .iter()
-                    .map(|p| drillcosim::sweep::parse_range(p))
-                    .collect::<Result<_, _>>()
-                    .map_err(Failure::Input)?,
-                seed,
-            };
-            if ensemble.members > 1 && ensemble.ranges.is_empty() {
-                return Err(Failure::Input(
-                    "--ensemble > 1 needs at least one --perturb range".into(),
-                ));
-            }
-            let stem = scenario
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_default();
-            let dir = out.unwrap_or_else(|| PathBuf::from("results").join(format!("{stem}_sweep")));
-            let values = drillcosim::sweep::linspace(from, to, count);
-            let runs = values.len()
-                * ensemble.members
-                * if continuation == drillcosim::sweep::Continuation::Both {
-                    2
-                } else {
-                    1
-                };
-            let bar = indicatif::ProgressBar::new(runs as u64);
-            bar.set_style(
-                indicatif::ProgressStyle::with_template(
-                    "{bar:40} {pos}/{len} runs, {elapsed} (eta {eta})",
-                )
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-            );
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(jobs.unwrap_or(0))
-                .build()
-                .map_err(|e| Failure::Input(format!("--jobs: {e}")))?;
-            let start = std::time::Instant::now();
-            drillcosim::interrupt::install();
-            let results = pool
-                .install(|| {
-                    drillcosim::sweep::run_sweep(
-                        &plan,
-                        &parameter,
-                        &values,
-                        continuation,
-                        &ensemble,
-                        timing,
-                        &dir,
-                        &|k| bar.set_position(k as u64),
-                    )
-                })
-                .map_err(Failure::Input)?;
-            bar.finish_and_clear();
-            if drillcosim::interrupt::requested() {
-                return Err(Failure::Interrupted(format!(
-                    "the points running at the interruption stopped early; see {}/index.csv",
-                    dir.display()
-                )));
-            }
-            let failed: Vec<_> = results.iter().filter(|r| r.error.is_some()).collect();
-            eprintln!(
-                "{}: {} runs of {parameter} in [{from}, {to}] in {:.1} s → {}/index.csv",
-                scenario.display(),
-                results.len(),
-                start.elapsed().as_secs_f64(),
-                dir.display()
-            );
-            for r in &failed {
-                eprintln!(
-                    "  point {} ({parameter} = {}): {}",
-                    r.index,
-                    r.value,
-                    r.error.as_deref().unwrap_or("")
-                );
-            }
-            if failed.is_empty() {
-                Ok(())
-            } else {
-                Err(Failure::Run(format!(
-                    "{} of {} runs failed (listed above)",
-                    failed.len(),
-                    results.len()
-                )))
-            }
-        }
+        Command::Run(args) => run_scenario(args),
+        Command::Sweep(args) => sweep(args),
         Command::Analyze { what } => drillcosim::analyze::run(what).map_err(Failure::Input),
-        Command::Validate { scenario } => {
-            let plan = scenario::load(&scenario).map_err(Failure::Input)?;
-            // Everything short of stepping: each FMU instantiated (its GUID checked by the
-            // binary), given its start values and initialised (its own parameter checks).
-            drillcosim::initialise_only(&plan)
-                .map_err(|e| Failure::Input(format!("{}: {e}", scenario.display())))?;
-            println!("{}: valid", scenario.display());
-            if !plan.description.is_empty() {
-                println!("  {}", plan.description);
-            }
-            let names: Vec<&str> = plan
-                .order
-                .iter()
-                .map(|&i| plan.instances[i].name.as_str())
-                .collect();
-            println!(
-                "  {} instances, {} connections, {} steps of {} s, {:?}; Gauss-Seidel order: {}",
-                plan.instances.len(),
-                plan.connections.len(),
-                plan.steps(),
-                plan.sim.step,
-                plan.sim.algorithm,
-                names.join(" → ")
-            );
-            for c in &plan.connections {
-                println!("  {}", c.label);
-            }
-            for d in &plan.delays {
-                let how = match &d.kind {
-                    scenario::DelayKind::Time(tau) => format!(
-                        "fixed delay {} s",
-                        d.field_text(scenario::DelayField::Time, *tau)
-                    ),
-                    scenario::DelayKind::Angle {
-                        var, delta, rule, ..
-                    } => match rule {
-                        drillcosim::delay::Rule::Latest => format!(
-                            "latest time {} was {} rad behind",
-                            plan.variable_name(var.0, var.1),
-                            d.field_text(scenario::DelayField::Delta, *delta)
-                        ),
-                        drillcosim::delay::Rule::Extremum { max, .. } => format!(
-                            "{} over every earlier pass of {} at the same angle modulo {} rad",
-                            if *max { "maximum" } else { "minimum" },
-                            plan.variable_name(var.0, var.1),
-                            d.field_text(scenario::DelayField::Delta, *delta)
-                        ),
-                    },
-                };
-                println!("  {} ({how})", d.label);
-            }
-            for c in &plan.constraints {
-                println!("  {} (tolerance {})", c.label, c.tolerance);
-            }
-            println!(
-                "  {} variables recorded to {}",
-                plan.recorded.len(),
-                plan.output_file.display()
-            );
-            Ok(())
-        }
+        Command::Validate { scenario } => validate(&scenario),
         Command::Info { fmu } => {
             let f = Fmu::open(&fmu).map_err(Failure::Input)?;
             print_info(f.md());
             Ok(())
         }
     }
+}
+
+/// `drillcosim run`.
+fn run_scenario(args: RunArgs) -> Result<(), Failure> {
+    let RunArgs {
+        scenario,
+        out,
+        quiet,
+        profile,
+        set,
+        save_state,
+        stop,
+        step,
+    } = args;
+    let mut plan = scenario::load(&scenario).map_err(Failure::Input)?;
+    if let Some(x) = stop {
+        plan.sim.stop = x;
+    }
+    if let Some(x) = step {
+        plan.sim.step = x;
+    }
+    let sim = &plan.sim;
+    if !(sim.stop.is_finite()
+        && sim.step.is_finite()
+        && sim.step > 0.0
+        && sim.stop > sim.start
+        && sim.step <= sim.stop - sim.start)
+    {
+        return Err(Failure::Input(format!(
+            "--stop {} / --step {}: need finite values, step > 0, stop > start ({}) and step ≤ stop − start",
+            sim.stop, sim.step, sim.start
+        )));
+    }
+    let steps = (sim.stop - sim.start) / sim.step;
+    if steps > scenario::MAX_STEPS {
+        return Err(Failure::Input(format!(
+            "--stop/--step: {steps:.3e} steps, more than the {:e} a run may take",
+            scenario::MAX_STEPS
+        )));
+    }
+    let overrides = set
+        .iter()
+        .map(|kv| {
+            let (k, v) = kv
+                .split_once('=')
+                .ok_or_else(|| format!("--set {kv}: expected instance.variable=value"))?;
+            let x: f64 = v
+                .trim()
+                .parse()
+                .map_err(|_| format!("--set {kv}: {v:?} is not a number"))?;
+            plan.override_start(k.trim(), x)
+        })
+        .collect::<Result<Vec<_>, String>>()
+        .map_err(Failure::Input)?;
+    let out = out.unwrap_or_else(|| plan.output_file.clone());
+    let steps = plan.steps();
+    drillcosim::interrupt::install();
+    let bar = if quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        let b = indicatif::ProgressBar::new(steps as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} steps, {elapsed} (eta {eta})",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    };
+    let every = (steps / 200).max(1);
+    // Calibrated before the clock starts, so it does not count in the run's time.
+    let pair = if profile {
+        drillcosim::slave::clock_pair_cost()
+    } else {
+        Default::default()
+    };
+    let start = std::time::Instant::now();
+    let mut tick = |k: usize| {
+        if k.is_multiple_of(every) {
+            bar.set_position(k as u64)
+        }
+    };
+    let options = drillcosim::RunOptions {
+        overrides,
+        sim: None,
+        profile,
+    };
+    let outcome = drillcosim::run(&plan, &options, &out, &mut tick).map_err(Failure::Run)?;
+    if let Some(path) = &save_state {
+        let text: String = outcome
+            .end_state
+            .iter()
+            .map(|(k, v)| format!("{k}={v:?}\n"))
+            .collect();
+        std::fs::write(path, text).map_err(|e| Failure::Run(format!("{}: {e}", path.display())))?;
+    }
+    let (stats, busy) = (outcome.stats, outcome.profile);
+    let total = start.elapsed().as_secs_f64();
+    bar.finish_and_clear();
+    if stats.interrupted {
+        return Err(Failure::Interrupted(format!(
+            "stopped after {} of {steps} steps (t = {} s); {} rows kept in {}",
+            stats.steps,
+            plan.sim.start + stats.steps as f64 * plan.sim.step,
+            stats.rows + 1,
+            out.display()
+        )));
+    }
+    if let Some((instance, at)) = &stats.stopped {
+        eprintln!(
+            "{instance} ended the simulation at t = {at} s (fmi2Discard with \
+             fmi2Terminated); {} rows in {}",
+            stats.rows + 1,
+            out.display()
+        );
+    }
+    if let Some(p) = busy {
+        let busy = p.busy.as_secs_f64();
+        let timers = pair.as_secs_f64() * p.calls as f64;
+        let over = total - busy;
+        let n = stats.steps.max(1) as f64;
+        println!(
+            "{{\"steps\": {}, \"total_s\": {total:.6}, \"fmu_s\": {busy:.6}, \"overhead_s\": {over:.6}, \"overhead_per_step_us\": {:.4}, \"fmu_calls\": {}, \"timer_cost_s\": {timers:.6}, \"overhead_without_timers_per_step_us\": {:.4}}}",
+            stats.steps,
+            over / n * 1e6,
+            p.calls,
+            (over - timers).max(0.0) / n * 1e6
+        );
+    }
+    eprintln!(
+        "{}: {} steps, {} rows written to {} in {:.2} s",
+        scenario.display(),
+        stats.steps,
+        stats.rows + 1,
+        out.display(),
+        total
+    );
+    if stats.constraint_unconverged > 0 {
+        eprintln!(
+            "warning: the constraint solver ended {} of {} steps above its tolerance",
+            stats.constraint_unconverged, stats.steps
+        );
+    }
+    if stats.delay_truncated > 0 {
+        eprintln!(
+            "warning: {} delay buffer(s) hit their memory cap and dropped history a lookup may have needed",
+            stats.delay_truncated
+        );
+    }
+    if stats.unconverged > 0 {
+        eprintln!(
+            "warning: the {} hit its cap of {} iterations without converging in {} of {} steps",
+            plan.sim.method,
+            plan.sim.method.iterations(),
+            stats.unconverged,
+            stats.steps
+        );
+    }
+    Ok(())
+}
+
+/// `drillcosim sweep`.
+fn sweep(args: SweepArgs) -> Result<(), Failure> {
+    let SweepArgs {
+        scenario,
+        parameter,
+        from,
+        to,
+        count,
+        out,
+        jobs,
+        continuation,
+        ensemble,
+        perturb,
+        seed,
+        periods,
+        steps_per_period,
+    } = args;
+    check_sweep_size(count, jobs).map_err(Failure::Input)?;
+    check_sweep_runs(count, ensemble, periods, steps_per_period).map_err(Failure::Input)?;
+    let timing = periods.map(|periods| drillcosim::sweep::PeriodTiming {
+        periods,
+        steps_per_period,
+    });
+    let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+    let ensemble = drillcosim::sweep::Ensemble {
+        members: ensemble.max(1),
+        ranges: perturb
+            .iter()
+            .map(|p| drillcosim::sweep::parse_range(p))
+            .collect::<Result<_, _>>()
+            .map_err(Failure::Input)?,
+        seed,
+    };
+    if ensemble.members > 1 && ensemble.ranges.is_empty() {
+        return Err(Failure::Input(
+            "--ensemble > 1 needs at least one --perturb range".into(),
+        ));
+    }
+    let stem = scenario
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let dir = out.unwrap_or_else(|| PathBuf::from("results").join(format!("{stem}_sweep")));
+    let values = drillcosim::sweep::linspace(from, to, count);
+    let runs = values.len()
+        * ensemble.members
+        * if continuation == drillcosim::sweep::Continuation::Both {
+            2
+        } else {
+            1
+        };
+    let bar = indicatif::ProgressBar::new(runs as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} (eta {eta})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| Failure::Input(format!("--jobs: {e}")))?;
+    let start = std::time::Instant::now();
+    drillcosim::interrupt::install();
+    let results = pool
+        .install(|| {
+            drillcosim::sweep::run_sweep(
+                &plan,
+                &parameter,
+                &values,
+                continuation,
+                &ensemble,
+                timing,
+                &dir,
+                &|k| bar.set_position(k as u64),
+            )
+        })
+        .map_err(Failure::Input)?;
+    bar.finish_and_clear();
+    if drillcosim::interrupt::requested() {
+        return Err(Failure::Interrupted(format!(
+            "the points running at the interruption stopped early; see {}/index.csv",
+            dir.display()
+        )));
+    }
+    let failed: Vec<_> = results.iter().filter(|r| r.error.is_some()).collect();
+    eprintln!(
+        "{}: {} runs of {parameter} in [{from}, {to}] in {:.1} s → {}/index.csv",
+        scenario.display(),
+        results.len(),
+        start.elapsed().as_secs_f64(),
+        dir.display()
+    );
+    for r in &failed {
+        eprintln!(
+            "  point {} ({parameter} = {}): {}",
+            r.index,
+            r.value,
+            r.error.as_deref().unwrap_or("")
+        );
+    }
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(Failure::Run(format!(
+            "{} of {} runs failed (listed above)",
+            failed.len(),
+            results.len()
+        )))
+    }
+}
+
+/// `drillcosim validate`.
+fn validate(scenario: &std::path::Path) -> Result<(), Failure> {
+    let plan = scenario::load(scenario).map_err(Failure::Input)?;
+    // Everything short of stepping: each FMU instantiated (its GUID checked by the
+    // binary), given its start values and initialised (its own parameter checks).
+    drillcosim::initialise_only(&plan)
+        .map_err(|e| Failure::Input(format!("{}: {e}", scenario.display())))?;
+    println!("{}: valid", scenario.display());
+    if !plan.description.is_empty() {
+        println!("  {}", plan.description);
+    }
+    let names: Vec<&str> = plan
+        .order
+        .iter()
+        .map(|&i| plan.instances[i].name.as_str())
+        .collect();
+    println!(
+        "  {} instances, {} connections, {} steps of {} s, {}; Gauss-Seidel order: {}",
+        plan.instances.len(),
+        plan.connections.len(),
+        plan.steps(),
+        plan.sim.step,
+        plan.sim.method,
+        names.join(" → ")
+    );
+    for c in &plan.connections {
+        println!("  {}", c.label);
+    }
+    for d in &plan.delays {
+        let how = match &d.kind {
+            drillcosim::coupling::DelayKind::Time(tau) => format!(
+                "fixed delay {} s",
+                d.field_text(drillcosim::coupling::DelayField::Time, *tau)
+            ),
+            drillcosim::coupling::DelayKind::Angle {
+                var, delta, rule, ..
+            } => match rule {
+                drillcosim::delay::Rule::Latest => format!(
+                    "latest time {} was {} rad behind",
+                    plan.variable_name(var.0, var.1),
+                    d.field_text(drillcosim::coupling::DelayField::Delta, *delta)
+                ),
+                drillcosim::delay::Rule::Extremum { max, .. } => format!(
+                    "{} over every earlier pass of {} at the same angle modulo {} rad",
+                    if *max { "maximum" } else { "minimum" },
+                    plan.variable_name(var.0, var.1),
+                    d.field_text(drillcosim::coupling::DelayField::Delta, *delta)
+                ),
+            },
+        };
+        println!("  {} ({how})", d.label);
+    }
+    for c in &plan.constraints {
+        println!("  {} (tolerance {})", c.label, c.tolerance);
+    }
+    println!(
+        "  {} variables recorded to {}",
+        plan.recorded.len(),
+        plan.output_file.display()
+    );
+    Ok(())
 }
 
 /// Most points one sweep may have (each writes its own CSV).

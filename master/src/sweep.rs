@@ -5,7 +5,7 @@
 //! Three ways to start each run, combinable:
 //! - **fixed** (the default): every point from the scenario's initial state;
 //! - **continuation** ([`Continuation`]): each point from the previous point's end state (the
-//!   continuous states, see [`crate::run_with_end_state`]), sweeping up, down or both, so
+//!   continuous states, see [`crate::Outcome::end_state`]), sweeping up, down or both, so
 //!   coexisting attractors and hysteresis show; a branch is a sequential chain of runs, the
 //!   branches run in parallel;
 //! - **ensembles** ([`Ensemble`]): `members` initial states per point (or per branch start):
@@ -284,11 +284,16 @@ pub fn run_sweep(
                         None => member_state(chain.member, k)?,
                     };
                     o.push(plan.override_start(parameter, values[k])?);
-                    let mut sim = plan.sim.clone();
+                    let mut sim = plan.sim;
                     if let Some(t) = timing {
                         (sim.step, sim.stop) = t.step_stop(sim.start, values[k]);
                     }
-                    crate::run_timed(plan, &sim, &o, &file, &mut |_| {}).map(|(_, end)| end)
+                    let options = crate::RunOptions {
+                        overrides: o,
+                        sim: Some(sim),
+                        profile: false,
+                    };
+                    crate::run(plan, &options, &file, &mut |_| {}).map(|r| r.end_state)
                 })();
                 let error = match result {
                     Ok(end) => {

@@ -215,7 +215,7 @@ fn a_failing_run_names_instance_variable_and_time_and_keeps_results() {
     let p = scenario(dir.path(), body);
     let plan = scenario::load(&p).unwrap();
     let out = dir.path().join("r.csv");
-    let e = err_of(drillcosim::run(&plan, &out, &mut |_| {}).map(|_| ()));
+    let e = err_of(drillcosim::run(&plan, &Default::default(), &out, &mut |_| {}).map(|_| ()));
     assert!(
         e.contains("bit:") && e.contains("omega = -inf") && e.contains("(step from t = "),
         "{e}"

@@ -4,11 +4,11 @@
 
 mod common;
 
-use drillcosim::algorithm::{run, Coupling, Elements};
-use drillcosim::recorder::Observer;
-use drillcosim::scenario::{
-    Algorithm, Constraint, Delay, DelayKind, Extrapolation, Iteration, Recorded, Simulation,
+use drillcosim::algorithm::{run, Wiring};
+use drillcosim::coupling::{
+    Constraint, Delay, DelayKind, Elements, Extrapolation, Method, Recorded, Simulation,
 };
+use drillcosim::recorder::Observer;
 use drillcosim::slave::{Slot, Unit};
 
 /// A saved (state, inputs, input slopes, time).
@@ -94,16 +94,13 @@ fn sim(stop: f64, step: f64, extrapolation: Extrapolation) -> Simulation {
         start: 0.0,
         stop,
         step,
-        algorithm: Algorithm::GaussSeidel,
         extrapolation,
-        iterations: 1,
-        tolerance: 1e-8,
-        iteration: Iteration::FixedPoint,
+        method: Method::GaussSeidel,
     }
 }
 
 fn go(units: &mut [Exact], e: &Elements, s: &Simulation) -> Vec<(f64, Vec<f64>)> {
-    let c = Coupling::new(units.len(), e);
+    let c = Wiring::new(units.len(), e);
     let mut rows = Rows(Vec::new());
     run(units, &c, s, 1, &mut rows, &mut |_| {}, &|i, vr| {
         format!("{i}.{vr}")
@@ -160,7 +157,12 @@ fn fixed_delay_error_iterated(h: f64, extrapolation: Extrapolation, iterations: 
         order: &[0],
     };
     let mut s = sim(5.0, h, extrapolation);
-    s.iterations = iterations;
+    if iterations > 1 {
+        s.method = Method::FixedPoint {
+            iterations,
+            tolerance: 1e-8,
+        };
+    }
     let rows = go(&mut units, &e, &s);
     rows.iter()
         .map(|(t, v)| (v[0] - common::method_of_steps(*t)).abs())
@@ -382,7 +384,7 @@ fn sine() -> Exact {
 /// (Gauss–Seidel, foh).
 fn gauss_seidel_foh_error(h: f64) -> f64 {
     let mut units = [sine(), integrator(0.0)];
-    let connections = [drillcosim::scenario::Connection {
+    let connections = [drillcosim::coupling::Connection {
         from: (0, 0),
         to: (1, 2),
         types: (

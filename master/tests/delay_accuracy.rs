@@ -45,7 +45,13 @@ fn run_error(dir: &Path, fmu: &Path, tau: &str, w: f64, h: f64, set: &[(&str, f6
         .map(|(name, x)| plan.override_start(name, *x).unwrap())
         .collect();
     let csv = dir.join("delay.csv");
-    drillcosim::run_with(&plan, &overrides, &csv, &mut |_| {}).unwrap();
+    drillcosim::run(
+        &plan,
+        &drillcosim::RunOptions::overriding(&overrides),
+        &csv,
+        &mut |_| {},
+    )
+    .unwrap();
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut rows = 0;
     let err = text
@@ -217,9 +223,14 @@ fn delay_field_errors_name_the_line() {
     let scen = dir.path().join("zero.toml");
     std::fs::write(&scen, text).unwrap();
     let plan = drillcosim::scenario::load(&scen).unwrap();
-    let err = drillcosim::run(&plan, &dir.path().join("zero.csv"), &mut |_| {})
-        .err()
-        .unwrap();
+    let err = drillcosim::run(
+        &plan,
+        &Default::default(),
+        &dir.path().join("zero.csv"),
+        &mut |_| {},
+    )
+    .err()
+    .unwrap();
     assert!(
         err.contains("time = \"m.w\" = 0 must be finite and > 0"),
         "{err}"
@@ -245,7 +256,13 @@ fn the_seed000_cutter_pitch_follows_set_bit_z() {
         let plan = drillcosim::scenario::load(&scen).unwrap();
         let set = plan.override_start("bit.z", 2.0).unwrap();
         let csv = dir.path().join("z.csv");
-        drillcosim::run_with(&plan, &[set], &csv, &mut |_| {}).unwrap();
+        drillcosim::run(
+            &plan,
+            &drillcosim::RunOptions::overriding(&[set]),
+            &csv,
+            &mut |_| {},
+        )
+        .unwrap();
         let series = drillcosim_analysis::csv_series::Series::read(&csv).unwrap();
         let h = series.values("bit.h").unwrap();
         let late: Vec<f64> = series

@@ -113,7 +113,9 @@ fn full_string_balances_and_couplings() {
     let path = short_scenario(dir.path());
     let plan = scenario::load(&path).unwrap();
     let csv = dir.path().join("full_string_short.csv");
-    let stats = drillcosim::run(&plan, &csv, &mut |_| {}).unwrap();
+    let stats = drillcosim::run(&plan, &Default::default(), &csv, &mut |_| {})
+        .unwrap()
+        .stats;
     assert_eq!(stats.constraint_unconverged, 0, "{stats:?}");
     assert_eq!(stats.delay_truncated, 0, "{stats:?}");
 

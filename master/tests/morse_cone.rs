@@ -5,7 +5,7 @@
 mod common;
 
 use common::dist_fmu;
-use drillcosim::algorithm::{run, Coupling};
+use drillcosim::algorithm::{run, Wiring};
 use drillcosim::recorder::Observer;
 use drillcosim::scenario;
 use drillcosim::slave::{AnySlave, Slot, Unit};
@@ -60,7 +60,7 @@ fn run_plan<U: Unit>(plan: &scenario::Plan, wrap: impl Fn(AnySlave) -> U) -> Vec
             wrap(s)
         })
         .collect();
-    let c = Coupling::new(units.len(), &plan.elements());
+    let c = Wiring::new(units.len(), &plan.elements());
     let mut rows = Rows(Vec::new());
     run(
         &mut units,
@@ -78,7 +78,7 @@ fn run_plan<U: Unit>(plan: &scenario::Plan, wrap: impl Fn(AnySlave) -> U) -> Vec
 fn rows_of(path: &Path) -> Vec<Vec<f64>> {
     let plan = scenario::load(path).unwrap();
     let out = path.with_extension("csv");
-    drillcosim::run(&plan, &out, &mut |_| {}).unwrap();
+    drillcosim::run(&plan, &Default::default(), &out, &mut |_| {}).unwrap();
     let text = std::fs::read_to_string(&out).unwrap();
     text.lines()
         .skip(1)
@@ -207,7 +207,13 @@ fn a_parameter_in_the_constraint_follows_set() {
         let plan = scenario::load(&p).unwrap();
         let set = plan.override_start("tool.d", 0.01).unwrap();
         let out = dir.path().join("d.csv");
-        drillcosim::run_with(&plan, &[set], &out, &mut |_| {}).unwrap();
+        drillcosim::run(
+            &plan,
+            &drillcosim::RunOptions::overriding(&[set]),
+            &out,
+            &mut |_| {},
+        )
+        .unwrap();
         let text = std::fs::read_to_string(&out).unwrap();
         let rows: Vec<Vec<f64>> = text
             .lines()

@@ -38,7 +38,7 @@ fn seed000_stick_slip_cycle_frequency_and_loading_band() {
     std::fs::write(&scen, text).unwrap();
     let plan = drillcosim::scenario::load(&scen).unwrap();
     let csv = dir.path().join("seed000.csv");
-    drillcosim::run_with(&plan, &[], &csv, &mut |_| {}).unwrap();
+    drillcosim::run(&plan, &drillcosim::RunOptions::default(), &csv, &mut |_| {}).unwrap();
 
     let series = Series::read(&csv).unwrap();
     let t = series.time.clone();

@@ -30,7 +30,13 @@ fn omega_21_is_period_2_with_the_documented_amplitude() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("seed001_omega21.csv");
     let o = plan.override_start("pipe.omega", omega).unwrap();
-    drillcosim::run_with(&plan, &[o], &csv, &mut |_| {}).unwrap();
+    drillcosim::run(
+        &plan,
+        &drillcosim::RunOptions::overriding(&[o]),
+        &csv,
+        &mut |_| {},
+    )
+    .unwrap();
 
     let s = Series::read(&csv).unwrap();
     let (t, x, y) = (
@@ -83,7 +89,7 @@ fn identified_point_omega_21_is_period_2() {
     plan.sim.stop = 200.0 * period;
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("seed001_identified.csv");
-    drillcosim::run_with(&plan, &[], &csv, &mut |_| {}).unwrap();
+    drillcosim::run(&plan, &drillcosim::RunOptions::default(), &csv, &mut |_| {}).unwrap();
     let s = Series::read(&csv).unwrap();
     let x = s.values("pipe.eta_050").unwrap();
     // Rows 0..=200 are the forcing phases 0; the last 100 are the attractor.

@@ -33,7 +33,13 @@ fn run(name: &str, stop: f64, overrides: &[(&str, f64)], dir: &Path) -> Series {
         .map(|(k, v)| plan.override_start(k, *v).unwrap())
         .collect();
     let csv = dir.join(name.replace(".toml", ".csv"));
-    drillcosim::run_with(&plan, &o, &csv, &mut |_| {}).unwrap();
+    drillcosim::run(
+        &plan,
+        &drillcosim::RunOptions::overriding(&o),
+        &csv,
+        &mut |_| {},
+    )
+    .unwrap();
     Series::read(&csv).unwrap()
 }
 

@@ -23,7 +23,13 @@ fn parallel_sweep_points_equal_single_runs() {
         assert!(r.error.is_none(), "{:?}", r.error);
         let single = dir.path().join(format!("single_{}.csv", r.index));
         let o = plan.override_start("chain.T_drive", r.value).unwrap();
-        drillcosim::run_with(&plan, &[o], &single, &mut |_| {}).unwrap();
+        drillcosim::run(
+            &plan,
+            &drillcosim::RunOptions::overriding(&[o]),
+            &single,
+            &mut |_| {},
+        )
+        .unwrap();
         assert_eq!(
             std::fs::read(&r.file).unwrap(),
             std::fs::read(&single).unwrap(),

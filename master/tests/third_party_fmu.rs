@@ -130,7 +130,9 @@ fn read_csv(path: &Path) -> Table {
 
 fn run_drillcosim(scenario: &Path, out: &Path) -> Stats {
     let plan = drillcosim::scenario::load(scenario).unwrap();
-    drillcosim::run(&plan, out, &mut |_| {}).unwrap()
+    drillcosim::run(&plan, &Default::default(), out, &mut |_| {})
+        .unwrap()
+        .stats
 }
 
 fn spawn_pymaster(scenario: &Path, out: &Path) -> Child {

@@ -111,7 +111,7 @@ impl Setup {
             bit.delay_source = DelaySource::ProfileAngle;
             // The master's rule decides which past pass is the surface.
             for d in &plan.delays {
-                if let drillcosim::scenario::DelayKind::Angle { rule, .. } = d.kind {
+                if let drillcosim::coupling::DelayKind::Angle { rule, .. } = d.kind {
                     bit.depth_rule = match rule {
                         drillcosim::delay::Rule::Latest => bit_rock::DepthRule::Latest,
                         drillcosim::delay::Rule::Extremum { max: true, .. } => {
@@ -390,7 +390,7 @@ pub fn cosimulate(
         ));
     }
     plan.every = every as usize;
-    drillcosim::run(plan, out, &mut |_| {})?;
+    drillcosim::run(plan, &Default::default(), out, &mut |_| {})?;
     Table::read_csv(out)
 }
 

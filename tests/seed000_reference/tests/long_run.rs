@@ -87,7 +87,7 @@ fn run_with(
     let scen = dir.join(format!("{}_{step}.toml", name.trim_end_matches(".toml")));
     std::fs::write(&scen, text).unwrap();
     let plan = drillcosim::scenario::load(&scen).unwrap();
-    drillcosim::run(&plan, &csv, &mut |_| {}).unwrap();
+    drillcosim::run(&plan, &Default::default(), &csv, &mut |_| {}).unwrap();
     Table::read_csv(&csv).unwrap()
 }
 

@@ -2,7 +2,7 @@
 //! dampers of ~4e7 N·s/m on a ~510 kg effective mass): explicit coupling is unstable above
 //! h ≈ 3e-5 s, Newton coupling of the bit loads resolves them at 1 ms.
 
-use drillcosim::scenario::{Algorithm, Iteration};
+use drillcosim::coupling::Method;
 use seed000_reference::{cosimulate, error, set_start, solve, Options, Setup, KINEMATICS};
 use std::path::Path;
 
@@ -28,14 +28,14 @@ fn explicit_and_newton_errors(scenario: &str, tag: &str) -> (f64, f64) {
         .unwrap();
     let dir = tmp.path();
 
-    plan.sim.algorithm = Algorithm::GaussSeidel;
+    plan.sim.method = Method::GaussSeidel;
     let explicit = cosimulate(&mut plan, h, stop, dt_out, &dir.join("gs.csv")).unwrap();
     let e_explicit = error(&explicit, &reference, &KINEMATICS).unwrap();
 
-    plan.sim.algorithm = Algorithm::Jacobi;
-    plan.sim.iterations = 20;
-    plan.sim.iteration = Iteration::Newton;
-    plan.sim.tolerance = 1e-9;
+    plan.sim.method = Method::Newton {
+        iterations: 20,
+        tolerance: 1e-9,
+    };
     let newton = cosimulate(&mut plan, h, stop, dt_out, &dir.join("newton.csv")).unwrap();
     (e_explicit, error(&newton, &reference, &KINEMATICS).unwrap())
 }
