@@ -237,9 +237,18 @@ fn profile_and_set_combine() {
             String::from_utf8_lossy(&r.stdout).to_string(),
         )
     };
-    let (plain, _) = run(&[], "plain.csv");
-    let (profiled, json) = run(&["--profile"], "profiled.csv");
+    let (state_plain, state_profiled) = (dir.path().join("a.txt"), dir.path().join("b.txt"));
+    let arg = |p: &Path| p.to_str().unwrap().to_string();
+    let (plain, _) = run(&["--save-state", &arg(&state_plain)], "plain.csv");
+    let (profiled, json) = run(
+        &["--profile", "--save-state", &arg(&state_profiled)],
+        "profiled.csv",
+    );
     assert_eq!(plain, profiled);
+    // --save-state works in a profiled run too (it was refused), with the same end state.
+    let state = std::fs::read_to_string(&state_plain).unwrap();
+    assert!(!state.is_empty());
+    assert_eq!(state, std::fs::read_to_string(&state_profiled).unwrap());
     assert!(json.contains("\"steps\""), "{json}");
     // a = w t with w = 3 by --set: 3 at t = 1 s.
     let last = plain.lines().last().unwrap();
