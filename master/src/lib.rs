@@ -13,11 +13,9 @@ pub mod fmi3;
 pub mod fmu_file;
 pub mod interrupt;
 pub mod model_description;
-pub mod model_description3;
 pub mod recorder;
 pub mod scenario;
 pub mod slave;
-pub mod slave3;
 pub mod sweep;
 pub mod toml_lines;
 

@@ -1,5 +1,5 @@
 //! Typed modelDescription.xml (the parts an importer needs), parsed with serde + quick-xml: FMI
-//! 2.0 here, FMI 3.0 in [`crate::model_description3`], both into this version-neutral shape.
+//! 2.0 here, FMI 3.0 in [`crate::fmi3::model_description`], both into this version-neutral shape.
 //! Errors name the file and what is wrong.
 
 use serde::Deserialize;
@@ -86,7 +86,7 @@ pub struct ScalarVariable {
     pub enumeration: Option<TypeAttrs>,
     /// FMI 3.0: the array variable (its own value reference) and the element (row-major,
     /// 0-based) this scalar is; `None` for a scalar variable. `value_reference` is then the
-    /// master's own reference for the element (see [`crate::model_description3`]).
+    /// master's own reference for the element (see [`crate::fmi3::model_description`]).
     #[serde(skip)]
     pub element: Option<(u32, usize)>,
 }
@@ -200,7 +200,7 @@ impl ModelDescription {
             .map_err(|e| format!("{origin}: invalid modelDescription.xml: {e}"))?;
         let md = match version.fmi_version.as_str() {
             "2.0" => Self::parse2(xml, origin)?,
-            v if v.starts_with("3.") => crate::model_description3::parse(xml, origin)?,
+            v if v.starts_with("3.") => crate::fmi3::model_description::parse(xml, origin)?,
             v => {
                 return Err(format!(
                     "{origin}: fmiVersion=\"{v}\" is not supported (FMI 2.0 and 3.0)"

@@ -2,6 +2,8 @@
 //! collects the FMU's messages. The table is raw on purpose: the conformance tests drive illegal
 //! call sequences through it; the master's safe wrapper sits on top.
 
+pub mod slave;
+
 use fmu_runtime::abi::*;
 use std::ffi::{c_char, CStr};
 use std::sync::Mutex;

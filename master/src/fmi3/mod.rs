@@ -2,6 +2,9 @@
 //! the log callback. Raw on purpose, like the FMI 2.0 table: the conformance tests drive illegal
 //! call sequences through it; the master's safe wrapper sits on top.
 
+pub mod model_description;
+pub mod slave;
+
 use crate::fmi2::{text, LogMessage, LogSink};
 use fmu_runtime::abi3::*;
 use std::ffi::c_char;

@@ -1,8 +1,8 @@
 //! A safe FMI 3.0 Co-Simulation instance over the raw [`Api`](crate::fmi3::Api), the FMI 3.0
-//! counterpart of [`crate::slave::Slave`]: the same checks and messages, the same [`Unit`].
+//! counterpart of [`crate::fmi2::slave::Slave`]: the same checks and messages, the same [`Unit`].
 //!
 //! Arrays: the master addresses each element by a reference of its own
-//! ([`crate::model_description3`]); this unit reads and writes whole arrays and keeps the last
+//! ([`crate::fmi3::model_description`]); this unit reads and writes whole arrays and keeps the last
 //! value written to every element of a settable array, so that setting one element sends the
 //! others unchanged.
 
