@@ -17,6 +17,7 @@ pub mod recorder;
 pub mod scenario;
 pub mod slave;
 pub mod slave3;
+pub mod ssp;
 pub mod sweep;
 pub mod toml_lines;
 

@@ -107,6 +107,14 @@ enum Command {
     },
     /// Check a scenario against its FMUs without running it.
     Validate { scenario: PathBuf },
+    /// Write a scenario (TOML) as an SSP 1.0 package: the FMUs, their start values as .ssv,
+    /// and the master-only settings as an annotation other tools ignore.
+    Export {
+        scenario: PathBuf,
+        /// The .ssp to write.
+        #[arg(long, short)]
+        out: PathBuf,
+    },
     /// Show an FMU's variables, units and capabilities.
     Info { fmu: PathBuf },
 }
@@ -155,7 +163,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
             stop,
             step,
         } => {
-            let mut plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            // A scenario TOML, or an SSP package (.ssp, .ssd) by its extension.
+            let mut plan =
+                drillcosim::ssp::load_scenario(&scenario, step).map_err(Failure::Input)?;
             if let Some(x) = stop {
                 plan.sim.stop = x;
             }
@@ -323,7 +333,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 periods,
                 steps_per_period,
             });
-            let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            let plan = drillcosim::ssp::load_scenario(&scenario, None).map_err(Failure::Input)?;
             let ensemble = drillcosim::sweep::Ensemble {
                 members: ensemble.max(1),
                 ranges: perturb
@@ -413,7 +423,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
         Command::Analyze { what } => drillcosim::analyze::run(what).map_err(Failure::Input),
         Command::Validate { scenario } => {
-            let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+            let plan = drillcosim::ssp::load_scenario(&scenario, None).map_err(Failure::Input)?;
             // Everything short of stepping: each FMU instantiated (its GUID checked by the
             // binary), given its start values and initialised (its own parameter checks).
             drillcosim::initialise_only(&plan)
@@ -471,6 +481,11 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 plan.recorded.len(),
                 plan.output_file.display()
             );
+            Ok(())
+        }
+        Command::Export { scenario, out } => {
+            drillcosim::ssp::export(&scenario, &out).map_err(Failure::Input)?;
+            eprintln!("{}: wrote {}", scenario.display(), out.display());
             Ok(())
         }
         Command::Info { fmu } => {

@@ -514,6 +514,9 @@ pub const MAX_ITERATIONS: usize = 1000;
 struct Ctx<'a> {
     path: &'a Path,
     lines: crate::toml_lines::TomlLines,
+    /// Messages cite lines of the text (false for a text generated from another format, whose
+    /// lines the user never saw).
+    cite: bool,
 }
 
 impl Ctx<'_> {
@@ -523,7 +526,7 @@ impl Ctx<'_> {
     fn err(&self, at: &str, msg: impl std::fmt::Display) -> String {
         let mut p = at;
         loop {
-            if let Some(l) = self.lines.key(p) {
+            if let Some(l) = self.lines.key(p).filter(|_| self.cite) {
                 return format!("{}:{l}: {msg}", self.path.display());
             }
             match p.rsplit_once('.') {
@@ -538,12 +541,19 @@ impl Ctx<'_> {
 pub fn load(path: &Path) -> Result<Plan, String> {
     crate::fmu_file::check_regular_file(path)?;
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let file: File = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    load_from(&text, path, path.parent().unwrap_or(Path::new(".")), true)
+}
+
+/// Resolves scenario `text` that does not come from a TOML file of its own (an SSP package,
+/// [`crate::ssp`]): `path` names it in messages (with the text's lines if `cite_lines`) and
+/// gives the default output name; relative paths are relative to `base`.
+pub fn load_from(text: &str, path: &Path, base: &Path, cite_lines: bool) -> Result<Plan, String> {
+    let file: File = toml::from_str(text).map_err(|e| format!("{}: {e}", path.display()))?;
     let ctx = Ctx {
         path,
-        lines: crate::toml_lines::TomlLines::new(&text),
+        lines: crate::toml_lines::TomlLines::new(text),
+        cite: cite_lines,
     };
-    let base = path.parent().unwrap_or(Path::new("."));
     check_simulation(&ctx, &file.simulation)?;
 
     let mut instances = Vec::new();
@@ -1325,6 +1335,7 @@ mod tests {
         let ctx = Ctx {
             path: Path::new("s.toml"),
             lines: crate::toml_lines::TomlLines::new(text),
+            cite: true,
         };
         assert_eq!(ctx.err("connections.0", "bad"), "s.toml:4: bad");
         assert_eq!(ctx.err("output.every", "bad"), "s.toml:5: bad");

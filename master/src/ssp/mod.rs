@@ -1,0 +1,58 @@
+//! SSP 1.0 (System Structure and Parameterization, Modelica Association): `drillcosim run
+//! system.ssp` reads a package into the scenario form ([`read`]), `drillcosim export` writes
+//! one ([`write`]). See the SSP section of `scenarios/README.md`.
+//!
+//! Master-only settings (communication step, algorithm, delays, constraints, output) travel
+//! as an `ssc:Annotation` of type [`ANNOTATION_TYPE`] on the SystemStructureDescription:
+//! one element holding scenario TOML with only the keys [`ANNOTATION_KEYS`]. Other tools ignore
+//! it (the standard lets them); this master reads it back through the same scenario loader.
+
+pub mod read;
+pub mod write;
+pub mod xml;
+
+use crate::scenario::{self, Plan};
+use std::path::Path;
+
+/// The `type` of our annotation (reverse domain name notation, as SSP 1.0 asks).
+pub const ANNOTATION_TYPE: &str = "com.drillcosim.scenario";
+/// Namespace of the element inside it.
+pub const ANNOTATION_NS: &str = "https://drillcosim.invalid/ssp/scenario/1";
+/// Scenario keys the annotation may hold: what the SSD cannot say. `simulation` without
+/// `start`/`stop` (ssd:DefaultExperiment), `output` without `file`.
+pub const ANNOTATION_KEYS: &[&str] =
+    &["simulation", "delay", "constraint", "constraints", "output"];
+
+/// An `.ssp` package or a bare `.ssd` file (by extension).
+pub fn is_ssp(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("ssp") || e.eq_ignore_ascii_case("ssd"))
+}
+
+/// Reads an SSP package (or a bare .ssd next to its resources) into a plan. `step` is the
+/// communication step to use when the SSP names none (`run --step`); otherwise the
+/// annotation's, else the smallest DefaultExperiment stepSize of the FMUs.
+pub fn load(path: &Path, step: Option<f64>) -> Result<Plan, String> {
+    let (text, _unpacked) = read::to_toml(path, step)?;
+    // The FMUs are unpacked again by the loader into their own directories: `_unpacked` may go.
+    scenario::load_from(&text, path, path.parent().unwrap_or(Path::new(".")), false)
+}
+
+/// A scenario file of either kind: SSP by extension, else TOML.
+pub fn load_scenario(path: &Path, step: Option<f64>) -> Result<Plan, String> {
+    if is_ssp(path) {
+        load(path, step)
+    } else {
+        scenario::load(path)
+    }
+}
+
+/// Writes `scenario` (TOML) as the SSP package `out`.
+pub fn export(scenario: &Path, out: &Path) -> Result<(), String> {
+    write::export(scenario, out)
+}
+
+/// The scenario TOML an SSP reads as (for `drillcosim export --toml`-like inspection and tests).
+pub fn to_scenario_text(path: &Path, step: Option<f64>) -> Result<String, String> {
+    read::to_toml(path, step).map(|(t, _)| t)
+}
