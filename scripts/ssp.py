@@ -3,10 +3,13 @@
 
     .venv/bin/python scripts/ssp.py SCENARIO.toml --ssp OUT.ssp --out OUT.csv
 
-The package holds `SystemStructure.ssd` (one ssd:Component per FMU instance with its
-connectors, the connections, a LinearTransformation where the scenario has a gain/offset, and
-per component an ssd:ParameterBinding to `resources/<instance>.ssv`, an SSV parameter set with
-the scenario's start values under the FMU's variable names) and the FMUs in `resources/`.
+The package is written by `drillcosim export` (target/release/drillcosim, or $DRILLCOSIM; see
+the SSP section of scenarios/README.md): `SystemStructure.ssd` with one ssd:Component per FMU
+instance (connectors: the connected inputs and outputs and the recorded outputs), the
+connections (an ssc:LinearTransformation where the scenario has a gain/offset), per component an
+ssd:ParameterBinding to `resources/<instance>.ssv` with the scenario's start values, the FMUs
+in `resources/`, and the master-only settings as the com.drillcosim.scenario annotation, which
+fmpy ignores.
 
 fmpy 0.3.32's SSP master (`fmpy.ssp.simulation.simulate_ssp`), as read from its source, is a
 different algorithm from drillcosim's (scenarios/README.md); this script runs it unchanged:
@@ -44,148 +47,29 @@ from __future__ import annotations
 
 import argparse
 import csv
+import os
 import pathlib
+import subprocess
 import sys
-import zipfile
-from xml.sax.saxutils import quoteattr
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from pymaster import Scenario, ScenarioError, Variable, load_scenario  # noqa: E402
+from pymaster import Scenario, ScenarioError, load_scenario  # noqa: E402
 
-NS = {
-    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
-}
-
-
-def _type_element(prefix: str, var: Variable) -> str:
-    unit = f" unit={quoteattr(var.unit)}" if var.unit and var.type == "Real" else ""
-    return f"<{prefix}:{var.type}{unit}/>"
-
-
-def _connectors(sc: Scenario) -> list[list[tuple[Variable, str]]]:
-    """Connectors of each instance: connected inputs, connected and recorded outputs."""
-    per: list[dict[int, tuple[Variable, str]]] = [{} for _ in sc.instances]
-    for c in sc.connections:
-        per[c.src].setdefault(c.src_var.vr, (c.src_var, "output"))
-        per[c.dst].setdefault(c.dst_var.vr, (c.dst_var, "input"))
-    for i, v in sc.recorded:
-        if v.causality == "output":
-            per[i].setdefault(v.vr, (v, "output"))
-    return [list(d.values()) for d in per]
-
-
-def _ssv(name: str, starts: list[tuple[Variable, object]]) -> str:
-    lines = [
-        '<?xml version="1.0" encoding="UTF-8"?>',
-        f'<ssv:ParameterSet xmlns:ssv="{NS["ssv"]}" version="1.0" name={quoteattr(name)}>',
-        "  <ssv:Parameters>",
-    ]
-    for var, value in starts:
-        if var.type == "Real":
-            body = f"<ssv:Real value={quoteattr(repr(float(value)))}{' unit=' + quoteattr(var.unit) if var.unit else ''}/>"
-        elif var.type in ("Integer", "Enumeration"):
-            body = f'<ssv:Integer value="{int(value)}"/>'
-        elif var.type == "Boolean":
-            body = f'<ssv:Boolean value="{"true" if value else "false"}"/>'
-        else:
-            body = f"<ssv:String value={quoteattr(str(value))}/>"
-        lines.append(f"    <ssv:Parameter name={quoteattr(var.name)}>{body}</ssv:Parameter>")
-    lines += ["  </ssv:Parameters>", "</ssv:ParameterSet>", ""]
-    return "\n".join(lines)
-
-
-def _units(sc: Scenario, connectors) -> str:
-    used = {v.unit for cs in connectors for v, _ in cs if v.unit and v.type == "Real"}
-    used |= {v.unit for s in sc.instances for v, _ in s.starts if v.unit and v.type == "Real"}
-    defs = {}
-    for s in sc.instances:
-        for u in s.model_description.unitDefinitions:
-            if u.name in used and u.name not in defs:
-                b = u.baseUnit
-                attrs = ""
-                if b is not None:
-                    for k in ("kg", "m", "s", "A", "K", "mol", "cd", "rad"):
-                        if getattr(b, k):
-                            attrs += f' {k}="{getattr(b, k)}"'
-                    if b.factor != 1.0:
-                        attrs += f' factor="{b.factor!r}"'
-                    if b.offset != 0.0:
-                        attrs += f' offset="{b.offset!r}"'
-                defs[u.name] = f"    <ssc:Unit name={quoteattr(u.name)}><ssc:BaseUnit{attrs}/></ssc:Unit>"
-    if not defs:
-        return ""
-    return "  <ssd:Units>\n" + "\n".join(defs[k] for k in sorted(defs)) + "\n  </ssd:Units>\n"
-
-
-def system_structure(sc: Scenario) -> str:
-    """The SystemStructure.ssd of the scenario."""
-    connectors = _connectors(sc)
-    name = sc.file.stem
-    out = [
-        '<?xml version="1.0" encoding="UTF-8"?>',
-        f'<ssd:SystemStructureDescription xmlns:ssc="{NS["ssc"]}" xmlns:ssd="{NS["ssd"]}"'
-        f' xmlns:ssv="{NS["ssv"]}" version="1.0" name={quoteattr(name)}>',
-        f"  <ssd:System name={quoteattr(name)} description={quoteattr(sc.description)}>",
-        "    <ssd:Elements>",
-    ]
-    for s, cs in zip(sc.instances, connectors):
-        out.append(
-            f'      <ssd:Component name={quoteattr(s.name)} type="application/x-fmu-sharedlibrary"'
-            f' source={quoteattr("resources/" + s.path.name)} implementation="CoSimulation">'
-        )
-        if cs:
-            out.append("        <ssd:Connectors>")
-            for v, kind in cs:
-                out.append(f"          <ssd:Connector name={quoteattr(v.name)} kind=\"{kind}\">"
-                           f"{_type_element('ssc', v)}</ssd:Connector>")
-            out.append("        </ssd:Connectors>")
-        if s.starts:
-            out += [
-                "        <ssd:ParameterBindings>",
-                f'          <ssd:ParameterBinding type="application/x-ssp-parameter-set"'
-                f' source={quoteattr("resources/" + s.name + ".ssv")}/>',
-                "        </ssd:ParameterBindings>",
-            ]
-        out.append("      </ssd:Component>")
-    out.append("    </ssd:Elements>")
-    if sc.connections:
-        out.append("    <ssd:Connections>")
-        for c in sc.connections:
-            attrs = (f"startElement={quoteattr(sc.instances[c.src].name)} startConnector={quoteattr(c.src_var.name)}"
-                     f" endElement={quoteattr(sc.instances[c.dst].name)} endConnector={quoteattr(c.dst_var.name)}")
-            if c.gain == 1.0 and c.offset == 0.0:
-                out.append(f"      <ssd:Connection {attrs}/>")
-            else:
-                out.append(f"      <ssd:Connection {attrs}>"
-                           f'<ssc:LinearTransformation factor="{c.gain!r}" offset="{c.offset!r}"/>'
-                           "</ssd:Connection>")
-        out.append("    </ssd:Connections>")
-    out.append("  </ssd:System>")
-    units = _units(sc, connectors)
-    if units:
-        out.append(units.rstrip("\n"))
-    out.append(f'  <ssd:DefaultExperiment startTime="{sc.start!r}" stopTime="{sc.stop!r}"/>')
-    out += ["</ssd:SystemStructureDescription>", ""]
-    return "\n".join(out)
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+DRILLCOSIM = pathlib.Path(os.environ.get("DRILLCOSIM", ROOT / "target" / "release" / "drillcosim"))
 
 
 def write_ssp(sc: Scenario, path: pathlib.Path) -> None:
-    """Write the .ssp (a zip): SystemStructure.ssd, resources/<Model>.fmu, resources/<inst>.ssv."""
+    """Write the .ssp with `drillcosim export` (the one SSP writer of the project)."""
+    if not DRILLCOSIM.is_file():
+        raise ScenarioError(
+            f"{DRILLCOSIM} does not exist: build it (cargo build --release -p drillcosim) or set DRILLCOSIM"
+        )
     path.parent.mkdir(parents=True, exist_ok=True)
-    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", system_structure(sc))
-        written = set()
-        for s in sc.instances:
-            if s.path.name not in written:
-                prev = next((o for o in sc.instances if o.path.name == s.path.name and o.path != s.path), None)
-                if prev is not None:
-                    raise ScenarioError(f"{sc.file}: two different FMUs named {s.path.name} ({prev.path}, {s.path})")
-                z.write(s.path, "resources/" + s.path.name, compress_type=zipfile.ZIP_STORED)
-                written.add(s.path.name)
-            if s.starts:
-                z.writestr(f"resources/{s.name}.ssv", _ssv(s.name, s.starts))
+    p = subprocess.run([str(DRILLCOSIM), "export", str(sc.file), "-o", str(path)],
+                       capture_output=True, text=True, timeout=120)
+    if p.returncode != 0:
+        raise ScenarioError(f"{sc.file}: drillcosim export failed: {p.stderr.strip()}")
 
 
 def _check_runnable(sc: Scenario) -> None:
