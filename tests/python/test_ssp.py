@@ -130,3 +130,28 @@ def test_annotation_is_schema_valid_and_ignored_by_fmpy(tmp_path):
     ssd = read_ssd(str(package))  # validates against the schema
     assert [c.name for c in find_components(ssd.system)] == ["tool", "bit"]
     assert len(ssd.system.connections) == 6
+
+
+@pytest.mark.parametrize("fixture", ["handwritten", "rpm"])
+def test_hand_written_fixtures_are_valid_ssp(tmp_path, fixture):
+    """The hand-written SSDs of master/tests/ssp (run by master/tests/ssp.rs) validate against
+    the SSP 1.0 schema that fmpy ships, and fmpy reads the same components, connections and
+    parameter values from them."""
+    import zipfile
+
+    src = ROOT / "master" / "tests" / "ssp" / fixture
+    package = tmp_path / f"{fixture}.ssp"
+    with zipfile.ZipFile(package, "w") as z:
+        z.write(src / "SystemStructure.ssd", "SystemStructure.ssd")
+        for f in (src / "resources").glob("*") if (src / "resources").is_dir() else []:
+            z.write(f, f"resources/{f.name}")
+    ssd = read_ssd(str(package))  # validates against the schema
+    comps = {c.name: c for c in find_components(ssd.system)}
+    if fixture == "handwritten":
+        assert list(comps) == ["chain", "bit"]
+        inline = {p.name: p.value for p in comps["bit"].parameterBindings[0].parameterValues[0].parameters}
+        assert inline == {"law": "1", "kinematics": "0", "F_w": "120"}
+        assert len(ssd.system.connections) == 3
+    else:
+        assert list(comps) == ["chain", "load"]
+        assert {u.name for u in ssd.units} == {"N.m", "rad/s", "rpm"}

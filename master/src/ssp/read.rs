@@ -528,20 +528,24 @@ pub(super) fn to_toml(
         Some("1.0") => {}
         v => {
             return Err(format!(
-                "{}: ssd:SystemStructureDescription version {v:?}: this master reads SSP 1.0",
-                pkg.at(&root)
+                "{}: ssd:SystemStructureDescription version \"{}\": this master reads SSP 1.0",
+                pkg.at(&root),
+                v.unwrap_or("")
             ))
         }
     }
+    // Units first: the parameter sets inside ssd:System convert with them.
     let mut units = Vec::new();
+    for c in root.children.iter().filter(|c| c.is(SSD, "Units")) {
+        read_units(&pkg, c, &mut units)?;
+    }
     let mut system = None;
     let mut experiment = None;
     let mut annotation: Option<&Element> = None;
     for c in &root.children {
         match (c.ns.as_str(), c.local.as_str()) {
             (SSD, "System") => system = Some(c),
-            (SSD, "Units") => read_units(&pkg, c, &mut units)?,
-            (SSD, "Enumerations") => {}
+            (SSD, "Units" | "Enumerations") => {}
             (SSD, "DefaultExperiment") => experiment = Some(c),
             (SSD, "Annotations") => {
                 for a in &c.children {
