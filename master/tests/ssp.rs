@@ -156,18 +156,26 @@ fn a_hand_written_ssp_runs_as_its_toml_twin() {
     let b = run(&twin, &dir.path().join("toml.csv"));
     assert!(a == b, "hand-written SSP and its TOML twin differ");
 
-    // The same SSD as a bare .ssd next to its resources.
+    // The same SSD as a bare .ssd, its FMUs in a folder beside its own (`..`, as libcosim's
+    // example SSDs name theirs).
     let bare = dir.path().join("bare");
-    std::fs::create_dir_all(bare.join("resources")).unwrap();
-    std::fs::write(bare.join("system.ssd"), handwritten_ssd()).unwrap();
+    std::fs::create_dir_all(bare.join("sys/resources")).unwrap();
+    std::fs::create_dir_all(bare.join("fmus")).unwrap();
+    let ssd = handwritten_ssd()
+        .replace("resources/TorsionChain.fmu", "../fmus/TorsionChain.fmu")
+        .replace("resources/BitRock.fmu", "./../fmus/BitRock.fmu");
+    std::fs::write(bare.join("sys/system.ssd"), ssd).unwrap();
     for (to, from) in [
-        ("chain.ssv", fixture("handwritten/resources/chain.ssv")),
-        ("TorsionChain.fmu", dist_fmu("TorsionChain.fmu")),
-        ("BitRock.fmu", dist_fmu("BitRock.fmu")),
+        (
+            "sys/resources/chain.ssv",
+            fixture("handwritten/resources/chain.ssv"),
+        ),
+        ("fmus/TorsionChain.fmu", dist_fmu("TorsionChain.fmu")),
+        ("fmus/BitRock.fmu", dist_fmu("BitRock.fmu")),
     ] {
-        std::fs::copy(from, bare.join("resources").join(to)).unwrap();
+        std::fs::copy(from, bare.join(to)).unwrap();
     }
-    let plan = drillcosim::ssp::load(&bare.join("system.ssd"), None).unwrap();
+    let plan = drillcosim::ssp::load(&bare.join("sys/system.ssd"), None).unwrap();
     assert!(run(&plan, &dir.path().join("bare.csv")) == b);
 
     // --step wins over the FMUs' default.
@@ -395,6 +403,19 @@ fn wrong_systems_are_refused_with_what_is_wrong() {
             "missing fmu",
             variant("resources/BitRock.fmu", "resources/Bit.fmu"),
             "the package has no file \"resources/Bit.fmu\"",
+        ),
+        (
+            "parent path",
+            variant("resources/BitRock.fmu", "../BitRock.fmu"),
+            "\"../BitRock.fmu\": `..` would leave the package",
+        ),
+        (
+            "annotation field",
+            variant(
+                "  <Annotations>\n    <c:Annotation type=\"org.example.tool\">",
+                "  <Annotations>\n    <c:Annotation type=\"com.drillcosim.scenario\"><s>\n[[delay]]\nfrom = \"chain.omega\"\nto = \"bit.omega\"\ntime = 0.1\nlag = 2\n</s></c:Annotation>\n    <c:Annotation type=\"org.example.tool\">",
+            ),
+            "SystemStructure.ssd:84: in the com.drillcosim.scenario annotation, at `lag = 2`: unknown field `lag`",
         ),
         (
             "no stop",

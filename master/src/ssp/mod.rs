@@ -33,9 +33,47 @@ pub fn is_ssp(path: &Path) -> bool {
 /// communication step to use when the SSP names none (`run --step`); otherwise the
 /// annotation's, else the smallest DefaultExperiment stepSize of the FMUs.
 pub fn load(path: &Path, step: Option<f64>) -> Result<Plan, String> {
-    let (text, _unpacked) = read::to_toml(path, step)?;
-    // The FMUs are unpacked again by the loader into their own directories: `_unpacked` may go.
-    scenario::load_from(&text, path, path.parent().unwrap_or(Path::new(".")), false)
+    let read = read::to_toml(path, step)?;
+    // The loader unpacks the FMUs again into their own directories: `read` may go after it.
+    scenario::load_from(
+        &read.text,
+        path,
+        path.parent().unwrap_or(Path::new(".")),
+        false,
+    )
+    .map_err(|e| annotation_error(e, path, read.annotation.as_deref()))
+}
+
+/// A TOML error of the scenario text (lines the user never saw) comes from the annotation's
+/// TOML (the rest is generated): named there, with the offending line's text.
+fn annotation_error(e: String, path: &Path, at: Option<&str>) -> String {
+    let prefix = format!("{}: ", path.display());
+    let (Some(rest), Some(at)) = (e.strip_prefix(&prefix), at) else {
+        return e;
+    };
+    if !rest.starts_with("TOML parse error") {
+        return e;
+    }
+    let lines: Vec<&str> = rest.lines().collect();
+    let last_snippet = lines
+        .iter()
+        .rposition(|l| l.trim_start().starts_with('|') || l.contains(" | "));
+    let source = lines
+        .iter()
+        .find_map(|l| {
+            l.split_once(" | ")
+                .filter(|(n, _)| n.trim().parse::<usize>().is_ok())
+        })
+        .map(|(_, s)| format!(", at `{}`", s.trim()))
+        .unwrap_or_default();
+    let message = match last_snippet {
+        Some(k) => lines[k + 1..].join(" "),
+        None => rest.to_string(),
+    };
+    format!(
+        "{at}: in the {ANNOTATION_TYPE} annotation{source}: {}",
+        message.trim()
+    )
 }
 
 /// A scenario file of either kind: SSP by extension, else TOML.
@@ -54,5 +92,5 @@ pub fn export(scenario: &Path, out: &Path) -> Result<(), String> {
 
 /// The scenario TOML an SSP reads as (for `drillcosim export --toml`-like inspection and tests).
 pub fn to_scenario_text(path: &Path, step: Option<f64>) -> Result<String, String> {
-    read::to_toml(path, step).map(|(t, _)| t)
+    read::to_toml(path, step).map(|r| r.text)
 }

@@ -76,6 +76,10 @@ impl Package {
         Ok((p, text))
     }
 
+    fn is_dir(&self) -> bool {
+        matches!(self.source, Source::Dir(_))
+    }
+
     /// A file of the package by its path relative to the SSD.
     fn read(&mut self, name: &str) -> Result<Vec<u8>, String> {
         match &mut self.source {
@@ -131,8 +135,9 @@ impl Package {
 }
 
 /// A relative URI of the package (`resources/x.fmu`) as a path inside it; refuses absolute
-/// paths, schemes (`file:`, `http:`) and `..`.
-fn resource_path(uri: &str) -> Result<String, String> {
+/// paths, schemes (`file:`, `http:`), and `..` out of the top (`outside`: a bare .ssd may
+/// name files beside or above its directory, as libcosim's examples do).
+fn resource_path(uri: &str, outside: bool) -> Result<String, String> {
     if uri.contains(':') || uri.starts_with('/') || uri.starts_with('\\') {
         return Err(format!(
             "{uri:?}: only relative paths inside the package are supported (no URI scheme, no absolute path)"
@@ -160,6 +165,10 @@ fn resource_path(uri: &str) -> Result<String, String> {
     for p in decoded.split('/') {
         match p {
             "" | "." => {}
+            ".." if parts.last().is_some_and(|p| *p != "..") => {
+                parts.pop();
+            }
+            ".." if outside => parts.push(".."),
             ".." => return Err(format!("{uri:?}: `..` would leave the package")),
             p => parts.push(p),
         }
@@ -404,7 +413,8 @@ fn bindings(
                 ))
             }
             (Some(src), None) => {
-                let name = resource_path(src).map_err(|e| format!("{}: {e}", pkg.at(b)))?;
+                let name =
+                    resource_path(src, pkg.is_dir()).map_err(|e| format!("{}: {e}", pkg.at(b)))?;
                 let bytes = pkg.read(&name).map_err(|e| format!("{}: {e}", pkg.at(b)))?;
                 let file = format!("{}/{name}", pkg.origin);
                 let text =
@@ -505,12 +515,18 @@ fn model_variables(path: &Path) -> Result<(Vec<ScalarVariable>, Option<f64>), St
     Ok((file.description.model_variables.variables, step))
 }
 
+/// An SSD read as scenario TOML.
+pub(super) struct ReadSsd {
+    pub text: String,
+    /// `file:line` of the com.drillcosim.scenario annotation, if any.
+    pub annotation: Option<String>,
+    /// The FMUs unpacked from the zip, until the scenario loader has opened them.
+    pub _unpacked: tempfile::TempDir,
+}
+
 /// The SSD → scenario TOML text (and the SSD's own step size, if it names one). The FMUs are
 /// extracted into `dir` (kept by the caller until the plan is loaded).
-pub(super) fn to_toml(
-    path: &Path,
-    step_hint: Option<f64>,
-) -> Result<(String, tempfile::TempDir), String> {
+pub(super) fn to_toml(path: &Path, step_hint: Option<f64>) -> Result<ReadSsd, String> {
     let (mut pkg, text) = Package::open(path)?;
     let ssd_file = match pkg.source {
         Source::Zip(_) => format!("{}/{SSD_NAME}", pkg.origin),
@@ -792,7 +808,11 @@ pub(super) fn to_toml(
     }
     let text = toml::to_string(&table)
         .map_err(|e| format!("{ssd_file}: cannot write the scenario: {e}"))?;
-    Ok((text, pkg.tmp))
+    Ok(ReadSsd {
+        text,
+        annotation: annotation.map(|a| pkg.at(a)),
+        _unpacked: pkg.tmp,
+    })
 }
 
 fn component(
@@ -822,8 +842,8 @@ fn component(
     let source = e
         .attr("source")
         .ok_or_else(|| format!("{}: ssd:Component {name:?} has no source", pkg.at(e)))?;
-    let rel =
-        resource_path(source).map_err(|err| format!("{}: component {name:?}: {err}", pkg.at(e)))?;
+    let rel = resource_path(source, pkg.is_dir())
+        .map_err(|err| format!("{}: component {name:?}: {err}", pkg.at(e)))?;
     let fmu_path = pkg
         .file(&rel)
         .map_err(|err| format!("{}: component {name:?}: {err}", pkg.at(e)))?;
@@ -1052,15 +1072,25 @@ mod tests {
 
     #[test]
     fn resource_paths() {
-        assert_eq!(resource_path("resources/a.fmu").unwrap(), "resources/a.fmu");
         assert_eq!(
-            resource_path("./resources//a%20b.fmu").unwrap(),
+            resource_path("resources/a.fmu", false).unwrap(),
+            "resources/a.fmu"
+        );
+        assert_eq!(
+            resource_path("./resources//a%20b.fmu", false).unwrap(),
             "resources/a b.fmu"
         );
-        assert!(resource_path("../a.fmu").is_err());
-        assert!(resource_path("/tmp/a.fmu").is_err());
-        assert!(resource_path("file:///tmp/a.fmu").is_err());
-        assert!(resource_path("resources/%zz").is_err());
+        assert!(resource_path("../a.fmu", false).is_err());
+        assert!(resource_path("resources/../../a.fmu", false).is_err());
+        assert_eq!(resource_path("resources/../a.fmu", false).unwrap(), "a.fmu");
+        assert_eq!(
+            resource_path("../../fmus/a.fmu", true).unwrap(),
+            "../../fmus/a.fmu"
+        );
+        assert!(resource_path("/tmp/a.fmu", true).is_err());
+        assert!(resource_path("/tmp/a.fmu", false).is_err());
+        assert!(resource_path("file:///tmp/a.fmu", false).is_err());
+        assert!(resource_path("resources/%zz", false).is_err());
     }
 
     #[test]
