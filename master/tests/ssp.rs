@@ -94,6 +94,53 @@ fn export_then_run_equals_the_toml_run_with_delay_and_constraint() {
     );
 }
 
+/// What a plan resolves to, for comparing two plans.
+fn resolved(p: &drillcosim::scenario::Plan) -> String {
+    let starts: Vec<(String, Vec<(String, f64)>)> = p
+        .instances
+        .iter()
+        .map(|i| {
+            (
+                i.name.clone(),
+                i.starts.iter().map(|(v, x)| (v.name.clone(), *x)).collect(),
+            )
+        })
+        .collect();
+    format!(
+        "{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{}",
+        p.sim,
+        starts,
+        p.connections,
+        p.delays,
+        p.constraints,
+        p.recorded,
+        p.order,
+        p.every,
+        p.description
+    )
+}
+
+#[test]
+fn every_shipped_scenario_exports_and_reads_back_to_the_same_plan() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut n = 0;
+    for folder in ["scenarios", "tests/python/scenarios"] {
+        for entry in std::fs::read_dir(root().join(folder)).unwrap() {
+            let toml = entry.unwrap().path();
+            if toml.extension().is_none_or(|e| e != "toml") {
+                continue;
+            }
+            let ssp = dir.path().join("x.ssp");
+            drillcosim::ssp::export(&toml, &ssp).unwrap_or_else(|e| panic!("{e}"));
+            let a = drillcosim::scenario::load(&toml).unwrap();
+            let b = drillcosim::ssp::load(&ssp, None).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(resolved(&a), resolved(&b), "{}", toml.display());
+            n += 1;
+        }
+    }
+    assert!(n >= 20, "{n} scenarios");
+}
+
 #[test]
 fn exported_package_reads_back_to_the_same_scenario() {
     // A second export of what the SSP reads as gives the same SSD (a fixed point).
