@@ -189,8 +189,9 @@ struct Unit {
 
 const BASE_UNITS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
 
+/// The `ssc:Unit`s of `units` into `into`; `at` gives an element's `file:line`.
 fn read_units(
-    pkg: &Package,
+    at: &dyn Fn(&Element) -> String,
     units: &Element,
     into: &mut Vec<(String, Unit)>,
 ) -> Result<(), String> {
@@ -200,15 +201,15 @@ fn read_units(
         }
         let name = u
             .attr("name")
-            .ok_or_else(|| format!("{}: ssc:Unit without a name", pkg.at(u)))?;
+            .ok_or_else(|| format!("{}: ssc:Unit without a name", at(u)))?;
         let base = u
             .child(SSC, "BaseUnit")
-            .ok_or_else(|| format!("{}: ssc:Unit {name:?} has no ssc:BaseUnit", pkg.at(u)))?;
+            .ok_or_else(|| format!("{}: ssc:Unit {name:?} has no ssc:BaseUnit", at(u)))?;
         let mut exponents = [0i64; 8];
         for (k, b) in BASE_UNITS.iter().enumerate() {
             if let Some(v) = base.attr(b) {
                 exponents[k] = v.trim().parse().map_err(|_| {
-                    format!("{}: ssc:BaseUnit {b}={v:?} is not an integer", pkg.at(base))
+                    format!("{}: ssc:BaseUnit {b}={v:?} is not an integer", at(base))
                 })?;
             }
         }
@@ -221,7 +222,7 @@ fn read_units(
                     .ok()
                     .filter(|x| x.is_finite())
                     .ok_or_else(|| {
-                        format!("{}: ssc:BaseUnit {key}={v:?} is not a number", pkg.at(base))
+                        format!("{}: ssc:BaseUnit {key}={v:?} is not a number", at(base))
                     }),
             }
         };
@@ -231,7 +232,7 @@ fn read_units(
             offset: num("offset", 0.0)?,
         };
         if unit.factor == 0.0 {
-            return Err(format!("{}: ssc:Unit {name:?} has factor 0", pkg.at(base)));
+            return Err(format!("{}: ssc:Unit {name:?} has factor 0", at(base)));
         }
         into.retain(|(n, _)| n != name);
         into.push((name.to_string(), unit));
@@ -298,7 +299,6 @@ fn parameter_set(
     set: &Element,
     file: &str,
     units: &mut Vec<(String, Unit)>,
-    pkg: &Package,
 ) -> Result<Vec<Param>, String> {
     let at = |el: &Element| format!("{file}:{}", el.line);
     if !set.is(SSV, "ParameterSet") {
@@ -309,7 +309,7 @@ fn parameter_set(
         ));
     }
     if let Some(u) = set.child(SSV, "Units") {
-        read_units(pkg, u, units).map_err(|e| e.replace(&pkg.at(u), &at(u)))?;
+        read_units(&at, u, units)?;
     }
     let mut out = Vec::new();
     let Some(params) = set.child(SSV, "Parameters") else {
@@ -420,7 +420,7 @@ fn bindings(
                 let text =
                     String::from_utf8(bytes).map_err(|_| format!("{file}: not UTF-8 text"))?;
                 let root = xml::parse(&text, &file)?;
-                parameter_set(&root, &file, units, pkg)?
+                parameter_set(&root, &file, units)?
             }
             (None, Some(values)) => {
                 let set = values
@@ -437,7 +437,7 @@ fn bindings(
                 let file = file
                     .rsplit_once(':')
                     .map_or(file.clone(), |(f, _)| f.to_string());
-                parameter_set(set, &file, units, pkg)?
+                parameter_set(set, &file, units)?
             }
         };
         for p in &mut params {
@@ -553,7 +553,7 @@ pub(super) fn to_toml(path: &Path, step_hint: Option<f64>) -> Result<ReadSsd, St
     // Units first: the parameter sets inside ssd:System convert with them.
     let mut units = Vec::new();
     for c in root.children.iter().filter(|c| c.is(SSD, "Units")) {
-        read_units(&pkg, c, &mut units)?;
+        read_units(&|e: &Element| pkg.at(e), c, &mut units)?;
     }
     let mut system = None;
     let mut experiment = None;
