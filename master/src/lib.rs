@@ -16,6 +16,7 @@ pub mod model_description;
 pub mod recorder;
 pub mod scenario;
 pub mod slave;
+pub mod ssp;
 pub mod sweep;
 pub mod toml_lines;
 

@@ -36,6 +36,14 @@ enum Command {
     },
     /// Check a scenario against its FMUs without running it.
     Validate { scenario: PathBuf },
+    /// Write a scenario (TOML) as an SSP 1.0 package: the FMUs, their start values as .ssv,
+    /// and the master-only settings as an annotation other tools ignore.
+    Export {
+        scenario: PathBuf,
+        /// The .ssp to write.
+        #[arg(long, short)]
+        out: PathBuf,
+    },
     /// Show an FMU's variables, units and capabilities.
     Info { fmu: PathBuf },
 }
@@ -155,6 +163,11 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Sweep(args) => sweep(args),
         Command::Analyze { what } => drillcosim::analyze::run(what).map_err(Failure::Input),
         Command::Validate { scenario } => validate(&scenario),
+        Command::Export { scenario, out } => {
+            drillcosim::ssp::export(&scenario, &out).map_err(Failure::Input)?;
+            eprintln!("{}: wrote {}", scenario.display(), out.display());
+            Ok(())
+        }
         Command::Info { fmu } => {
             let f = Fmu::open(&fmu).map_err(Failure::Input)?;
             print_info(f.md());
@@ -175,7 +188,8 @@ fn run_scenario(args: RunArgs) -> Result<(), Failure> {
         stop,
         step,
     } = args;
-    let mut plan = scenario::load(&scenario).map_err(Failure::Input)?;
+    // A scenario TOML, or an SSP package (.ssp, .ssd) by its extension.
+    let mut plan = drillcosim::ssp::load_scenario(&scenario, step).map_err(Failure::Input)?;
     if let Some(x) = stop {
         plan.sim.stop = x;
     }
@@ -345,7 +359,7 @@ fn sweep(args: SweepArgs) -> Result<(), Failure> {
         periods,
         steps_per_period,
     });
-    let plan = scenario::load(&scenario).map_err(Failure::Input)?;
+    let plan = drillcosim::ssp::load_scenario(&scenario, None).map_err(Failure::Input)?;
     let ensemble = drillcosim::sweep::Ensemble {
         members: ensemble.max(1),
         ranges: perturb
@@ -434,7 +448,7 @@ fn sweep(args: SweepArgs) -> Result<(), Failure> {
 
 /// `drillcosim validate`.
 fn validate(scenario: &std::path::Path) -> Result<(), Failure> {
-    let plan = scenario::load(scenario).map_err(Failure::Input)?;
+    let plan = drillcosim::ssp::load_scenario(scenario, None).map_err(Failure::Input)?;
     // Everything short of stepping: each FMU instantiated (its GUID checked by the
     // binary), given its start values and initialised (its own parameter checks).
     drillcosim::initialise_only(&plan)

@@ -35,8 +35,8 @@ pub(super) fn resolve_all(
     instances: &[Instance],
     out: &Output,
     path: &Path,
+    base: &Path,
 ) -> Result<(Vec<Recorded>, PathBuf, usize), String> {
-    let base = path.parent().unwrap_or(Path::new("."));
     let recorded = match &out.variables {
         Some(list) => list
             .iter()
