@@ -1,8 +1,14 @@
-//! Packages every FMU twice from one shared library: `dist/fmi2/<Model>.fmu` (FMI 2.0,
-//! `binaries/linux64/<Model>.so`) and `dist/fmi3/<Model>.fmu` (FMI 3.0,
-//! `binaries/x86_64-linux/<Model>.so`), each with its modelDescription.xml and
-//! documentation/index.html. Run through `scripts/build_fmus.sh`, which builds the shared
-//! libraries first.
+//! Packages every FMU twice from one shared library per platform: `dist/fmi2/<Model>.fmu`
+//! (FMI 2.0, `binaries/linux64/<Model>.so` and `binaries/win64/<Model>.dll`) and
+//! `dist/fmi3/<Model>.fmu` (FMI 3.0, `binaries/x86_64-linux/<Model>.so` and
+//! `binaries/x86_64-windows/<Model>.dll`), each with its modelDescription.xml and
+//! documentation/index.html. Run through `scripts/build_fmus.sh`, which builds the Linux shared
+//! libraries and cross-compiles the Windows DLLs (x86_64-pc-windows-gnu, MinGW-w64) first.
+//!
+//! Before it ships a binary the packager checks it ([`binary`]): both must export every FMI
+//! function of the interfaces the modelDescription declares, and the DLL may import only DLLs
+//! that Windows ships; a binary that fails is not packaged and the run fails, naming what is
+//! missing. `fmu_package --check BINARY MODELDESCRIPTION.xml` runs the same check on one file.
 //!
 //! The FMUs are the crates `fmus/<model>/fmu/`. Each shared library reports the
 //! modelDescription.xml of each version generated from its own variable table
@@ -10,6 +16,8 @@
 //! committed `modelDescriptions/<Model>.xml` and `modelDescriptions/fmi3/<Model>.xml`:
 //! `--write-descriptions` regenerates those files, any other run fails on a difference. So the
 //! XML shipped, the XML committed and the binary can never disagree.
+
+mod binary;
 
 use std::ffi::{c_char, CStr};
 use std::io::Write;
@@ -20,6 +28,8 @@ use std::process::ExitCode;
 /// default experiment's plot `default_experiment.png` once `scripts/document_fmus.sh` made it).
 struct Fmu {
     library: PathBuf,
+    /// The same crate cross-compiled for x86_64-pc-windows-gnu.
+    windows: PathBuf,
     doc: PathBuf,
     /// The model's main binary (`fmu/`), whose default experiment the plot shows; false for a
     /// variant (`fmu_<variant>/`).
@@ -47,7 +57,10 @@ fn package_name(manifest: &Path) -> Result<String, String> {
         .ok_or_else(|| format!("{}: no package name", manifest.display()))
 }
 
-fn discover(lib_dir: &Path) -> Result<Vec<Fmu>, String> {
+/// The target triple of the Windows DLLs (`cargo build --target`, its folder under target/).
+const WINDOWS_TARGET: &str = "x86_64-pc-windows-gnu";
+
+fn discover(lib_dir: &Path, windows_dir: &Path) -> Result<Vec<Fmu>, String> {
     let mut out = Vec::new();
     let fmus = root().join("fmus");
     let mut dirs: Vec<PathBuf> = std::fs::read_dir(&fmus)
@@ -73,6 +86,7 @@ fn discover(lib_dir: &Path) -> Result<Vec<Fmu>, String> {
             let lib = package_name(&c.join("Cargo.toml"))?;
             out.push(Fmu {
                 library: lib_dir.join(format!("lib{lib}.so")),
+                windows: windows_dir.join(format!("{lib}.dll")),
                 doc: dir.clone(),
                 main: c.ends_with("fmu"),
             });
@@ -88,6 +102,7 @@ struct Version {
     committed: &'static str,
     dist: &'static str,
     platform: &'static str,
+    windows_platform: &'static str,
 }
 
 const VERSIONS: [Version; 2] = [
@@ -96,12 +111,14 @@ const VERSIONS: [Version; 2] = [
         committed: "modelDescriptions",
         dist: "dist/fmi2",
         platform: "linux64",
+        windows_platform: "win64",
     },
     Version {
         symbol: b"drillcosim_model_description_fmi3",
         committed: "modelDescriptions/fmi3",
         dist: "dist/fmi3",
         platform: "x86_64-linux",
+        windows_platform: "x86_64-windows",
     },
 ];
 
@@ -155,6 +172,22 @@ fn package(
 ) -> Result<PathBuf, String> {
     let binary =
         std::fs::read(&fmu.library).map_err(|e| format!("{}: {e}", fmu.library.display()))?;
+    let dll = std::fs::read(&fmu.windows).map_err(|e| {
+        format!(
+            "{}: {e} (scripts/build_fmus.sh cross-compiles the Windows DLLs)",
+            fmu.windows.display()
+        )
+    })?;
+    let required = binary::required_functions(xml)?;
+    for (path, bytes) in [(&fmu.library, &binary), (&fmu.windows, &dll)] {
+        binary::check(bytes, &required).map_err(|e| {
+            format!(
+                "{name} ({}): refusing to package {}: {e}",
+                version.dist,
+                path.display()
+            )
+        })?;
+    }
     let readme = fmu.doc.join("README.md");
     let doc = std::fs::read_to_string(&readme).map_err(|e| format!("{}: {e}", readme.display()))?;
     let html = html_page(name, &doc);
@@ -168,6 +201,10 @@ fn package(
     let mut entries: Vec<(String, &[u8])> = vec![
         ("modelDescription.xml".into(), xml.as_bytes()),
         (format!("binaries/{}/{name}.so", version.platform), &binary),
+        (
+            format!("binaries/{}/{name}.dll", version.windows_platform),
+            &dll,
+        ),
         ("documentation/index.html".into(), html.as_bytes()),
     ];
     if !plot.is_empty() {
@@ -182,8 +219,27 @@ fn package(
     Ok(out)
 }
 
+/// `--check BINARY MODELDESCRIPTION`: the packager's check of one binary.
+fn check_one(binary_path: &str, description: &str) -> Result<(), String> {
+    let xml = std::fs::read_to_string(description).map_err(|e| format!("{description}: {e}"))?;
+    let bytes = std::fs::read(binary_path).map_err(|e| format!("{binary_path}: {e}"))?;
+    let required = binary::required_functions(&xml).map_err(|e| format!("{description}: {e}"))?;
+    binary::check(&bytes, &required).map_err(|e| format!("{binary_path}: {e}"))?;
+    println!(
+        "{binary_path}: exports all {} required functions",
+        required.len()
+    );
+    Ok(())
+}
+
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().map(String::as_str) == Some("--check") {
+        return match &args[1..] {
+            [binary_path, description] => check_one(binary_path, description),
+            _ => Err("usage: fmu_package --check BINARY MODELDESCRIPTION.xml".into()),
+        };
+    }
     let write = args.iter().any(|a| a == "--write-descriptions");
     let profile = if args.iter().any(|a| a == "--debug") {
         "debug"
@@ -197,7 +253,8 @@ fn run() -> Result<(), String> {
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let mut stale = Vec::new();
     let mut index = String::new();
-    for fmu in discover(&target.join(profile))? {
+    let windows_dir = target.join(WINDOWS_TARGET).join(profile);
+    for fmu in discover(&target.join(profile), &windows_dir)? {
         for (k, version) in VERSIONS.iter().enumerate() {
             let xml = description_of(&fmu.library, version.symbol)?;
             let name = model_identifier(&xml)?;
