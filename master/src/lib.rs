@@ -82,7 +82,14 @@ pub fn run(
         .iter()
         .map(|r| r.ty != model_description::Type::Real)
         .collect();
-    let mut csv = CsvRecorder::create(out, &headers)?.integer_columns(integer);
+    let text = plan
+        .recorded
+        .iter()
+        .map(|r| r.ty == model_description::Type::String)
+        .collect();
+    let mut csv = CsvRecorder::create(out, &headers)?
+        .integer_columns(integer)
+        .text_columns(text);
     let result = run_observed(plan, options, &mut csv, progress);
     // Keep what was written, whatever happened.
     let flushed = csv.finish();
@@ -149,8 +156,17 @@ fn instantiate(plan: &Plan, overrides: &[Override]) -> Result<Vec<AnySlave>, Str
         for (v, x) in &inst.starts {
             s.set_start(v, *x)?;
         }
+        for (v, text) in &inst.text_starts {
+            s.set_string(v.value_reference, text)
+                .map_err(|e| format!("setting {} = {text:?}: {e}", v.name))?;
+        }
         for o in overrides.iter().filter(|o| o.instance == i) {
-            s.set_start(&o.variable, o.value)?;
+            match &o.text {
+                Some(text) => s
+                    .set_string(o.variable.value_reference, text)
+                    .map_err(|e| format!("setting {} = {text:?}: {e}", o.variable.name))?,
+                None => s.set_start(&o.variable, o.value)?,
+            }
         }
         s.enter_initialization()?;
         units.push(s);

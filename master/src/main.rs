@@ -217,16 +217,7 @@ fn run_scenario(args: RunArgs) -> Result<(), Failure> {
     }
     let overrides = set
         .iter()
-        .map(|kv| {
-            let (k, v) = kv
-                .split_once('=')
-                .ok_or_else(|| format!("--set {kv}: expected instance.variable=value"))?;
-            let x: f64 = v
-                .trim()
-                .parse()
-                .map_err(|_| format!("--set {kv}: {v:?} is not a number"))?;
-            plan.override_start(k.trim(), x)
-        })
+        .map(|kv| plan.parse_set(kv))
         .collect::<Result<Vec<_>, String>>()
         .map_err(Failure::Input)?;
     let out = out.unwrap_or_else(|| plan.output_file.clone());

@@ -8,6 +8,11 @@ use std::path::{Path, PathBuf};
 /// Receives the recorded values at each recorded communication point.
 pub trait Observer {
     fn record(&mut self, t: f64, values: &[f64]) -> Result<(), String>;
+    /// The String columns' values of the row [`Observer::record`] receives next, in column
+    /// order (their numbers in `values` are NaN). Called only when String columns are recorded.
+    fn record_texts(&mut self, _texts: &[String]) -> Result<(), String> {
+        Ok(())
+    }
     /// Called once at the end, successful or not.
     fn finish(&mut self) -> Result<(), String> {
         Ok(())
@@ -20,6 +25,9 @@ pub struct CsvRecorder {
     number: ryu::Buffer,
     /// Columns of Integer, Enumeration and Boolean variables, written as integers.
     integer: Vec<bool>,
+    /// Columns of String variables, and the texts of the next row.
+    text: Vec<bool>,
+    texts: Vec<String>,
     pub rows: usize,
 }
 
@@ -56,6 +64,8 @@ impl CsvRecorder {
             out,
             number: ryu::Buffer::new(),
             integer: Vec::new(),
+            text: Vec::new(),
+            texts: Vec::new(),
             rows: 0,
         })
     }
@@ -65,16 +75,31 @@ impl CsvRecorder {
         self.integer = integer;
         self
     }
+
+    /// Marks the value columns that hold String variables' texts (quoted as CSV needs).
+    pub fn text_columns(mut self, text: Vec<bool>) -> Self {
+        self.text = text;
+        self
+    }
 }
 
 impl Observer for CsvRecorder {
+    fn record_texts(&mut self, texts: &[String]) -> Result<(), String> {
+        self.texts.clear();
+        self.texts.extend(texts.iter().map(|t| csv_field(t)));
+        Ok(())
+    }
+
     fn record(&mut self, t: f64, values: &[f64]) -> Result<(), String> {
         let mut w = |bytes: &[u8]| self.out.write_all(bytes);
         // Ryū: the shortest text that reads back as the same f64, without allocating.
         let mut result = Ok(());
         let mut int_text = String::new();
+        let mut texts = self.texts.iter();
         for (i, &x) in std::iter::once(&t).chain(values).enumerate() {
-            let text = if i > 0 && self.integer.get(i - 1) == Some(&true) {
+            let text = if i > 0 && self.text.get(i - 1) == Some(&true) {
+                texts.next().map_or("", String::as_str)
+            } else if i > 0 && self.integer.get(i - 1) == Some(&true) {
                 // FMI Integers and Booleans are exact in f64.
                 int_text.clear();
                 std::fmt::Write::write_fmt(&mut int_text, format_args!("{}", x as i64))
@@ -104,5 +129,14 @@ impl Observer for CsvRecorder {
         self.out
             .flush()
             .map_err(|e| format!("{}: {e}", self.path.display()))
+    }
+}
+
+/// A text as one CSV field: quoted (quotes doubled) where it holds a comma, quote or line break.
+fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_string()
     }
 }

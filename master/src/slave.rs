@@ -135,6 +135,13 @@ pub trait Unit {
     fn set_discrete(&mut self, ty: Type, vr: u32, _x: f64) -> Result<(), String> {
         Err(format!("{}: has no {ty:?} variable {vr}", self.name()))
     }
+    /// A String variable (scalar).
+    fn get_string(&mut self, vr: u32) -> Result<String, String> {
+        Err(format!("{}: has no String variable {vr}", self.name()))
+    }
+    fn set_string(&mut self, vr: u32, _text: &str) -> Result<(), String> {
+        Err(format!("{}: has no String variable {vr}", self.name()))
+    }
     /// Slopes of real inputs over the coming step; ignored by units that cannot interpolate.
     fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String>;
     fn can_interpolate(&self) -> bool;
@@ -283,6 +290,12 @@ impl Unit for AnySlave {
     fn set_discrete(&mut self, ty: Type, vr: u32, x: f64) -> Result<(), String> {
         both!(self, s => s.set_discrete(ty, vr, x))
     }
+    fn get_string(&mut self, vr: u32) -> Result<String, String> {
+        both!(self, s => s.get_string(vr))
+    }
+    fn set_string(&mut self, vr: u32, text: &str) -> Result<(), String> {
+        both!(self, s => s.set_string(vr, text))
+    }
     fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String> {
         both!(self, s => s.set_slopes(vrs, slopes))
     }
@@ -365,6 +378,12 @@ impl<U: Unit> Unit for Timed<U> {
     }
     fn set_discrete(&mut self, ty: Type, vr: u32, x: f64) -> Result<(), String> {
         self.time(|u| u.set_discrete(ty, vr, x))
+    }
+    fn get_string(&mut self, vr: u32) -> Result<String, String> {
+        self.time(|u| u.get_string(vr))
+    }
+    fn set_string(&mut self, vr: u32, text: &str) -> Result<(), String> {
+        self.time(|u| u.set_string(vr, text))
     }
     fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String> {
         self.time(|u| u.set_slopes(vrs, slopes))

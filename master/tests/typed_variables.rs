@@ -1,7 +1,8 @@
-//! Integer and Boolean variables through the master: recorded, connected between equal types,
+//! Integer, Boolean and String variables through the master: recorded, connected between equal types,
 //! set from the scenario and `--set`; mismatched types refused with the line at fault. The FMU
 //! is the hand-written C FMU `tests/stopper/stopper.c` (Integer output count = steps + base,
-//! Integer input base, Boolean output done = terminated && armed, Boolean input armed).
+//! Integer input base, Boolean output done = terminated && armed, Boolean input armed, String
+//! input label and String output message = "<label> <count>").
 
 mod common;
 
@@ -155,5 +156,111 @@ fn mismatched_types_are_refused_at_their_line() {
         assert!(err.contains(needle), "{err}");
         assert!(err.contains("typed.toml:1"), "the connections line: {err}");
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn string_variables_take_start_values_set_connections_and_csv_columns() {
+    let (dir, fmu) = setup("string");
+    // a.message = "<a.label> <a.count>" drives b.label; b.message shows what b received.
+    let text = format!(
+        r#"connections = ["a.message -> b.label"]
+
+[simulation]
+stop = 1.0
+step = 0.5
+algorithm = "jacobi"
+
+[fmus.a]
+path = '{fmu}'
+[fmus.a.start]
+label = "drill, bit"
+
+[fmus.b]
+path = '{fmu}'
+
+[output]
+variables = ["a.count", "a.message", "b.label", "b.message"]
+"#,
+        fmu = fmu.display()
+    );
+    let scenario = dir.join("string.toml");
+    std::fs::write(&scenario, text).unwrap();
+    let out = dir.join("string.csv");
+    let run = |extra: &[&str]| {
+        let mut args: Vec<&std::ffi::OsStr> = vec![
+            "run".as_ref(),
+            scenario.as_os_str(),
+            "--out".as_ref(),
+            out.as_os_str(),
+        ];
+        args.extend(extra.iter().map(std::ffi::OsStr::new));
+        drillcosim(&args)
+    };
+    let r = run(&[]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let csv = std::fs::read_to_string(&out).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        lines[0],
+        "time [s],a.count [1],a.message [1],b.label [1],b.message [1]"
+    );
+    // Jacobi: b's label is a's message at t_k; texts with a comma are quoted.
+    assert_eq!(
+        lines[1],
+        r#"0.0,0,"drill, bit 0","drill, bit 0","drill, bit 0 0""#
+    );
+    assert_eq!(
+        lines[2],
+        r#"0.5,1,"drill, bit 1","drill, bit 0","drill, bit 0 1""#
+    );
+    assert_eq!(
+        lines[3],
+        r#"1.0,2,"drill, bit 2","drill, bit 1","drill, bit 1 2""#
+    );
+    // --set gives a String its text (a number's syntax is not required).
+    let r = run(&["--set", "a.label=mud=motor"]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let csv = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(
+        csv.lines().nth(1).unwrap(),
+        "0.0,0,mud=motor 0,mud=motor 0,mud=motor 0 0"
+    );
+    // A String into an Integer is a type mismatch; a number for a String start is refused.
+    std::fs::write(
+        dir.join("bad.toml"),
+        std::fs::read_to_string(&scenario)
+            .unwrap()
+            .replace("a.message -> b.label", "a.message -> b.base"),
+    )
+    .unwrap();
+    let r = drillcosim(&["validate".as_ref(), dir.join("bad.toml").as_os_str()]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert!(err.contains("type mismatch (String -> Integer)"), "{err}");
+    std::fs::write(
+        dir.join("bad2.toml"),
+        std::fs::read_to_string(&scenario)
+            .unwrap()
+            .replace(r#"label = "drill, bit""#, "label = 3"),
+    )
+    .unwrap();
+    let r = drillcosim(&["validate".as_ref(), dir.join("bad2.toml").as_os_str()]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("bad2.toml:11") && err.contains("a String variable takes a string"),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

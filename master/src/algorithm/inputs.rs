@@ -47,6 +47,9 @@ impl<U: Unit> Stepper<'_, U> {
         gs: bool,
     ) -> Result<(), String> {
         let w = self.w;
+        if !w.texts_in[i].is_empty() {
+            self.copy_texts(i)?;
+        }
         if w.inputs[i].is_empty() {
             return Ok(());
         }

@@ -140,11 +140,34 @@ impl<'a, U: Unit> Stepper<'a, U> {
     }
 
     fn record(&mut self, t: f64, obs: &mut dyn Observer) -> Result<(), String> {
+        if !self.w.text_columns.is_empty() {
+            let texts = self
+                .w
+                .text_columns
+                .iter()
+                .map(|&(_, u, vr)| self.units[u].get_string(vr))
+                .collect::<Result<Vec<_>, _>>()?;
+            obs.record_texts(&texts)?;
+        }
         let s = &mut self.s;
         s.buf.clear();
-        s.buf
-            .extend(self.w.recorded.iter().map(|&(u, k)| s.out[u][k]));
+        // A String column's slot is out of range: its number is NaN (the text goes above).
+        s.buf.extend(
+            self.w
+                .recorded
+                .iter()
+                .map(|&(u, k)| s.out[u].get(k).copied().unwrap_or(f64::NAN)),
+        );
         obs.record(t, &s.buf)
+    }
+
+    /// Copies the String inputs of unit `i` from their sources, as they are now.
+    pub(super) fn copy_texts(&mut self, i: usize) -> Result<(), String> {
+        for &(from, from_vr, vr) in &self.w.texts_in[i] {
+            let text = self.units[from].get_string(from_vr)?;
+            self.units[i].set_string(vr, &text)?;
+        }
+        Ok(())
     }
 
     /// The unit that ended the simulation (fmi2Discard with fmi2Terminated), if one did.
@@ -253,6 +276,10 @@ impl<U: Unit> Stepper<'_, U> {
             for (d, l) in w.delays.iter().enumerate() {
                 self.s.windows[d] = Window::constant(self.value(l.y));
             }
+            for &(from, ..) in &w.texts_in[i] {
+                self.read(from, start).map_err(during_init)?;
+            }
+            self.copy_texts(i).map_err(during_init)?;
             if !w.inputs[i].is_empty() {
                 let u = self.input_values(i, self.units[i].input_order());
                 w.inputs[i]

@@ -58,6 +58,11 @@ pub struct Wiring {
     /// Per unit and input: the source is stepped before the unit in the Gauss–Seidel order
     /// (it holds its t_{k+1} value when the input is set).
     pub(super) stepped_before: Vec<Vec<bool>>,
+    /// Per unit: String inputs and their sources (source unit, its reference, the input's
+    /// reference), copied as they are whenever the unit's inputs are set.
+    pub(super) texts_in: Vec<Vec<(usize, u32, u32)>>,
+    /// Recorded String columns: (column, unit, reference); their numeric slot is unused.
+    pub(super) text_columns: Vec<(usize, usize, u32)>,
 }
 
 impl Wiring {
@@ -69,7 +74,12 @@ impl Wiring {
         let mut inputs = vec![Vars::new(); n];
         let mut sources = vec![Vec::new(); n];
         let mut coupled = Vec::new();
+        let mut texts_in = vec![Vec::new(); n];
         for c in e.connections {
+            if c.types.1 == Type::String {
+                texts_in[c.to.0].push((c.from.0, c.from.1, c.to.1));
+                continue;
+            }
             let (unit, k) = typed_slot(c.from.0, c.types.0, c.from.1);
             coupled.push((unit, k));
             inputs[c.to.0].push(c.types.1, c.to.1);
@@ -150,10 +160,19 @@ impl Wiring {
         }
         group.sort_unstable();
         group.dedup();
+        let mut text_columns = Vec::new();
         let recorded = e
             .recorded
             .iter()
-            .map(|r| typed_slot(r.instance, r.ty, r.vr))
+            .enumerate()
+            .map(|(col, r)| {
+                if r.ty == Type::String {
+                    text_columns.push((col, r.instance, r.vr));
+                    (r.instance, usize::MAX)
+                } else {
+                    typed_slot(r.instance, r.ty, r.vr)
+                }
+            })
             .collect();
         coupled.sort_unstable();
         coupled.dedup();
@@ -188,6 +207,8 @@ impl Wiring {
             order: e.order.to_vec(),
             delayed_inputs,
             stepped_before,
+            texts_in,
+            text_columns,
         }
     }
 }

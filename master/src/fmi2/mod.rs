@@ -72,6 +72,9 @@ function_table! {
     do_step: "fmi2DoStep" => fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status;
     }
     optional {
+    // Required by the standard, but only String variables need them.
+    get_string: "fmi2GetString" => fn(fmi2Component, *const u32, usize, *mut fmi2String) -> fmi2Status;
+    set_string: "fmi2SetString" => fn(fmi2Component, *const u32, usize, *const fmi2String) -> fmi2Status;
     // Required by the standard for Co-Simulation, but a master only needs them after fmi2Discard.
     get_real_status: "fmi2GetRealStatus" => fn(fmi2Component, fmi2StatusKind, *mut f64) -> fmi2Status;
     get_boolean_status: "fmi2GetBooleanStatus" => fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status;

@@ -255,6 +255,37 @@ impl Unit for Slave {
         self.check_lazy(|| format!("setting {ty:?} {vr} = {x}"), s)
     }
 
+    fn get_string(&mut self, vr: u32) -> Result<String, String> {
+        let f = self
+            .api
+            .get_string
+            .ok_or_else(|| format!("{}: the FMU does not export fmi2GetString", self.name))?;
+        let mut p: fmi2String = std::ptr::null();
+        // SAFETY: one reference, one out pointer; the FMU owns the string until its next call.
+        let s = unsafe { f(self.c, &vr, 1, &mut p) };
+        self.check_lazy(|| format!("reading String {vr}"), s)?;
+        if p.is_null() {
+            return Err(format!(
+                "{}: fmi2GetString gave no string for {vr}",
+                self.name
+            ));
+        }
+        // SAFETY: a non-null C string from the FMU, copied before any other call.
+        Ok(unsafe { super::text(p) })
+    }
+
+    fn set_string(&mut self, vr: u32, text: &str) -> Result<(), String> {
+        let f = self
+            .api
+            .set_string
+            .ok_or_else(|| format!("{}: the FMU does not export fmi2SetString", self.name))?;
+        let c = CString::new(text).map_err(|_| format!("{}: {text:?} contains NUL", self.name))?;
+        let p = c.as_ptr();
+        // SAFETY: one reference and one C string, alive for the call (the FMU copies it).
+        let s = unsafe { f(self.c, &vr, 1, &p) };
+        self.check_lazy(|| format!("setting String {vr} = {text:?}"), s)
+    }
+
     fn set_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> Result<(), String> {
         if !self.interpolates {
             return Ok(());

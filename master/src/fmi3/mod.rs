@@ -33,6 +33,8 @@ crate::fmi2::function_table! {
     set_boolean: "fmi3SetBoolean" => fn(I, Vr, usize, *const fmi3Boolean, usize) -> S;
     }
     optional {
+    get_string: "fmi3GetString" => fn(I, Vr, usize, *mut fmi3String, usize) -> S;
+    set_string: "fmi3SetString" => fn(I, Vr, usize, *const fmi3String, usize) -> S;
     get_int64: "fmi3GetInt64" => fn(I, Vr, usize, *mut i64, usize) -> S;
     set_int64: "fmi3SetInt64" => fn(I, Vr, usize, *const i64, usize) -> S;
     instantiate_co_simulation: "fmi3InstantiateCoSimulation" => fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3Boolean, fmi3Boolean, Vr, usize, fmi3InstanceEnvironment, fmi3LogMessageCallback, fmi3IntermediateUpdateCallback) -> I;

@@ -384,6 +384,51 @@ impl Unit for Slave3 {
         Ok(all[at[0]])
     }
 
+    fn get_string(&mut self, vr: u32) -> Result<String, String> {
+        let f = self
+            .api
+            .get_string
+            .ok_or_else(|| format!("{}: the FMU does not export fmi3GetString", self.name))?;
+        let (refs, total, _) = self.resolve(&[vr]);
+        if total != 1 {
+            return Err(format!(
+                "{}: String arrays are not supported ({vr})",
+                self.name
+            ));
+        }
+        let mut p: fmi3String = std::ptr::null();
+        // SAFETY: one scalar reference, one out pointer; the FMU owns the string until its next
+        // call, and it is copied before any.
+        let s = unsafe { f(self.c, refs.as_ptr(), 1, &mut p, 1) };
+        self.check_lazy(|| format!("fmi3GetString({vr})"), s)?;
+        if p.is_null() {
+            return Err(format!(
+                "{}: fmi3GetString gave no string for {vr}",
+                self.name
+            ));
+        }
+        Ok(unsafe { crate::fmi2::text(p) })
+    }
+
+    fn set_string(&mut self, vr: u32, text: &str) -> Result<(), String> {
+        let f = self
+            .api
+            .set_string
+            .ok_or_else(|| format!("{}: the FMU does not export fmi3SetString", self.name))?;
+        let (refs, total, _) = self.resolve(&[vr]);
+        if total != 1 {
+            return Err(format!(
+                "{}: String arrays are not supported ({vr})",
+                self.name
+            ));
+        }
+        let c = CString::new(text).map_err(|_| format!("{}: {text:?} contains NUL", self.name))?;
+        let p = c.as_ptr();
+        // SAFETY: one scalar reference and one C string alive for the call.
+        let s = unsafe { f(self.c, refs.as_ptr(), 1, &p, 1) };
+        self.check_lazy(|| format!("fmi3SetString({vr}, {text:?})"), s)
+    }
+
     fn set_discrete(&mut self, ty: Type, vr: u32, x: f64) -> Result<(), String> {
         let name = self.name.clone();
         let enum_setter = self.api.set_int64;

@@ -61,18 +61,12 @@ pub(super) fn resolve_all(
         }
         let types = (fvar.ty(), tvar.ty());
         let discrete = |t: Type| matches!(t, Type::Integer | Type::Boolean | Type::Enumeration);
-        if types.0 == Type::String || types.1 == Type::String {
-            return Err(ctx.err(
-                &to_at,
-                format!("{label}: String variables cannot be connected by this master"),
-            ));
-        }
         if types.0 != types.1 && !(discrete(types.0) && types.1 == Type::Real) {
             return Err(ctx.err(
                 &to_at,
                 format!(
-                    "{label}: type mismatch ({:?} -> {:?}); connect equal types, or an Integer, \
-                     Boolean or Enumeration output to a Real input",
+                    "{label}: type mismatch ({:?} -> {:?}); connect equal types (String to String \
+                     included), or an Integer, Boolean or Enumeration output to a Real input",
                     types.0, types.1
                 ),
             ));

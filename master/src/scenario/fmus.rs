@@ -34,6 +34,7 @@ pub(super) fn resolve(ctx: &Ctx, fmus: &toml::Table, base: &Path) -> Result<Vec<
         let fmu = Fmu::open(&fmu_path)
             .map_err(|e| ctx.err(&format!("{at}.path"), format!("fmus.{name}: {e}")))?;
         let mut starts = Vec::new();
+        let mut text_starts = Vec::new();
         for (var, val) in &entry.start {
             let key = format!("{at}.start.{var}");
             let v = fmu.md().variable(var).ok_or_else(|| {
@@ -45,8 +46,6 @@ pub(super) fn resolve(ctx: &Ctx, fmus: &toml::Table, base: &Path) -> Result<Vec<
                     ),
                 )
             })?;
-            let x = start_value(v, val)
-                .map_err(|e| ctx.err(&key, format!("fmus.{name}.start.{var}: {e}")))?;
             if !matches!(v.causality.as_str(), "parameter" | "input")
                 && !matches!(v.initial.as_deref(), Some("exact") | Some("approx"))
             {
@@ -55,6 +54,23 @@ pub(super) fn resolve(ctx: &Ctx, fmus: &toml::Table, base: &Path) -> Result<Vec<
                     format!("{name}.{var} ({}) has no settable start value", v.causality),
                 ));
             }
+            if v.ty() == Type::String {
+                let text = match val {
+                    toml::Value::String(t) if !t.contains('\0') => t.clone(),
+                    other => {
+                        return Err(ctx.err(
+                            &key,
+                            format!(
+                                "fmus.{name}.start.{var}: a String variable takes a string without NUL, not {other}"
+                            ),
+                        ))
+                    }
+                };
+                text_starts.push((v.clone(), text));
+                continue;
+            }
+            let x = start_value(v, val)
+                .map_err(|e| ctx.err(&key, format!("fmus.{name}.start.{var}: {e}")))?;
             within_bounds(v, x)
                 .map_err(|e| ctx.err(&key, format!("fmus.{name}.start.{var}: {e}")))?;
             starts.push((v.clone(), x));
@@ -63,6 +79,7 @@ pub(super) fn resolve(ctx: &Ctx, fmus: &toml::Table, base: &Path) -> Result<Vec<
             name: name.clone(),
             fmu,
             starts,
+            text_starts,
         });
     }
     if instances.is_empty() {

@@ -47,6 +47,8 @@ pub struct Instance {
     pub name: String,
     pub fmu: Fmu,
     pub starts: Vec<(ScalarVariable, f64)>,
+    /// Start values of String variables.
+    pub text_starts: Vec<(ScalarVariable, String)>,
 }
 
 /// A start value set on top of the scenario's (a sweep's parameter point).
@@ -55,6 +57,8 @@ pub struct Override {
     pub instance: usize,
     pub variable: ScalarVariable,
     pub value: f64,
+    /// A String variable's value (`value` is NaN then).
+    pub text: Option<String>,
 }
 
 pub struct Plan {
@@ -87,29 +91,10 @@ impl Plan {
     /// Resolves `instance.variable = value` as a start-value override, checked like the
     /// scenario's own `[fmus.<name>.start]` entries.
     pub fn override_start(&self, name: &str, value: f64) -> Result<Override, String> {
-        let (inst, var) = name
-            .split_once('.')
-            .ok_or_else(|| format!("{name:?} must be \"instance.variable\""))?;
-        let instance = self
-            .instances
-            .iter()
-            .position(|x| x.name == inst)
-            .ok_or_else(|| format!("{name}: no instance named {inst:?}"))?;
-        let md = self.instances[instance].fmu.md();
-        let v = md
-            .variable(var)
-            .ok_or_else(|| format!("{name}: {:?} has no variable {var:?}", md.model_name))?;
-        if !matches!(v.causality.as_str(), "parameter" | "input")
-            && !matches!(v.initial.as_deref(), Some("exact") | Some("approx"))
-        {
-            return Err(format!(
-                "{name} ({}) has no settable start value",
-                v.causality
-            ));
-        }
+        let (instance, v) = self.settable(name)?;
         if v.ty() == Type::String {
             return Err(format!(
-                "{name} is a String: only numbers can be set this way"
+                "{name} is a String: give text (--set {name}=text), not a number"
             ));
         }
         if v.ty() == Type::Boolean && value != 0.0 && value != 1.0 {
@@ -132,7 +117,66 @@ impl Plan {
             instance,
             variable: v.clone(),
             value,
+            text: None,
         })
+    }
+
+    /// Resolves `instance.variable = text` for a String variable.
+    pub fn override_text(&self, name: &str, text: &str) -> Result<Override, String> {
+        let (instance, v) = self.settable(name)?;
+        if v.ty() != Type::String {
+            return Err(format!("{name} is a {:?}, not a String", v.ty()));
+        }
+        if text.contains('\0') {
+            return Err(format!("{name}: the text contains NUL"));
+        }
+        Ok(Override {
+            instance,
+            variable: v.clone(),
+            value: f64::NAN,
+            text: Some(text.to_string()),
+        })
+    }
+
+    /// `--set instance.variable=value`: a number, or text for a String variable.
+    pub fn parse_set(&self, kv: &str) -> Result<Override, String> {
+        let (k, v) = kv
+            .split_once('=')
+            .ok_or_else(|| format!("--set {kv}: expected instance.variable=value"))?;
+        let name = k.trim();
+        if self.settable(name)?.1.ty() == Type::String {
+            return self.override_text(name, v);
+        }
+        let x: f64 = v
+            .trim()
+            .parse()
+            .map_err(|_| format!("--set {kv}: {v:?} is not a number"))?;
+        self.override_start(name, x)
+    }
+
+    /// The instance and variable `name` names, if it has a settable start value.
+    fn settable(&self, name: &str) -> Result<(usize, &ScalarVariable), String> {
+        let (inst, var) = name
+            .split_once('.')
+            .ok_or_else(|| format!("{name:?} must be \"instance.variable\""))?;
+        let instance = self
+            .instances
+            .iter()
+            .position(|x| x.name == inst)
+            .ok_or_else(|| format!("{name}: no instance named {inst:?}"))?;
+        let md = self.instances[instance].fmu.md();
+        let v = md
+            .variable(var)
+            .ok_or_else(|| format!("{name}: {:?} has no variable {var:?}", md.model_name))?;
+        if !matches!(v.causality.as_str(), "parameter" | "input")
+            && !matches!(v.initial.as_deref(), Some("exact") | Some("approx"))
+        {
+            return Err(format!(
+                "{name} ({}) has no settable start value",
+                v.causality
+            ));
+        }
+        Ok((instance, v))
     }
 
     /// `instance.variable` of a Real value reference, for messages.

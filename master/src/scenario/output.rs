@@ -2,7 +2,7 @@
 
 use super::{clean, resolve, Ctx, Instance};
 use crate::coupling::Recorded;
-use crate::model_description::{ScalarVariable, Type};
+use crate::model_description::ScalarVariable;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
@@ -45,13 +45,7 @@ pub(super) fn resolve_all(
                 let at = format!("output.variables.{k}");
                 let (i, v) = resolve(ctx, instances, full, &at)?;
                 let var = &instances[i].fmu.md().model_variables.variables[v];
-                if var.ty() == Type::String {
-                    return Err(ctx.err(
-                        &at,
-                        format!("output.variables: {full} is a String, which cannot be recorded"),
-                    ));
-                }
-                Ok(recorded(&instances[i].name, i, var))
+                Ok::<_, String>(recorded(&instances[i].name, i, var))
             })
             .collect::<Result<Vec<_>, _>>()?,
         None => instances
@@ -63,7 +57,7 @@ pub(super) fn resolve_all(
                     .model_variables
                     .variables
                     .iter()
-                    .filter(|v| v.causality == "output" && v.ty() != Type::String)
+                    .filter(|v| v.causality == "output")
                     .map(move |v| recorded(&inst.name, i, v))
             })
             .collect(),

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Hand-written for stopper.c: a third-party style FMU that ends the simulation itself
-     (master/tests/fmu_requests_stop.rs). Value references per type: Real 0..2, Integer 0. -->
+     (master/tests/fmu_requests_stop.rs). Value references per type: Real 0..2, Integer 0..2, Boolean 0..1, String 0..1. -->
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Stopper"
@@ -45,16 +45,24 @@
     <ScalarVariable name="armed" valueReference="1" causality="input" variability="discrete" description="done is reported only while armed">
       <Boolean start="true"/>
     </ScalarVariable>
+    <ScalarVariable name="label" valueReference="0" causality="input" variability="discrete" description="text that message starts with">
+      <String start="none"/>
+    </ScalarVariable>
+    <ScalarVariable name="message" valueReference="1" causality="output" variability="discrete" initial="calculated" description="label, a space and count">
+      <String/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
       <Unknown index="1"/>
       <Unknown index="5"/>
       <Unknown index="7"/>
+      <Unknown index="10"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="5"/>
       <Unknown index="7"/>
+      <Unknown index="10"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -22,6 +22,7 @@
  * The FMI 2.0 platform types are written out so that the file compiles on its own.
  */
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -63,6 +64,8 @@ typedef struct {
     int behaviour;
     int terminated;
     int steps, base, armed;
+    /* String input label; the output message is "<label> <count>", kept until the next get. */
+    char label[64], message[96];
 } Instance;
 
 static void say(Instance *m, fmi2Status s, const char *msg) {
@@ -84,6 +87,7 @@ EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String 
     m->rate = 1.0;
     m->stop_at = 9.05;
     m->armed = 1;
+    strcpy(m->label, "none");
     return m;
 }
 
@@ -109,6 +113,7 @@ EXPORT fmi2Status fmi2Reset(fmi2Component c) {
     m->t = m->x = 0;
     m->terminated = m->steps = m->base = 0;
     m->armed = 1;
+    strcpy(m->label, "none");
     return fmi2OK;
 }
 
@@ -181,12 +186,24 @@ EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[],
     return fmi2OK;
 }
 EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2String v[]) {
-    (void)vr; (void)v;
-    return n ? unsupported(c, "fmi2GetString: no String variables") : fmi2OK;
+    Instance *m = c;
+    for (size_t i = 0; i < n; i++) {
+        if (vr[i] == 0) v[i] = m->label;
+        else if (vr[i] == 1) {
+            snprintf(m->message, sizeof m->message, "%s %d", m->label, m->steps + m->base);
+            v[i] = m->message;
+        } else return unsupported(c, "fmi2GetString: unknown value reference");
+    }
+    return fmi2OK;
 }
 EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2String v[]) {
-    (void)vr; (void)v;
-    return n ? unsupported(c, "fmi2SetString: no String variables") : fmi2OK;
+    Instance *m = c;
+    for (size_t i = 0; i < n; i++) {
+        if (vr[i] != 0 || !v[i] || strlen(v[i]) >= sizeof m->label)
+            return unsupported(c, "fmi2SetString: label is the only String input (< 64 bytes)");
+        strcpy(m->label, v[i]);
+    }
+    return fmi2OK;
 }
 
 EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s) { (void)s; return unsupported(c, "no FMU state"); }
