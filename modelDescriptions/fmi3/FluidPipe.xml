@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FluidPipe" instantiationToken="{c1e03dfa-c5b4-d024-fcfd-1170f96f5fcc}" description="Simply supported pipe conveying pulsating fluid, N-mode Galerkin model (seed 001, eqs 5-13). Dimensionless: time is tau = t sqrt(EI/(m_f + m_d))/l^2" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FluidPipe" instantiationToken="{30be0e01-986f-dd27-e5b2-f310c383c856}" description="Simply supported pipe conveying pulsating fluid, N-mode Galerkin model (seed 001, eqs 5-13). Dimensionless: time is tau = t sqrt(EI/(m_f + m_d))/l^2. FMI 3.0: the arrays have fixed sizes, no structural parameter: the sizes are compile-time constants of this binary, which builds its variable table and value layout once, so configuration mode is refused; variant binaries give other sizes." generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="FluidPipe" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <CoSimulation modelIdentifier="FluidPipe" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false" providesIntermediateUpdate="false" recommendedIntermediateInputSmoothness="1" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <UnitDefinitions>
@@ -41,14 +41,18 @@
     <Float64 name="u_dot" valueReference="22" description="Flow rate du/dtau in use" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="E" valueReference="23" description="Mechanical energy: kinetic + bending + stretching + constraints - u^2 S/2 with the current u (conserved for steady flow and alpha = 0)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="P_diss" valueReference="24" description="Power dissipated by Kelvin-Voigt damping (dE/dtau = -P_diss for steady flow)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="q[1]" valueReference="25" description="Modal coordinate q_1 of mode phi_1 = sqrt(2) sin(1 pi xi) (eq 7)" causality="output" variability="continuous" initial="exact" start="0.01"/>
-    <Float64 name="q[2]" valueReference="26" description="Modal coordinate q_2 of mode phi_2 = sqrt(2) sin(2 pi xi) (eq 7)" causality="output" variability="continuous" initial="exact" start="0.0"/>
-    <Float64 name="q_dot[1]" valueReference="27" description="Modal velocity dq_1/dtau" causality="output" variability="continuous" initial="exact" start="0.0"/>
-    <Float64 name="q_dot[2]" valueReference="28" description="Modal velocity dq_2/dtau" causality="output" variability="continuous" initial="exact" start="0.0"/>
-    <Float64 name="der(q[1])" valueReference="29" description="dq_1/dtau" causality="local" variability="continuous" initial="calculated" derivative="25"/>
-    <Float64 name="der(q[2])" valueReference="30" description="dq_2/dtau" causality="local" variability="continuous" initial="calculated" derivative="26"/>
-    <Float64 name="der(q_dot[1])" valueReference="31" description="Modal acceleration d2q_1/dtau2 (eq 8)" causality="local" variability="continuous" initial="calculated" derivative="27"/>
-    <Float64 name="der(q_dot[2])" valueReference="32" description="Modal acceleration d2q_2/dtau2 (eq 8)" causality="local" variability="continuous" initial="calculated" derivative="28"/>
+    <Float64 name="q" valueReference="25" description="Modal coordinates q_1 ... q_N of the modes phi_r = sqrt(2) sin(r pi xi) (eq 7)" causality="output" variability="continuous" initial="exact" start="0.01 0.0">
+      <Dimension start="2"/>
+    </Float64>
+    <Float64 name="q_dot" valueReference="27" description="Modal velocities dq_r/dtau" causality="output" variability="continuous" initial="exact" start="0.0 0.0">
+      <Dimension start="2"/>
+    </Float64>
+    <Float64 name="der(q)" valueReference="29" description="dq_r/dtau" causality="local" variability="continuous" initial="calculated" derivative="25">
+      <Dimension start="2"/>
+    </Float64>
+    <Float64 name="der(q_dot)" valueReference="31" description="Modal accelerations d2q_r/dtau2 (eq 8)" causality="local" variability="continuous" initial="calculated" derivative="27">
+      <Dimension start="2"/>
+    </Float64>
     <Float64 name="der(u0)" valueReference="33" description="Time derivative of u0 over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="10"/>
     <Float64 name="der(mu)" valueReference="34" description="Time derivative of mu over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="11"/>
     <Float64 name="der(omega)" valueReference="35" description="Time derivative of omega over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="12"/>
@@ -67,13 +71,9 @@
     <Output valueReference="23"/>
     <Output valueReference="24"/>
     <Output valueReference="25"/>
-    <Output valueReference="26"/>
     <Output valueReference="27"/>
-    <Output valueReference="28"/>
     <ContinuousStateDerivative valueReference="29"/>
-    <ContinuousStateDerivative valueReference="30"/>
     <ContinuousStateDerivative valueReference="31"/>
-    <ContinuousStateDerivative valueReference="32"/>
     <InitialUnknown valueReference="15"/>
     <InitialUnknown valueReference="16"/>
     <InitialUnknown valueReference="17"/>
@@ -85,8 +85,6 @@
     <InitialUnknown valueReference="23"/>
     <InitialUnknown valueReference="24"/>
     <InitialUnknown valueReference="29"/>
-    <InitialUnknown valueReference="30"/>
     <InitialUnknown valueReference="31"/>
-    <InitialUnknown valueReference="32"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TorsionChain" instantiationToken="{a3b7cd8f-2eb6-d508-8c86-4baeeedcc771}" description="Lumped torsional drill string: top drive, p elements, BHA (seed 002, eqs 3-10)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TorsionChain" instantiationToken="{4fc376cf-c420-90c7-a7ec-799e21afa2d9}" description="Lumped torsional drill string: top drive, p elements, BHA (seed 002, eqs 3-10). FMI 3.0: the arrays have fixed sizes, no structural parameter: the sizes are compile-time constants of this binary, which builds its variable table and value layout once, so configuration mode is refused; variant binaries give other sizes." generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="TorsionChain" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <CoSimulation modelIdentifier="TorsionChain" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false" providesIntermediateUpdate="false" recommendedIntermediateInputSmoothness="1" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <UnitDefinitions>
@@ -68,22 +68,18 @@
     <Float64 name="E_pot" valueReference="29" description="Potential energy of all links" causality="output" variability="continuous" initial="calculated" declaredType="J"/>
     <Float64 name="P_diss" valueReference="30" description="Power dissipated by the link dashpots and the ground damping" causality="output" variability="continuous" initial="calculated" declaredType="W"/>
     <Float64 name="P_in" valueReference="31" description="Power of the external torques, T_drive Omega + (T_Y + T_bit) omega" causality="output" variability="continuous" initial="calculated" declaredType="W"/>
-    <Float64 name="phi_1" valueReference="32" description="Angle of string element 1 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad"/>
-    <Float64 name="omega_1" valueReference="33" description="Speed of string element 1 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad/s"/>
-    <Float64 name="phi_2" valueReference="34" description="Angle of string element 2 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad"/>
-    <Float64 name="omega_2" valueReference="35" description="Speed of string element 2 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad/s"/>
-    <Float64 name="phi_3" valueReference="36" description="Angle of string element 3 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad"/>
-    <Float64 name="omega_3" valueReference="37" description="Speed of string element 3 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad/s"/>
-    <Float64 name="phi_4" valueReference="38" description="Angle of string element 4 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad"/>
-    <Float64 name="omega_4" valueReference="39" description="Speed of string element 4 (start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0" declaredType="rad/s"/>
-    <Float64 name="der(phi_1)" valueReference="40" description="Derivative of phi_1" causality="local" variability="continuous" initial="calculated" derivative="32" declaredType="rad/s"/>
-    <Float64 name="der(omega_1)" valueReference="41" description="Angular acceleration of string element 1" causality="local" variability="continuous" initial="calculated" derivative="33" declaredType="rad/s2"/>
-    <Float64 name="der(phi_2)" valueReference="42" description="Derivative of phi_2" causality="local" variability="continuous" initial="calculated" derivative="34" declaredType="rad/s"/>
-    <Float64 name="der(omega_2)" valueReference="43" description="Angular acceleration of string element 2" causality="local" variability="continuous" initial="calculated" derivative="35" declaredType="rad/s2"/>
-    <Float64 name="der(phi_3)" valueReference="44" description="Derivative of phi_3" causality="local" variability="continuous" initial="calculated" derivative="36" declaredType="rad/s"/>
-    <Float64 name="der(omega_3)" valueReference="45" description="Angular acceleration of string element 3" causality="local" variability="continuous" initial="calculated" derivative="37" declaredType="rad/s2"/>
-    <Float64 name="der(phi_4)" valueReference="46" description="Derivative of phi_4" causality="local" variability="continuous" initial="calculated" derivative="38" declaredType="rad/s"/>
-    <Float64 name="der(omega_4)" valueReference="47" description="Angular acceleration of string element 4" causality="local" variability="continuous" initial="calculated" derivative="39" declaredType="rad/s2"/>
+    <Float64 name="phi_elem" valueReference="32" description="Angles of the string elements 1..p (FMI 2.0: phi_1 ... phi_p; start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0 0.0 0.0 0.0" declaredType="rad">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="omega_elem" valueReference="33" description="Speeds of the string elements 1..p (FMI 2.0: omega_1 ... omega_p; start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0 0.0 0.0 0.0" declaredType="rad/s">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="der(phi_elem)" valueReference="40" description="Derivatives of phi_elem" causality="local" variability="continuous" initial="calculated" derivative="32" declaredType="rad/s">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="der(omega_elem)" valueReference="41" description="Angular accelerations of the string elements" causality="local" variability="continuous" initial="calculated" derivative="33" declaredType="rad/s2">
+      <Dimension start="4"/>
+    </Float64>
     <Float64 name="der(T_drive)" valueReference="48" description="Time derivative of T_drive over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="15" declaredType="N.m/s"/>
     <Float64 name="der(T_bit)" valueReference="49" description="Time derivative of T_bit over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="16" declaredType="N.m/s"/>
     <Float64 name="der(T_Y)" valueReference="50" description="Time derivative of T_Y over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="17" declaredType="N.m/s"/>
@@ -105,12 +101,6 @@
     <ContinuousStateDerivative valueReference="25"/>
     <ContinuousStateDerivative valueReference="40"/>
     <ContinuousStateDerivative valueReference="41"/>
-    <ContinuousStateDerivative valueReference="42"/>
-    <ContinuousStateDerivative valueReference="43"/>
-    <ContinuousStateDerivative valueReference="44"/>
-    <ContinuousStateDerivative valueReference="45"/>
-    <ContinuousStateDerivative valueReference="46"/>
-    <ContinuousStateDerivative valueReference="47"/>
     <InitialUnknown valueReference="22"/>
     <InitialUnknown valueReference="23"/>
     <InitialUnknown valueReference="24"/>
@@ -123,11 +113,5 @@
     <InitialUnknown valueReference="31"/>
     <InitialUnknown valueReference="40"/>
     <InitialUnknown valueReference="41"/>
-    <InitialUnknown valueReference="42"/>
-    <InitialUnknown valueReference="43"/>
-    <InitialUnknown valueReference="44"/>
-    <InitialUnknown valueReference="45"/>
-    <InitialUnknown valueReference="46"/>
-    <InitialUnknown valueReference="47"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -202,18 +202,21 @@ pub fn build_table(n: usize) -> Vec<Variable> {
                         "Modal coordinate q_{r} of mode phi_{r} = sqrt(2) sin({r} pi xi) (eq 7)"
                     )),
                 )
+                .element_of("q", "Modal coordinates q_1 ... q_N of the modes phi_r = sqrt(2) sin(r pi xi) (eq 7)")
             });
         }
         for r in 1..=n {
             t.push(Variable {
                 ident: leak(format!("q_dot[{r}]")),
                 ..Variable::state(0.0, "", leak(format!("Modal velocity dq_{r}/dtau")))
+                    .element_of("q_dot", "Modal velocities dq_r/dtau")
             });
         }
         for r in 1..=n {
             t.push(Variable {
                 ident: leak(format!("der_q[{r}]")),
                 ..Variable::derivative(Modal::Q(r).vr_in(n), "", leak(format!("dq_{r}/dtau")))
+                    .element_of("der_q", "dq_r/dtau")
             });
         }
         for r in 1..=n {
@@ -224,6 +227,7 @@ pub fn build_table(n: usize) -> Vec<Variable> {
                     "",
                     leak(format!("Modal acceleration d2q_{r}/dtau2 (eq 8)")),
                 )
+                .element_of("der_q_dot", "Modal accelerations d2q_r/dtau2 (eq 8)")
             });
         }
         t

@@ -3,18 +3,28 @@
 //! bounds, in FMI 3.0's schema (typed variable elements, `derivative` and the model structure
 //! by value reference, `instantiationToken`).
 //!
-//! Every variable is a scalar, as in the FMI 2.0 build: the chain's elements and the pipe's modes
-//! keep one variable each, so one scenario connects either build by the same names, and the
-//! sizes p and N stay compile-time constants of the model crates (a structural parameter would
-//! need the physics crates to size their state at run time in configuration mode, which they do
-//! not). FMI 3.0 sets input derivatives as variables: every Real input `u` gets a Float64 input
+//! Arrays: table variables marked [`Variable::element_of`] the same array (TorsionChain's
+//! element states, FluidPipe's modal coordinates) form one FMI 3.0 array variable ([`Layout`]):
+//! its value reference is its first element's, its elements follow in table order (the FMI 2.0
+//! scalars `phi_1`, `q[1]`, … are its elements 1, 2, …), and the value references of the other
+//! elements are no FMI 3.0 variables. An array of derivatives is `der(<state array>)` with
+//! `derivative` = the state array. The sizes are `<Dimension start="…"/>`, fixed: p and N are
+//! compile-time sizes of each binary (the variable table, hence the value layout and the value
+//! references, is built once per binary), so they are no structural parameters (a Dimension
+//! may only reference a UInt64 structural parameter or constant) and configuration mode is
+//! refused; variant binaries (TorsionChain_p50, FluidPipe_N4) give other sizes.
+//!
+//! FMI 3.0 sets input derivatives as variables: every Real input `u` gets a Float64 input
 //! `der(u)` (value references after the table, in input order) that the core uses for its linear
 //! input interpolation, as fmi2SetRealInputDerivatives does in FMI 2.0.
 
 use crate::description::{base_unit, causality, escape, guid_of, initial, num, variability};
-use crate::variables::{fmi_name, Causality, Initial, VarType};
+use crate::variables::{fmi_name, Array, Causality, Initial, VarType, Variable};
 use crate::ModelInfo;
 use std::fmt::Write;
+
+/// Why the arrays have fixed sizes, in the description of a model with arrays.
+const ARRAYS: &str = "the arrays have fixed sizes, no structural parameter: the sizes are compile-time constants of this binary, which builds its variable table and value layout once, so configuration mode is refused; variant binaries give other sizes.";
 
 const BASE: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
 
@@ -51,6 +61,146 @@ fn unit_element(name: &str, e: [i32; 8], factor: f64) -> String {
     )
 }
 
+/// One FMI 3.0 variable: a scalar of the table, or an array of table variables.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Var3 {
+    /// Its FMI 3.0 value reference: the table index of its (first) element.
+    pub vr: usize,
+    /// Table indices of its elements in order (one for a scalar).
+    pub elements: Vec<usize>,
+    pub array: Option<Array>,
+}
+
+/// The FMI 3.0 variables over a variable table (the `der(u)` inputs aside).
+#[derive(Clone, Debug)]
+pub struct Layout {
+    pub vars: Vec<Var3>,
+    /// Per table index: the index in `vars` of the variable it is the value reference of,
+    /// or `None` for an array element after the first.
+    by_vr: Vec<Option<usize>>,
+    /// Per table index: the index in `vars` of the variable it belongs to.
+    owner: Vec<usize>,
+    /// Whether any variable is an array.
+    pub has_arrays: bool,
+    /// The FMI 3.0 continuous-state order (the ContinuousStateDerivative list, arrays expanded)
+    /// as positions in the core's (table) order; `None` when they agree.
+    pub state_order: Option<Vec<usize>>,
+}
+
+impl Layout {
+    /// Groups the table's arrays. An `Err` names an inconsistency (elements that differ in an
+    /// attribute, a derivative array that does not match its state array).
+    pub fn new(table: &[Variable]) -> Result<Layout, String> {
+        let mut vars: Vec<Var3> = Vec::new();
+        let mut by_vr = vec![None; table.len()];
+        let mut owner = vec![0; table.len()];
+        for (i, v) in table.iter().enumerate() {
+            let found = v.array.and_then(|a| {
+                vars.iter()
+                    .position(|w| w.array.is_some_and(|b| b.name == a.name))
+            });
+            match found {
+                Some(k) => {
+                    let first = &table[vars[k].elements[0]];
+                    let same = first.ty == v.ty
+                        && first.causality == v.causality
+                        && first.variability == v.variability
+                        && first.initial == v.initial
+                        && first.unit == v.unit
+                        && first.min.to_bits() == v.min.to_bits()
+                        && first.max.to_bits() == v.max.to_bits()
+                        && first.derivative_of.is_some() == v.derivative_of.is_some();
+                    if !same {
+                        return Err(format!(
+                            "{}: element {} differs from {} in type, causality, variability, initial, unit, bounds or derivative",
+                            v.array.map_or("", |a| a.name),
+                            fmi_name(table, i),
+                            fmi_name(table, vars[k].elements[0])
+                        ));
+                    }
+                    if v.causality == Causality::Input {
+                        return Err(format!(
+                            "{}: input arrays are not supported",
+                            fmi_name(table, i)
+                        ));
+                    }
+                    vars[k].elements.push(i);
+                    owner[i] = k;
+                }
+                None => {
+                    by_vr[i] = Some(vars.len());
+                    owner[i] = vars.len();
+                    vars.push(Var3 {
+                        vr: i,
+                        elements: vec![i],
+                        array: v.array,
+                    });
+                }
+            }
+        }
+        // A derivative variable's elements are the derivatives of its state variable's, in order.
+        for w in &vars {
+            let states: Vec<usize> = w
+                .elements
+                .iter()
+                .filter_map(|&e| table[e].derivative_of)
+                .collect();
+            if states.is_empty() {
+                continue;
+            }
+            let s = &vars[owner[states[0]]];
+            if s.elements != states || s.array.is_some() != w.array.is_some() {
+                return Err(format!(
+                    "{}: its elements are not the derivatives of one state variable's elements in order",
+                    fmi_name(table, w.vr)
+                ));
+            }
+        }
+        let has_arrays = vars.iter().any(|w| w.array.is_some());
+        // The core's states follow the table's derivatives; FMI 3.0's follow the
+        // ContinuousStateDerivative list, one entry per (array) variable.
+        let core: Vec<usize> = (0..table.len())
+            .filter(|&i| table[i].derivative_of.is_some())
+            .collect();
+        let fmi3: Vec<usize> = vars
+            .iter()
+            .filter(|w| table[w.vr].derivative_of.is_some())
+            .flat_map(|w| w.elements.iter().copied())
+            .collect();
+        let state_order = (core != fmi3).then(|| {
+            fmi3.iter()
+                .map(|d| core.iter().position(|c| c == d).unwrap_or(0))
+                .collect()
+        });
+        Ok(Layout {
+            vars,
+            by_vr,
+            owner,
+            has_arrays,
+            state_order,
+        })
+    }
+
+    /// The FMI 3.0 variable whose value reference is table index `vr`, if any.
+    pub fn var(&self, vr: usize) -> Option<&Var3> {
+        self.by_vr.get(vr).copied().flatten().map(|k| &self.vars[k])
+    }
+
+    /// The FMI 3.0 variable table index `i` belongs to.
+    pub fn owner(&self, i: usize) -> &Var3 {
+        &self.vars[self.owner[i]]
+    }
+
+    /// The FMI 3.0 name of `w`: the table's for a scalar, the array's or `der(<state array>)`.
+    pub fn name(&self, table: &[Variable], w: &Var3) -> String {
+        match (w.array, table[w.vr].derivative_of) {
+            (None, _) => fmi_name(table, w.vr),
+            (Some(_), Some(s)) => format!("der({})", self.name(table, self.owner(s))),
+            (Some(a), None) => a.name.to_string(),
+        }
+    }
+}
+
 /// Value reference of each Real input's derivative variable, with the input's: after the
 /// table, in input order (the FMI 3.0 layer uses the same rule).
 pub fn input_derivatives(info: &ModelInfo) -> Vec<(usize, usize)> {
@@ -76,6 +226,7 @@ pub fn model_description(info: &ModelInfo) -> String {
 
 fn body(info: &ModelInfo) -> String {
     let vars = info.vars();
+    let layout = Layout::new(vars).unwrap_or_else(|e| panic!("{}: {e}", info.name));
     let ders = input_derivatives(info);
     let mut x = String::new();
     let e = info.experiment;
@@ -84,7 +235,11 @@ fn body(info: &ModelInfo) -> String {
         x,
         r#"<fmiModelDescription fmiVersion="3.0" modelName="{n}" instantiationToken="{{TOKEN}}" description="{d}" generationTool="drillcosim fmu_runtime {ver}" variableNamingConvention="structured">"#,
         n = info.name,
-        d = escape(info.description),
+        d = escape(&if layout.has_arrays {
+            format!("{}. FMI 3.0: {ARRAYS}", info.description)
+        } else {
+            info.description.to_string()
+        }),
         ver = env!("CARGO_PKG_VERSION"),
     );
     let caps = r#"canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true""#;
@@ -157,7 +312,8 @@ fn body(info: &ModelInfo) -> String {
         num(e.step)
     );
     let _ = writeln!(x, "  <ModelVariables>");
-    for (vr, v) in vars.iter().enumerate() {
+    for w in &layout.vars {
+        let (vr, v) = (w.vr, &vars[w.vr]);
         let element = match v.ty {
             VarType::Real => "Float64",
             VarType::Integer => "Int32",
@@ -166,8 +322,8 @@ fn body(info: &ModelInfo) -> String {
         let _ = write!(
             x,
             r#"    <{element} name="{}" valueReference="{vr}" description="{}" causality="{}""#,
-            escape(&fmi_name(vars, vr)),
-            escape(v.description),
+            escape(&layout.name(vars, w)),
+            escape(w.array.map_or(v.description, |a| a.description)),
             causality(v.causality)
         );
         let _ = write!(x, r#" variability="{}""#, variability(v.variability));
@@ -177,12 +333,20 @@ fn body(info: &ModelInfo) -> String {
             }
         }
         if v.has_start() {
-            let s = match v.ty {
-                VarType::Real => num(v.start),
-                VarType::Integer => format!("{}", v.start as i64),
-                VarType::Boolean => (v.start != 0.0).to_string(),
-            };
-            let _ = write!(x, r#" start="{s}""#);
+            // An array's start: its elements' values, separated by spaces.
+            let s: Vec<String> = w
+                .elements
+                .iter()
+                .map(|&e| {
+                    let e = &vars[e];
+                    match e.ty {
+                        VarType::Real => num(e.start),
+                        VarType::Integer => format!("{}", e.start as i64),
+                        VarType::Boolean => (e.start != 0.0).to_string(),
+                    }
+                })
+                .collect();
+            let _ = write!(x, r#" start="{}""#, s.join(" "));
         }
         if v.ty != VarType::Boolean {
             if let Some(d) = v.derivative_of {
@@ -202,7 +366,13 @@ fn body(info: &ModelInfo) -> String {
                 let _ = write!(x, r#" max="{}""#, bound(v.max));
             }
         }
-        let _ = writeln!(x, "/>");
+        if w.array.is_some() {
+            let _ = writeln!(x, ">");
+            let _ = writeln!(x, r#"      <Dimension start="{}"/>"#, w.elements.len());
+            let _ = writeln!(x, "    </{element}>");
+        } else {
+            let _ = writeln!(x, "/>");
+        }
     }
     for &(vr, input) in &ders {
         let u = &vars[input];
@@ -220,25 +390,28 @@ fn body(info: &ModelInfo) -> String {
     }
     let _ = writeln!(x, "  </ModelVariables>");
     let _ = writeln!(x, "  <ModelStructure>");
-    for (i, v) in vars.iter().enumerate() {
-        if v.causality == Causality::Output {
-            let _ = writeln!(x, r#"    <Output valueReference="{i}"/>"#);
+    // One entry per FMI 3.0 variable: an array's value reference stands for all its elements.
+    for w in &layout.vars {
+        if vars[w.vr].causality == Causality::Output {
+            let _ = writeln!(x, r#"    <Output valueReference="{}"/>"#, w.vr);
         }
     }
-    for (i, v) in vars.iter().enumerate() {
-        if v.derivative_of.is_some() {
+    for w in &layout.vars {
+        if vars[w.vr].derivative_of.is_some() {
             let _ = writeln!(
                 x,
-                r#"    <ContinuousStateDerivative valueReference="{i}"/>"#
+                r#"    <ContinuousStateDerivative valueReference="{}"/>"#,
+                w.vr
             );
         }
     }
     // Initial unknowns, as in FMI 2.0: outputs, states and derivatives computed at
     // initialisation, and calculated parameters.
-    for (i, v) in vars.iter().enumerate() {
+    for w in &layout.vars {
+        let (i, v) = (w.vr, &vars[w.vr]);
         let computed = matches!(v.initial, Some(Initial::Approx | Initial::Calculated));
         let is_deriv = v.derivative_of.is_some();
-        let is_state = vars.iter().any(|w| w.derivative_of == Some(i));
+        let is_state = vars.iter().any(|u| u.derivative_of == Some(i));
         if (v.causality == Causality::Output && computed)
             || v.causality == Causality::CalculatedParameter
             || ((is_deriv || is_state) && computed)

@@ -338,11 +338,11 @@ macro_rules! export_fmi3 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
-                f::not_provided::<M>(c, "fmi3EnterConfigurationMode", "the model has no structural parameters")
+                f::not_provided::<M>(c, "fmi3EnterConfigurationMode", "the model has no structural parameters (its array sizes are fixed per binary)")
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
-                f::not_provided::<M>(c, "fmi3ExitConfigurationMode", "the model has no structural parameters")
+                f::not_provided::<M>(c, "fmi3ExitConfigurationMode", "the model has no structural parameters (its array sizes are fixed per binary)")
             }
             $crate::fmi3_no_clocks! {
                 fmi3GetIntervalDecimal(_a: *mut fmi3Float64, _b: *mut std::ffi::c_int),

@@ -5,8 +5,10 @@
 //! What FMI 3.0 adds over the core is only argument shape: separate instantiation functions,
 //! the experiment passed to fmi3EnterInitializationMode, `nValues` beside `nValueReferences`,
 //! out-arguments of fmi3DoStep and fmi3UpdateDiscreteStates, and input derivatives set as
-//! variables (`der(u)`, value references after the table, see [`crate::description3`]).
-//! Features the models do not have (clocks, structural parameters, event mode in
+//! variables (`der(u)`, value references after the table, see [`crate::description3`]), and
+//! arrays: an array's value reference stands for its elements (nValues counts the elements) and
+//! the continuous states are in the order of the ContinuousStateDerivative list, arrays
+//! expanded ([`Layout`]). Features the models do not have (clocks, structural parameters, event mode in
 //! Co-Simulation, intermediate update, adjoint derivatives, the integer and float types other
 //! than Int32 and Float64, strings and binaries) are refused with a message naming the call.
 
@@ -15,12 +17,15 @@
 
 use crate::abi::{FMI2_CO_SIMULATION, FMI2_MODEL_EXCHANGE};
 use crate::abi3::*;
+use crate::description3::Layout;
 use crate::ffi::{cstr, guarded, slice, slice_mut, snapshot, store, with};
 use crate::handles;
 use crate::instance::{Callbacks, Fail, Fmi, Instance, Outcome, Snapshot};
 use crate::variables::VarType;
 use crate::Model;
+use std::borrow::Cow;
 use std::ffi::c_char;
+use std::sync::Arc;
 
 fn refuse<T>(msg: String) -> Outcome<T> {
     Err(Fail::Refused(msg))
@@ -76,7 +81,8 @@ unsafe fn instantiate<M: Model>(
 ) -> fmi3Instance {
     let r = guarded(|| {
         let name = cstr(name).unwrap_or_default();
-        let inst = Instance::<M>::with_callbacks(
+        let layout = Layout::new(M::INFO.vars());
+        let mut inst = Instance::<M>::with_callbacks(
             &name,
             kind,
             Callbacks::V3 { environment, log },
@@ -92,6 +98,10 @@ unsafe fn instantiate<M: Model>(
                 "{function}: instantiationToken {:?} does not match this binary's {expected}",
                 cstr(token)
             ))
+        } else if let Err(e) = &layout {
+            Some(format!(
+                "{function}: the variable table has no FMI 3.0 layout: {e}"
+            ))
         } else {
             extra.map(|e| format!("{function}: {e}"))
         };
@@ -99,6 +109,7 @@ unsafe fn instantiate<M: Model>(
             inst.log(FMI3_ERROR, 0, &msg);
             return std::ptr::null_mut();
         }
+        inst.layout3 = layout.ok().map(Arc::new);
         handles::register(inst) as fmi3Instance
     });
     r.unwrap_or(std::ptr::null_mut())
@@ -214,11 +225,52 @@ pub unsafe fn not_provided<M: Model>(c: fmi3Instance, name: &str, why: &str) -> 
     with::<M>(c, name, |_| refuse(format!("{name}: {why}")))
 }
 
-fn check_counts(name: &str, nvr: usize, nvalues: usize) -> Outcome {
-    // Every variable is a scalar: one value per value reference.
-    if nvr != nvalues {
+/// The table value references behind FMI 3.0 value references: an array's stands for its
+/// elements, in order; `der(u)` and unknown references pass through (the core and the `der(u)`
+/// path refuse unknown ones). Borrowed when no array is referenced.
+fn expand<'a, M: Model>(i: &Instance<M>, name: &str, vrs: &'a [u32]) -> Outcome<Cow<'a, [u32]>> {
+    let table = M::INFO.vars();
+    let Some(l) = i.layout3.as_deref().filter(|l| l.has_arrays) else {
+        return Ok(Cow::Borrowed(vrs));
+    };
+    let mut arrays = false;
+    for &v in vrs {
+        let v = v as usize;
+        if v >= table.len() {
+            continue;
+        }
+        match l.var(v) {
+            Some(w) => arrays |= w.array.is_some(),
+            None => {
+                let w = l.owner(v);
+                let k = w.elements.iter().position(|&e| e == v).unwrap_or(0);
+                return refuse(format!(
+                    "{name}: value reference {v} is no FMI 3.0 variable: it is element {} of the array {} (value reference {})",
+                    k + 1,
+                    l.name(table, w),
+                    w.vr
+                ));
+            }
+        }
+    }
+    if !arrays {
+        return Ok(Cow::Borrowed(vrs));
+    }
+    let mut out = Vec::with_capacity(vrs.len());
+    for &v in vrs {
+        match l.var(v as usize) {
+            Some(w) => out.extend(w.elements.iter().map(|&e| e as u32)),
+            None => out.push(v),
+        }
+    }
+    Ok(Cow::Owned(out))
+}
+
+/// nValues must be the number of values the references stand for (arrays: their elements).
+fn check_counts(name: &str, nvr: usize, values: usize, nvalues: usize) -> Outcome {
+    if values != nvalues {
         return refuse(format!(
-            "{name}: {nvr} value references but nValues = {nvalues} (all variables are scalars)"
+            "{name}: {nvr} value references with {values} values, but nValues = {nvalues}"
         ));
     }
     Ok(())
@@ -235,8 +287,9 @@ pub unsafe fn get_float64<M: Model>(
 ) -> fmi3Status {
     let name = "fmi3GetFloat64";
     with::<M>(c, name, |i| {
-        check_counts(name, nvr, nv)?;
         let vrs = slice("valueReferences", vr, nvr)?;
+        let vrs = &*expand(i, name, vrs)?;
+        check_counts(name, nvr, vrs.len(), nv)?;
         let out = slice_mut("values", out, nv)?;
         if plain::<M>(vrs) {
             return i.get(name, vrs, VarType::Real, out);
@@ -267,8 +320,9 @@ pub unsafe fn set_float64<M: Model>(
 ) -> fmi3Status {
     let name = "fmi3SetFloat64";
     with::<M>(c, name, |i| {
-        check_counts(name, nvr, nv)?;
         let vrs = slice("valueReferences", vr, nvr)?;
+        let vrs = &*expand(i, name, vrs)?;
+        check_counts(name, nvr, vrs.len(), nv)?;
         let vals = slice("values", vals, nv)?;
         if plain::<M>(vrs) {
             return i.set(name, vrs, VarType::Real, vals);
@@ -309,10 +363,11 @@ unsafe fn get_as<M: Model, T>(
     conv: impl Fn(f64) -> T,
 ) -> fmi3Status {
     with::<M>(c, name, |i| {
-        check_counts(name, nvr, nv)?;
         let vrs = slice("valueReferences", vr, nvr)?;
+        let vrs = &*expand(i, name, vrs)?;
+        check_counts(name, nvr, vrs.len(), nv)?;
         let out = slice_mut("values", out, nv)?;
-        let mut tmp = vec![0.0; nvr];
+        let mut tmp = vec![0.0; nv];
         i.get(name, vrs, ty, &mut tmp)?;
         for (o, x) in out.iter_mut().zip(tmp) {
             *o = conv(x);
@@ -332,8 +387,9 @@ unsafe fn set_as<M: Model, T: Copy>(
     conv: impl Fn(T) -> f64,
 ) -> fmi3Status {
     with::<M>(c, name, |i| {
-        check_counts(name, nvr, nv)?;
         let vrs = slice("valueReferences", vr, nvr)?;
+        let vrs = &*expand(i, name, vrs)?;
+        check_counts(name, nvr, vrs.len(), nv)?;
         let vals = slice("values", vals, nv)?;
         let tmp: Vec<f64> = vals.iter().map(|&x| conv(x)).collect();
         i.set(name, vrs, ty, &tmp)
@@ -535,11 +591,12 @@ pub unsafe fn directional_derivative<M: Model>(
 ) -> fmi3Status {
     let name = "fmi3GetDirectionalDerivative";
     with::<M>(c, name, |i| {
-        if nseed != nk || nout != nu {
-            return refuse(format!("{name}: nSeed = {nseed} and nSensitivity = {nout} must equal nKnowns = {nk} and nUnknowns = {nu} (all variables are scalars)"));
-        }
         let u = slice("unknowns", unknowns, nu)?;
         let k = slice("knowns", knowns, nk)?;
+        let (u, k) = (&*expand(i, name, u)?, &*expand(i, name, k)?);
+        if nseed != k.len() || nout != u.len() {
+            return refuse(format!("{name}: nSeed = {nseed} and nSensitivity = {nout} must equal the numbers of values of the knowns ({}) and of the unknowns ({}) (arrays count their elements)", k.len(), u.len()));
+        }
         let s = slice("seed", seed, nseed)?;
         let o = slice_mut("sensitivity", out, nout)?;
         i.directional_derivative(u, k, s, o)
@@ -613,8 +670,46 @@ pub unsafe fn set_continuous_states<M: Model>(
     n: usize,
 ) -> fmi3Status {
     with::<M>(c, "fmi3SetContinuousStates", |i| {
-        i.set_continuous_states(slice("continuousStates", x, n)?)
+        let x = slice("continuousStates", x, n)?;
+        let layout = state_order(i);
+        match layout.as_ref().and_then(|l| l.state_order.as_deref()) {
+            Some(order) if order.len() == n => {
+                let mut core = vec![0.0; n];
+                for (&v, &k) in x.iter().zip(order) {
+                    core[k] = v;
+                }
+                i.set_continuous_states(&core)
+            }
+            _ => i.set_continuous_states(x),
+        }
     })
+}
+
+/// The FMI 3.0 state order as positions in the core's, when they differ (TorsionChain: the
+/// element angles, then the element speeds; the core interleaves them).
+fn state_order<M: Model>(i: &Instance<M>) -> Option<Arc<Layout>> {
+    i.layout3.clone().filter(|l| l.state_order.is_some())
+}
+
+/// States or derivatives in FMI 3.0 order.
+fn get_ordered<M: Model>(
+    i: &mut Instance<M>,
+    name: &str,
+    derivatives: bool,
+    out: &mut [f64],
+) -> Outcome {
+    let layout = state_order(i);
+    match layout.as_ref().and_then(|l| l.state_order.as_deref()) {
+        Some(order) if order.len() == out.len() => {
+            let mut core = vec![0.0; out.len()];
+            i.get_states(name, derivatives, &mut core)?;
+            for (o, &k) in out.iter_mut().zip(order) {
+                *o = core[k];
+            }
+            Ok(())
+        }
+        _ => i.get_states(name, derivatives, out),
+    }
 }
 
 /// # Safety
@@ -622,7 +717,7 @@ pub unsafe fn set_continuous_states<M: Model>(
 pub unsafe fn get_derivatives<M: Model>(c: fmi3Instance, dx: *mut f64, n: usize) -> fmi3Status {
     let name = "fmi3GetContinuousStateDerivatives";
     with::<M>(c, name, |i| {
-        i.get_states(name, true, slice_mut("derivatives", dx, n)?)
+        get_ordered(i, name, true, slice_mut("derivatives", dx, n)?)
     })
 }
 
@@ -635,7 +730,7 @@ pub unsafe fn get_continuous_states<M: Model>(
 ) -> fmi3Status {
     let name = "fmi3GetContinuousStates";
     with::<M>(c, name, |i| {
-        i.get_states(name, false, slice_mut("continuousStates", x, n)?)
+        get_ordered(i, name, false, slice_mut("continuousStates", x, n)?)
     })
 }
 

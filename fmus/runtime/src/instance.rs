@@ -108,6 +108,8 @@ pub struct Instance<M: Model> {
     states: Vec<usize>,
     derivatives: Vec<usize>,
     inputs: Vec<usize>,
+    /// The FMI 3.0 variables (arrays) over the table; set by the FMI 3.0 layer.
+    pub layout3: Option<std::sync::Arc<crate::description3::Layout>>,
 }
 
 // The callbacks hold raw pointers owned by the importer; FMI 2.0 lets an instance be used
@@ -161,6 +163,7 @@ impl<M: Model> Instance<M> {
             states,
             derivatives,
             inputs,
+            layout3: None,
         }
     }
 

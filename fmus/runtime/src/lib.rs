@@ -27,7 +27,9 @@ pub mod testing;
 mod variables;
 
 pub use model::{Experiment, Model, ModelInfo};
-pub use variables::{fmi_name, Causality, Initial, Values, VarId, VarType, Variability, Variable};
+pub use variables::{
+    fmi_name, Array, Causality, Initial, Values, VarId, VarType, Variability, Variable,
+};
 
 /// Exports the FMI 2.0 and FMI 3.0 C functions for model type `$m` from a `cdylib` crate. Call
 /// it once per shared library.

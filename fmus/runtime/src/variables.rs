@@ -54,6 +54,18 @@ pub struct Variable {
     pub description: &'static str,
     /// For a state derivative: the value reference of its state.
     pub derivative_of: Option<usize>,
+    /// The FMI 3.0 array this variable is an element of (FMI 2.0 keeps every variable a
+    /// scalar): the variables of one array, in table order, are its elements.
+    pub array: Option<Array>,
+}
+
+/// An FMI 3.0 array variable that table variables belong to ([`Variable::element_of`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Array {
+    /// The array's FMI 3.0 name; for an array of state derivatives only a key (its FMI 3.0
+    /// name is `der(<state array>)`).
+    pub name: &'static str,
+    pub description: &'static str,
 }
 
 const BLANK: Variable = Variable {
@@ -68,6 +80,7 @@ const BLANK: Variable = Variable {
     unit: "",
     description: "",
     derivative_of: None,
+    array: None,
 };
 
 impl Variable {
@@ -184,6 +197,15 @@ impl Variable {
     pub const fn hidden(self) -> Self {
         Variable {
             causality: Causality::Local,
+            ..self
+        }
+    }
+
+    /// Make this variable an element of the FMI 3.0 array `name` (the elements of one array
+    /// must agree in type, causality, variability, initial, unit and bounds).
+    pub const fn element_of(self, name: &'static str, description: &'static str) -> Self {
+        Variable {
+            array: Some(Array { name, description }),
             ..self
         }
     }

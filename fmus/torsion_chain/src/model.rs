@@ -9,7 +9,9 @@
 //! Variable table: the named variables of [`V`] (parameters, inputs, the top-drive and BHA
 //! states, outputs) come first, so their value references do not depend on p; the element
 //! states follow, built once at run time by [`build_table`]:
-//! `phi_1, omega_1, …, phi_p, omega_p`, then `der(phi_1), der(omega_1), …`.
+//! `phi_1, omega_1, …, phi_p, omega_p`, then `der(phi_1), der(omega_1), …`. In FMI 3.0 they are
+//! the arrays `phi_elem`, `omega_elem` and their derivatives `der(phi_elem)`, `der(omega_elem)`
+//! (p elements each; `omega` is already the BHA speed).
 
 use crate::{derivatives, initial_state, outputs, Inputs, Params, MAX_ELEMENTS};
 use fmu_runtime::{variables, Experiment, Model, ModelInfo, Values, VarId, Variable};
@@ -94,6 +96,10 @@ fn body_vrs(p: usize, b: usize) -> [usize; 4] {
     }
 }
 
+const ANGLES: &str =
+    "Angles of the string elements 1..p (FMI 2.0: phi_1 ... phi_p; start used when init_mode = 1)";
+const SPEEDS: &str = "Speeds of the string elements 1..p (FMI 2.0: omega_1 ... omega_p; start used when init_mode = 1)";
+
 /// The full variable table for `p` elements: [`V::TABLE`] (with `p` fixed to `p`) followed by
 /// the element states and their derivatives. Called once per binary (the names are leaked).
 pub fn build_table(p: usize) -> Vec<Variable> {
@@ -117,14 +123,14 @@ pub fn build_table(p: usize) -> Vec<Variable> {
             description: leak(format!(
                 "Angle of string element {j} (start used when init_mode = 1)"
             )),
-            ..angle
+            ..angle.element_of("phi_elem", ANGLES)
         });
         t.push(Variable {
             ident: leak(format!("omega_{j}")),
             description: leak(format!(
                 "Speed of string element {j} (start used when init_mode = 1)"
             )),
-            ..speed
+            ..speed.element_of("omega_elem", SPEEDS)
         });
     }
     for j in 1..=p {
@@ -133,11 +139,15 @@ pub fn build_table(p: usize) -> Vec<Variable> {
             ident: leak(format!("der_phi_{j}")),
             description: leak(format!("Derivative of phi_{j}")),
             ..Variable::derivative(a, "rad/s", "")
+                .element_of("der_phi_elem", "Derivatives of phi_elem")
         });
         t.push(Variable {
             ident: leak(format!("der_omega_{j}")),
             description: leak(format!("Angular acceleration of string element {j}")),
-            ..Variable::derivative(a + 1, "rad/s2", "")
+            ..Variable::derivative(a + 1, "rad/s2", "").element_of(
+                "der_omega_elem",
+                "Angular accelerations of the string elements",
+            )
         });
     }
     t

@@ -241,7 +241,7 @@ pub mod fmi3 {
     use drillcosim::fmi2::LogSink;
     use drillcosim::fmi3::{environment, log_message, Api};
     use drillcosim::fmu_file::FmuFile;
-    use drillcosim::model_description::{ModelDescription, Type};
+    use drillcosim::model_description::{ModelDescription, ScalarVariable, Type};
     use fmu_runtime::abi3::*;
     use std::ffi::CString;
     use std::path::PathBuf;
@@ -310,8 +310,11 @@ pub mod fmi3 {
             (!c.is_null()).then(|| Inst { fmu: self, c, log })
         }
 
+        /// The FMU's value references of the variables with this causality, variability and
+        /// type: an array's once (the master's description flattens it to its elements).
         pub fn vrs(&self, causality: &str, variability: Option<&str>, ty: Type) -> Vec<u32> {
-            self.md()
+            let mut vrs: Vec<u32> = self
+                .md()
                 .model_variables
                 .variables
                 .iter()
@@ -321,8 +324,33 @@ pub mod fmi3 {
                         && v.ty() == ty
                         && !v.is_input_derivative()
                 })
-                .map(|v| v.value_reference)
-                .collect()
+                .map(fmu_vr)
+                .collect();
+            vrs.dedup();
+            vrs
+        }
+
+        /// The number of values the FMU's value references `vrs` stand for (an array's: its
+        /// elements), as nValues counts them.
+        pub fn n_values(&self, vrs: &[u32]) -> usize {
+            let all = &self.md().model_variables.variables;
+            vrs.iter()
+                .map(|&r| all.iter().filter(|v| fmu_vr(v) == r).count().max(1))
+                .sum()
+        }
+
+        /// The FMU's array variables: (value reference, element names).
+        pub fn arrays(&self) -> Vec<(u32, Vec<String>)> {
+            let mut out: Vec<(u32, Vec<String>)> = Vec::new();
+            for v in &self.md().model_variables.variables {
+                if let Some((vr, _)) = v.element {
+                    match out.last_mut() {
+                        Some((r, names)) if *r == vr => names.push(v.name.clone()),
+                        _ => out.push((vr, vec![v.name.clone()])),
+                    }
+                }
+            }
+            out
         }
 
         pub fn step_size(&self) -> f64 {
@@ -336,6 +364,11 @@ pub mod fmi3 {
         pub fn outputs(&self) -> Vec<u32> {
             self.vrs("output", None, Type::Real)
         }
+    }
+
+    /// The FMU's value reference of a (flattened) variable: an array element's is its array's.
+    pub fn fmu_vr(v: &ScalarVariable) -> u32 {
+        v.element.map_or(v.value_reference, |(vr, _)| vr)
     }
 
     pub struct Inst<'a> {
@@ -363,8 +396,9 @@ pub mod fmi3 {
             }
         }
 
+        /// The values of the FMU's value references `vrs` (an array's: all its elements).
         pub fn get(&self, vrs: &[u32]) -> (fmi3Status, Vec<f64>) {
-            let mut out = vec![0.0; vrs.len()];
+            let mut out = vec![0.0; self.fmu.n_values(vrs)];
             let s = unsafe {
                 (self.api().get_float64)(
                     self.c,

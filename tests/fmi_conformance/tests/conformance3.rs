@@ -57,7 +57,7 @@ fn illegal_call_sequences_are_refused() {
             refused(&i, i.set(&[p], &v), "cannot be set");
         }
         refused(&i, i.set(&outs[..1], &[0.0]), "cannot be set");
-        // nValues must match: all variables are scalars.
+        // nValues must match (the first output is a scalar in every model).
         let mut two = [0.0; 2];
         unsafe {
             refused(
@@ -225,4 +225,80 @@ fn forged_and_freed_instances_are_refused() {
             f.name
         );
     }
+}
+
+/// The FMI 2.0 name of a flattened FMI 3.0 element: the same (`q[2]`), or TorsionChain's
+/// `phi_elem[2]` → `phi_2`; a derivative array's `der(q)[2]` → `der(q[2])`.
+fn fmi2_name(md2: &drillcosim::model_description::ModelDescription, name: &str) -> String {
+    let (array, k) = name.trim_end_matches(']').rsplit_once('[').unwrap();
+    if let Some(state) = array.strip_prefix("der(").and_then(|a| a.strip_suffix(')')) {
+        return format!("der({})", fmi2_name(md2, &format!("{state}[{k}]")));
+    }
+    if md2.variable(name).is_some() {
+        return name.to_string();
+    }
+    format!("{}_{k}", array.trim_end_matches("_elem"))
+}
+
+/// FMI 3.0 arrays (TorsionChain's element states, FluidPipe's modes): an array's value
+/// reference stands for its elements in order, bit for bit the FMI 2.0 scalars of the same
+/// binary after the same steps; nValues must count the elements; the value reference of an
+/// element after the first (an FMI 2.0 scalar's) is no FMI 3.0 variable and is refused.
+#[test]
+fn arrays_expand_to_their_elements() {
+    let mut checked = 0;
+    for f in all_fmus() {
+        let arrays = f.arrays();
+        if arrays.is_empty() {
+            continue;
+        }
+        let two =
+            fmi_conformance::Loaded::open(&fmi_conformance::dist().join(format!("{}.fmu", f.name)));
+        let md2 = two.md();
+        let (i, j) = (
+            f.instance(),
+            two.instance(fmu_runtime::abi::FMI2_CO_SIMULATION),
+        );
+        assert_eq!(i.init(), FMI3_OK, "{}", f.name);
+        assert_eq!(j.init(), fmu_runtime::abi::FMI2_OK, "{}", f.name);
+        let h = f.step_size();
+        i.run(0.0, h, 20);
+        for k in 0..20 {
+            assert_eq!(j.step(k as f64 * h, h), fmu_runtime::abi::FMI2_OK);
+        }
+        for (vr, names) in &arrays {
+            let (s, v3) = i.get(&[*vr]);
+            assert_eq!(s, FMI3_OK, "{}: {names:?}: {:?}", f.name, i.last_error());
+            let vrs2: Vec<u32> = names
+                .iter()
+                .map(|n| md2.variable(&fmi2_name(md2, n)).unwrap().value_reference)
+                .collect();
+            let (_, v2) = j.get(&vrs2);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&v3), bits(&v2), "{}: {names:?}", f.name);
+            let mut buf = vec![0.0; names.len() + 1];
+            for n in [names.len() - 1, names.len() + 1] {
+                unsafe {
+                    refused(
+                        &i,
+                        (f.api.get_float64)(i.c, vr, 1, buf.as_mut_ptr(), n),
+                        "nValues",
+                    );
+                }
+            }
+        }
+        let known: Vec<u32> = f
+            .md()
+            .model_variables
+            .variables
+            .iter()
+            .map(fmi_conformance::fmi3::fmu_vr)
+            .collect();
+        let hole = (0..).find(|r| !known.contains(r)).unwrap();
+        assert!(hole < *known.iter().max().unwrap(), "{}", f.name);
+        refused(&i, i.get(&[hole]).0, "is no FMI 3.0 variable");
+        checked += 1;
+    }
+    // TorsionChain, TorsionChain_p50, FluidPipe, FluidPipe_N4.
+    assert_eq!(checked, 4);
 }
