@@ -345,12 +345,56 @@ fn cs_grid(s: &Setup) -> Vec<f64> {
     points
 }
 
+/// The FMI 3.0 outputs as fmi-rs's schema reads them, in description order: their value
+/// references (an array's once) and the number of values (an array's elements: the product of
+/// its fixed `<Dimension start>` sizes). The elements must be the FMI 2.0 outputs in the same
+/// order (`q` of size 2 is `q[1]`, `q[2]`; the FMI 3.0 builds keep the scalars' value
+/// references, an array takes its first element's).
+fn fmi3_outputs(
+    md: &fmi::fmi3::schema::Fmi3ModelDescription,
+    s: &Setup,
+) -> Result<(Vec<u32>, usize), String> {
+    use fmi::fmi3::schema::{AbstractVariableTrait, ArrayableVariableTrait, Causality, Dimension};
+    let mut vrs = Vec::new();
+    let mut names = Vec::new();
+    for v in md.model_variables.iter_floating() {
+        if v.causality() != Causality::Output {
+            continue;
+        }
+        vrs.push(v.value_reference());
+        let dims: Vec<u64> = v
+            .dimensions()
+            .iter()
+            .map(|d| match d {
+                Dimension::Fixed(n) => Ok(*n),
+                Dimension::Variable(vr) => Err(format!(
+                    "{}: size from value reference {vr}; the FMUs have fixed sizes",
+                    v.name()
+                )),
+            })
+            .collect::<Result<_, _>>()?;
+        match dims.as_slice() {
+            [] => names.push(v.name().to_string()),
+            [n] => names.extend((1..=*n).map(|k| format!("{}[{k}]", v.name()))),
+            _ => return Err(format!("{}: {} dimensions", v.name(), dims.len())),
+        }
+    }
+    if names != s.names {
+        return Err(format!(
+            "FMI 3.0 output elements {names:?} are not the FMI 2.0 outputs {:?}",
+            s.names
+        ));
+    }
+    Ok((vrs, names.len()))
+}
+
 /// Co-Simulation of an FMI 3.0 FMU through fmi-rs's FMI 3.0 importer on the same grid,
-/// reading the same value references (the FMI 3.0 builds keep the FMI 2.0 ones).
+/// reading the same outputs ([`fmi3_outputs`]: arrays by their value reference).
 fn run_cs3(fmu: &Path, s: &Setup) -> Result<Rows, String> {
     use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model as _, GetSet as _};
     let imp = import::from_path::<fmi::fmi3::import::Fmi3Import>(fmu)
         .map_err(|e| format!("fmi-rs cannot import {}: {e}", fmu.display()))?;
+    let (vrs, n) = fmi3_outputs(imp.model_description(), s)?;
     let e = |what: &'static str| move |err: fmi::fmi3::Fmi3Error| format!("{what}: {err:?}");
     let mut cs = imp
         .instantiate_cs("fmi_rs_cs3", false, false, false, false, &[])
@@ -359,10 +403,10 @@ fn run_cs3(fmu: &Path, s: &Setup) -> Result<Rows, String> {
         .map_err(e("enter_initialization_mode"))?;
     cs.exit_initialization_mode()
         .map_err(e("exit_initialization_mode"))?;
-    let mut values = vec![0.0; s.vrs.len()];
+    let mut values = vec![0.0; n];
     let mut rows = Rows::new();
     let mut time = s.start;
-    cs.get_float64(&s.vrs, &mut values)
+    cs.get_float64(&vrs, &mut values)
         .map_err(e("get_float64"))?;
     rows.push(
         std::iter::once(time)
@@ -387,7 +431,7 @@ fn run_cs3(fmu: &Path, s: &Setup) -> Result<Rows, String> {
             ));
         }
         time = next;
-        cs.get_float64(&s.vrs, &mut values)
+        cs.get_float64(&vrs, &mut values)
             .map_err(e("get_float64"))?;
         rows.push(
             std::iter::once(time)
@@ -531,6 +575,7 @@ fn run_me3(fmu: &Path, s: &Setup, g: &MeGrid) -> Result<Rows, String> {
     use fmi::fmi3::{Common as _, Fmi3Model as _, GetSet as _, ModelExchange as _};
     let imp = import::from_path::<fmi::fmi3::import::Fmi3Import>(fmu)
         .map_err(|e| format!("fmi-rs cannot import {}: {e}", fmu.display()))?;
+    let (vrs, n) = fmi3_outputs(imp.model_description(), s)?;
     let e = |what: &'static str| move |err: fmi::fmi3::Fmi3Error| format!("{what}: {err:?}");
     let mut me = imp
         .instantiate_me("fmi_rs_me3", false, false)
@@ -550,9 +595,9 @@ fn run_me3(fmu: &Path, s: &Setup, g: &MeGrid) -> Result<Rows, String> {
     let mut x = vec![0.0; nx];
     me.get_continuous_states(&mut x)
         .map_err(e("get_continuous_states"))?;
-    let mut values = vec![0.0; s.vrs.len()];
+    let mut values = vec![0.0; n];
     let mut rows = Rows::new();
-    me.get_float64(&s.vrs, &mut values)
+    me.get_float64(&vrs, &mut values)
         .map_err(e("get_float64"))?;
     rows.push(
         std::iter::once(s.start)
@@ -582,7 +627,7 @@ fn run_me3(fmu: &Path, s: &Setup, g: &MeGrid) -> Result<Rows, String> {
             return Err(format!("t = {t1}: event {event}, terminate {terminate}"));
         }
         if (n + 1) % g.every == 0 {
-            me.get_float64(&s.vrs, &mut values)
+            me.get_float64(&vrs, &mut values)
                 .map_err(e("get_float64"))?;
             rows.push(std::iter::once(t1).chain(values.iter().copied()).collect());
         }
