@@ -4,6 +4,9 @@
 //!   byte-identical results to the FMI 2.0 builds in the seed-000 scenario with the master's
 //!   Morse-cone constraint and delay buffer, all-FMI 3.0 and mixed, with zoh and foh (input
 //!   derivatives go through FMI 3.0's `der(u)` variables);
+//! * our FMI 3.0 arrays (FluidPipe's modes `q`, TorsionChain's element states `phi_elem`,
+//!   `omega_elem`) connected element-wise and recorded give byte-identical values to the FMI 2.0
+//!   scalars (`q[1]`, `phi_1`, …) they are, all-FMI 3.0 and mixed;
 //! * a hand-written FMI 3.0 C FMU (`tests/fmi3_arrays/arrays3.c`: Float64 arrays sized by a
 //!   structural parameter, Int32 and Boolean outputs) has its array elements connected and
 //!   recorded, against the closed form.
@@ -83,6 +86,93 @@ fn fmi3_builds_give_the_fmi2_results_bit_for_bit() {
                 "{x}: tool FMI {tool}.0, bit FMI {bit}.0 differs from all-FMI 2.0"
             );
         }
+    }
+}
+
+/// A scenario over our FMI 3.0 arrays, with the chain and the pipes from the given FMI versions:
+/// two FluidPipes, `a`'s first mode coordinate `a.q[1]` driving `b`'s pulsation amplitude and
+/// (through an explicit gain, "" → N.m) the chain's top-drive torque; recording array elements of
+/// both models. Element k of a TorsionChain array is the FMI 2.0 scalar `phi_k` / `omega_k`.
+fn arrays_scenario(dir: &Path, chain: u8, pipes: u8) -> PathBuf {
+    let dist = root().join("dist");
+    let el = |v: u8, array: &str, k: usize| match v {
+        3 => format!("{array}[{k}]"),
+        _ => format!("{}_{k}", array.trim_end_matches("_elem")),
+    };
+    let recorded = [
+        "a.q[1]".to_string(),
+        "a.q_dot[2]".to_string(),
+        "b.q[2]".to_string(),
+        "b.eta_050".to_string(),
+        format!("chain.{}", el(chain, "phi_elem", 1)),
+        format!("chain.{}", el(chain, "phi_elem", 4)),
+        format!("chain.{}", el(chain, "omega_elem", 2)),
+        "chain.twist".to_string(),
+    ];
+    let text = format!(
+        r#"connections = ["a.q[1] -> b.mu"]
+[[connection]]
+from = "a.q[1]"
+to = "chain.T_drive"
+gain = 1.0
+[simulation]
+stop = 2.0
+step = 0.01
+algorithm = "gauss-seidel"
+[output]
+variables = {recorded:?}
+[fmus.a]
+path = "{dist}/fmi{pipes}/FluidPipe.fmu"
+[fmus.b]
+path = "{dist}/fmi{pipes}/FluidPipe.fmu"
+[fmus.chain]
+path = "{dist}/fmi{chain}/TorsionChain.fmu"
+"#,
+        dist = dist.display()
+    );
+    let p = dir.join(format!("arrays_{chain}{pipes}.toml"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn our_fmi3_array_elements_are_the_fmi2_scalars_in_connections_and_recording() {
+    let dir = tempfile::tempdir().unwrap();
+    let body = |csv: &str| csv.split_once('\n').unwrap().1.to_string();
+    let reference = run(
+        &arrays_scenario(dir.path(), 2, 2),
+        &dir.path().join("a22.csv"),
+    );
+    let rows: Vec<Vec<f64>> = body(&reference)
+        .lines()
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 201);
+    // Not a trivial run: the chain's elements move and the pipe's mode drives b and the chain.
+    for c in 1..rows[0].len() {
+        assert!(
+            rows.iter().any(|r| r[c] != rows[0][c]),
+            "column {c} is constant"
+        );
+    }
+    let header3 = run(
+        &arrays_scenario(dir.path(), 3, 3),
+        &dir.path().join("a33.csv"),
+    );
+    assert!(
+        header3.starts_with("time [s],a.q[1] [1],a.q_dot[2] [1],b.q[2] [1],b.eta_050 [1],chain.phi_elem[1] [rad],chain.phi_elem[4] [rad],chain.omega_elem[2] [rad/s],chain.twist [rad]\n"),
+        "{}",
+        header3.lines().next().unwrap()
+    );
+    for (chain, pipes) in [(3, 3), (3, 2), (2, 3)] {
+        let got = run(
+            &arrays_scenario(dir.path(), chain, pipes),
+            &dir.path().join(format!("a{chain}{pipes}.csv")),
+        );
+        assert!(
+            body(&got) == body(&reference),
+            "chain FMI {chain}.0, pipes FMI {pipes}.0 differ from all-FMI 2.0"
+        );
     }
 }
 
