@@ -423,3 +423,72 @@ fn body(info: &ModelInfo) -> String {
     let _ = writeln!(x, "</fmiModelDescription>");
     x
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// time, a scalar state s, an interleaved pair of 2-element arrays (x, v) and their
+    /// derivatives in the same interleaved order, as TorsionChain's table has them.
+    fn table() -> Vec<Variable> {
+        let x = |i: &'static str| Variable {
+            ident: i,
+            ..Variable::state(0.5, "m", "").hidden().element_of("x", "xs")
+        };
+        let v = |i: &'static str| Variable {
+            ident: i,
+            ..Variable::state(0.0, "m/s", "")
+                .hidden()
+                .element_of("v", "vs")
+        };
+        let d = |i: &'static str, of: usize, u: &'static str, a: &'static str| Variable {
+            ident: i,
+            ..Variable::derivative(of, u, "").element_of(a, "ds")
+        };
+        vec![
+            Variable::TIME,
+            Variable {
+                ident: "s",
+                ..Variable::state(1.0, "m", "")
+            },
+            x("x_1"),
+            v("v_1"),
+            x("x_2"),
+            v("v_2"),
+            Variable {
+                ident: "der_s",
+                ..Variable::derivative(1, "m/s", "")
+            },
+            d("der_x_1", 2, "m/s", "der_x"),
+            d("der_v_1", 3, "m/s2", "der_v"),
+            d("der_x_2", 4, "m/s", "der_x"),
+            d("der_v_2", 5, "m/s2", "der_v"),
+        ]
+    }
+
+    #[test]
+    fn arrays_group_their_elements_and_order_the_states() {
+        let t = table();
+        let l = Layout::new(&t).unwrap();
+        let names: Vec<String> = l.vars.iter().map(|w| l.name(&t, w)).collect();
+        assert_eq!(names, ["time", "s", "x", "v", "der(s)", "der(x)", "der(v)"]);
+        let x = l.var(2).unwrap();
+        assert_eq!(x.elements, [2, 4]);
+        assert!(l.var(4).is_none(), "x_2 is no FMI 3.0 variable");
+        assert_eq!(l.owner(4).vr, 2);
+        // Core order: s, x_1, v_1, x_2, v_2; FMI 3.0: s, x_1, x_2, v_1, v_2.
+        assert_eq!(l.state_order.as_deref(), Some(&[0, 1, 3, 2, 4][..]));
+    }
+
+    #[test]
+    fn inconsistent_arrays_are_rejected() {
+        let mut t = table();
+        t[4].unit = "mm";
+        assert!(Layout::new(&t).unwrap_err().contains("differs"));
+        let mut t = table();
+        // der_x's elements in the wrong order: not the derivatives of x's elements in order.
+        t[7].derivative_of = Some(4);
+        t[9].derivative_of = Some(2);
+        assert!(Layout::new(&t).unwrap_err().contains("in order"));
+    }
+}
