@@ -241,9 +241,10 @@ fn fmi2_name(md2: &drillcosim::model_description::ModelDescription, name: &str) 
 }
 
 /// FMI 3.0 arrays (TorsionChain's element states, FluidPipe's modes): an array's value
-/// reference stands for its elements in order, bit for bit the FMI 2.0 scalars of the same
-/// binary after the same steps; nValues must count the elements; the value reference of an
-/// element after the first (an FMI 2.0 scalar's) is no FMI 3.0 variable and is refused.
+/// reference stands for its elements in order, for set (the initial states) and get, bit for
+/// bit the FMI 2.0 scalars of the same binary after the same steps; nValues must count the
+/// elements; the value reference of an element after the first (an FMI 2.0 scalar's) is no
+/// FMI 3.0 variable and is refused.
 #[test]
 fn arrays_expand_to_their_elements() {
     let mut checked = 0;
@@ -259,6 +260,46 @@ fn arrays_expand_to_their_elements() {
             f.instance(),
             two.instance(fmu_runtime::abi::FMI2_CO_SIMULATION),
         );
+        let vrs2_of = |names: &[String]| -> Vec<u32> {
+            names
+                .iter()
+                .map(|n| md2.variable(&fmi2_name(md2, n)).unwrap().value_reference)
+                .collect()
+        };
+        // Before initialisation: the state arrays (initial = exact) set through their array
+        // reference, the FMI 2.0 scalars to the same values (TorsionChain: init_mode = 1 keeps
+        // the states' start values).
+        if let Some(m) = md2.variable("init_mode") {
+            let one = 1;
+            let vr3 = f.md().variable("init_mode").unwrap().value_reference;
+            unsafe {
+                assert_eq!((f.api.set_int32)(i.c, &vr3, 1, &one, 1), FMI3_OK);
+                let s2 = (j.api().set_integer)(j.c, &m.value_reference, 1, &one);
+                assert_eq!(s2, fmu_runtime::abi::FMI2_OK);
+            }
+        }
+        for (vr, names) in &arrays {
+            let first = f.md().variable(&names[0]).unwrap();
+            if first.initial.as_deref() != Some("exact") {
+                continue;
+            }
+            let vals: Vec<f64> = (0..names.len()).map(|k| 0.01 * (k + 1) as f64).collect();
+            assert_eq!(
+                i.set(&[*vr], &vals),
+                FMI3_OK,
+                "{}: {:?}",
+                f.name,
+                i.last_error()
+            );
+            assert_eq!(j.set(&vrs2_of(names), &vals), fmu_runtime::abi::FMI2_OK);
+            unsafe {
+                refused(
+                    &i,
+                    (f.api.set_float64)(i.c, vr, 1, vals.as_ptr(), names.len() - 1),
+                    "nValues",
+                );
+            }
+        }
         assert_eq!(i.init(), FMI3_OK, "{}", f.name);
         assert_eq!(j.init(), fmu_runtime::abi::FMI2_OK, "{}", f.name);
         let h = f.step_size();
@@ -269,11 +310,7 @@ fn arrays_expand_to_their_elements() {
         for (vr, names) in &arrays {
             let (s, v3) = i.get(&[*vr]);
             assert_eq!(s, FMI3_OK, "{}: {names:?}: {:?}", f.name, i.last_error());
-            let vrs2: Vec<u32> = names
-                .iter()
-                .map(|n| md2.variable(&fmi2_name(md2, n)).unwrap().value_reference)
-                .collect();
-            let (_, v2) = j.get(&vrs2);
+            let (_, v2) = j.get(&vrs2_of(names));
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&v3), bits(&v2), "{}: {names:?}", f.name);
             let mut buf = vec![0.0; names.len() + 1];
