@@ -57,7 +57,7 @@ fn illegal_call_sequences_are_refused() {
             refused(&i, i.set(&[p], &v), "cannot be set");
         }
         refused(&i, i.set(&outs[..1], &[0.0]), "cannot be set");
-        // nValues must match: all variables are scalars.
+        // nValues must match (the first output is a scalar in every model).
         let mut two = [0.0; 2];
         unsafe {
             refused(
@@ -225,4 +225,117 @@ fn forged_and_freed_instances_are_refused() {
             f.name
         );
     }
+}
+
+/// The FMI 2.0 name of a flattened FMI 3.0 element: the same (`q[2]`), or TorsionChain's
+/// `phi_elem[2]` → `phi_2`; a derivative array's `der(q)[2]` → `der(q[2])`.
+fn fmi2_name(md2: &drillcosim::model_description::ModelDescription, name: &str) -> String {
+    let (array, k) = name.trim_end_matches(']').rsplit_once('[').unwrap();
+    if let Some(state) = array.strip_prefix("der(").and_then(|a| a.strip_suffix(')')) {
+        return format!("der({})", fmi2_name(md2, &format!("{state}[{k}]")));
+    }
+    if md2.variable(name).is_some() {
+        return name.to_string();
+    }
+    format!("{}_{k}", array.trim_end_matches("_elem"))
+}
+
+/// FMI 3.0 arrays (TorsionChain's element states, FluidPipe's modes): an array's value
+/// reference stands for its elements in order, for set (the initial states) and get, bit for
+/// bit the FMI 2.0 scalars of the same binary after the same steps; nValues must count the
+/// elements; the value reference of an element after the first (an FMI 2.0 scalar's) is no
+/// FMI 3.0 variable and is refused.
+#[test]
+fn arrays_expand_to_their_elements() {
+    let mut checked = 0;
+    for f in all_fmus() {
+        let arrays = f.arrays();
+        if arrays.is_empty() {
+            continue;
+        }
+        let two =
+            fmi_conformance::Loaded::open(&fmi_conformance::dist().join(format!("{}.fmu", f.name)));
+        let md2 = two.md();
+        let (i, j) = (
+            f.instance(),
+            two.instance(fmu_runtime::abi::FMI2_CO_SIMULATION),
+        );
+        let vrs2_of = |names: &[String]| -> Vec<u32> {
+            names
+                .iter()
+                .map(|n| md2.variable(&fmi2_name(md2, n)).unwrap().value_reference)
+                .collect()
+        };
+        // Before initialisation: the state arrays (initial = exact) set through their array
+        // reference, the FMI 2.0 scalars to the same values (TorsionChain: init_mode = 1 keeps
+        // the states' start values).
+        if let Some(m) = md2.variable("init_mode") {
+            let one = 1;
+            let vr3 = f.md().variable("init_mode").unwrap().value_reference;
+            unsafe {
+                assert_eq!((f.api.set_int32)(i.c, &vr3, 1, &one, 1), FMI3_OK);
+                let s2 = (j.api().set_integer)(j.c, &m.value_reference, 1, &one);
+                assert_eq!(s2, fmu_runtime::abi::FMI2_OK);
+            }
+        }
+        for (vr, names) in &arrays {
+            let first = f.md().variable(&names[0]).unwrap();
+            if first.initial.as_deref() != Some("exact") {
+                continue;
+            }
+            let vals: Vec<f64> = (0..names.len()).map(|k| 0.01 * (k + 1) as f64).collect();
+            assert_eq!(
+                i.set(&[*vr], &vals),
+                FMI3_OK,
+                "{}: {:?}",
+                f.name,
+                i.last_error()
+            );
+            assert_eq!(j.set(&vrs2_of(names), &vals), fmu_runtime::abi::FMI2_OK);
+            unsafe {
+                refused(
+                    &i,
+                    (f.api.set_float64)(i.c, vr, 1, vals.as_ptr(), names.len() - 1),
+                    "nValues",
+                );
+            }
+        }
+        assert_eq!(i.init(), FMI3_OK, "{}", f.name);
+        assert_eq!(j.init(), fmu_runtime::abi::FMI2_OK, "{}", f.name);
+        let h = f.step_size();
+        i.run(0.0, h, 20);
+        for k in 0..20 {
+            assert_eq!(j.step(k as f64 * h, h), fmu_runtime::abi::FMI2_OK);
+        }
+        for (vr, names) in &arrays {
+            let (s, v3) = i.get(&[*vr]);
+            assert_eq!(s, FMI3_OK, "{}: {names:?}: {:?}", f.name, i.last_error());
+            let (_, v2) = j.get(&vrs2_of(names));
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&v3), bits(&v2), "{}: {names:?}", f.name);
+            let mut buf = vec![0.0; names.len() + 1];
+            for n in [names.len() - 1, names.len() + 1] {
+                unsafe {
+                    refused(
+                        &i,
+                        (f.api.get_float64)(i.c, vr, 1, buf.as_mut_ptr(), n),
+                        "nValues",
+                    );
+                }
+            }
+        }
+        let known: Vec<u32> = f
+            .md()
+            .model_variables
+            .variables
+            .iter()
+            .map(fmi_conformance::fmi3::fmu_vr)
+            .collect();
+        let hole = (0..).find(|r| !known.contains(r)).unwrap();
+        assert!(hole < *known.iter().max().unwrap(), "{}", f.name);
+        refused(&i, i.get(&[hole]).0, "is no FMI 3.0 variable");
+        checked += 1;
+    }
+    // TorsionChain, TorsionChain_p50, FluidPipe, FluidPipe_N4.
+    assert_eq!(checked, 4);
 }
