@@ -13,3 +13,5 @@ if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
     .venv/bin/python -m pip install --quiet --disable-pip-version-check -r scripts/requirements.txt
     echo "$want" > "$stamp"
 fi
+# The drillcosim Python package itself (pyo3 + maturin), rebuilt only when it changed.
+scripts/build_python.sh

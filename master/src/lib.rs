@@ -158,6 +158,23 @@ fn run_units<U: slave::Unit>(
         .map(|r| r.ty != model_description::Type::Real)
         .collect();
     let mut csv = CsvRecorder::create(out, &headers)?.integer_columns(integer);
+    let result = observe_units(plan, sim, units, &mut csv, progress);
+    // Keep what was written, whatever happened.
+    let flushed = csv.finish();
+    let stats = result.map_err(|e| format!("{e} (results so far kept in {})", out.display()))?;
+    flushed?;
+    Ok(stats)
+}
+
+/// The run proper: coupling elements evaluated from the FMUs, then the algorithm, the recorded
+/// rows going to `obs`.
+fn observe_units<U: slave::Unit>(
+    plan: &Plan,
+    sim: &scenario::Simulation,
+    units: &mut [U],
+    obs: &mut dyn Observer,
+    progress: &mut dyn FnMut(usize),
+) -> Result<algorithm::Stats, String> {
     // Parameters in constraint coefficients take their values from the FMUs, now that the
     // start values and --set are applied (still in initialisation mode).
     let constraints = plan
@@ -192,12 +209,37 @@ fn run_units<U: slave::Unit>(
     elements.delays = &delays;
     let coupling = algorithm::Coupling::new(units.len(), &elements);
     let names = |i: usize, vr: u32| plan.variable_name(i, vr);
-    let result = algorithm::run(
-        units, &coupling, sim, plan.every, &mut csv, progress, &names,
-    );
-    // Keep what was written, whatever happened.
-    let flushed = csv.finish();
-    let stats = result.map_err(|e| format!("{e} (results so far kept in {})", out.display()))?;
-    flushed?;
-    Ok(stats)
+    algorithm::run(units, &coupling, sim, plan.every, obs, progress, &names)
+}
+
+/// As [`run_timed`], the recorded rows going to `obs` (time and the values of
+/// `plan.recorded`, as the CSV has them) in place of a file: the Python package's in-memory
+/// results. `obs.finish()` is called whatever happens.
+pub fn run_observed(
+    plan: &Plan,
+    sim: &scenario::Simulation,
+    overrides: &[scenario::Override],
+    obs: &mut dyn Observer,
+    progress: &mut dyn FnMut(usize),
+) -> Result<(algorithm::Stats, Vec<(String, f64)>), String> {
+    use slave::Unit;
+    let mut units = instantiate(plan, overrides)?;
+    let result = observe_units(plan, sim, &mut units, obs, progress);
+    let finished = obs.finish();
+    let stats = result?;
+    finished?;
+    let mut end = Vec::new();
+    for (inst, u) in plan.instances.iter().zip(units.iter_mut()) {
+        let vars = inst.fmu.md().state_variables();
+        let vrs: Vec<u32> = vars.iter().map(|v| v.value_reference).collect();
+        let mut x = vec![0.0; vrs.len()];
+        u.get(&vrs, &mut x)?;
+        for (v, x) in vars.iter().zip(x) {
+            end.push((format!("{}.{}", inst.name, v.name), x));
+        }
+    }
+    for u in &mut units {
+        u.terminate()?;
+    }
+    Ok((stats, end))
 }
