@@ -18,6 +18,7 @@ import math
 import pathlib
 import re
 import subprocess
+import sys
 import warnings
 import xml.etree.ElementTree as ET
 
@@ -382,3 +383,32 @@ def test_known_values():
         drillcosim.chaos(x[:100])
     with pytest.raises(drillcosim.AnalysisError, match="Theiler"):
         drillcosim.largest_lyapunov(x[:50], theiler=40)
+
+
+# --------------------------------------------------------------------------------- the docs
+
+
+def test_worked_example_in_the_readme_prints_what_it_says():
+    """master/python/README.md's example, run as it stands: every output its comments show
+    (the inline comment of a print line up to a colon, and the comment lines under it; "…"
+    marks lines left out) begins a line it prints."""
+    text = (ROOT / "master" / "python" / "README.md").read_text()
+    code = re.search(r"## A worked example.*?```python\n(.*?)```", text, re.S).group(1)
+    expected, after_print = [], False
+    for line in code.splitlines():
+        stripped = line.strip()
+        if stripped.startswith("print(") and "#" in line:
+            expected.append(line.split("#", 1)[1].strip().split(":")[0])
+            after_print = True
+        elif stripped.startswith("# ") and line.startswith(" " * 20) and after_print:
+            expected.append(stripped[2:])
+        elif stripped and not stripped.startswith("#"):
+            after_print = stripped.startswith("print(")
+    expected = [e for e in expected if "…" not in e]
+    assert len(expected) >= 10
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    printed = [" ".join(ln.split()) for ln in r.stdout.splitlines()]
+    for e in expected:
+        e = " ".join(e.split())
+        assert any(p.startswith(e) for p in printed), f"{e!r} not in\n{r.stdout}"
