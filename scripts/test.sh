@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: Rust tests (unit, physics, FMI conformance through the C ABI) and the
-# fmpy cross-checks. Sets up everything it needs (venv) itself. One build profile: release.
+# The whole test suite: Rust tests (unit, physics, FMI conformance through the C ABI), the
+# fmpy cross-checks and the drillcosim Python package's tests. Sets up everything it needs (venv
+# with the package built into it) itself. One build profile: release.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 set -e
@@ -19,7 +20,7 @@ echo "== Rust test summary"
 grep -E "^test result:" target/cargo-test.log | awk '{p+=$4; f+=$6; i+=$8} END {printf "%d passed, %d failed, %d skipped\n", p, f, i}'
 echo "== fmi-rs (an independent Rust importer) loads every FMU"
 scripts/fmi_rs_check.sh || status=1
-echo "== fmpy cross-checks (pytest)"
+echo "== fmpy cross-checks and the drillcosim Python package (pytest)"
 .venv/bin/python -m pytest -q tests/python
 rc=$?
 # pytest's exit 5 means "no tests collected": not a failure of the code under test.

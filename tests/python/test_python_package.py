@@ -17,8 +17,10 @@ import csv
 import math
 import pathlib
 import re
+import signal
 import subprocess
 import sys
+import time
 import warnings
 import xml.etree.ElementTree as ET
 
@@ -193,6 +195,30 @@ def test_errors_carry_the_masters_messages(tmp_path):
     assert isinstance(e.value.results, drillcosim.Results)
     assert_same_as_csv(e.value.results, out)
     assert len(e.value.results.time) == 1
+
+
+CHILD = """
+import sys, drillcosim
+print("go", flush=True)
+try:
+    drillcosim.run(sys.argv[1], stop=2e4)     # 2e7 steps: minutes, far past the signal
+    print("finished")
+except KeyboardInterrupt:
+    print("interrupted")
+"""
+
+
+def test_ctrl_c_stops_a_run():
+    # SIGINT once the child is inside run(): the master's step loop sees it at its next check
+    # and the call raises KeyboardInterrupt (the timeout only guards against a hang).
+    child = subprocess.Popen([sys.executable, "-c", CHILD,
+                              str(ROOT / "scenarios/seed002_baseline.toml")],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    assert child.stdout.readline().strip() == "go"
+    time.sleep(1.0)
+    child.send_signal(signal.SIGINT)
+    out, err = child.communicate(timeout=300)
+    assert out.strip() == "interrupted", err
 
 
 # ------------------------------------------------------------------------------------ sweep

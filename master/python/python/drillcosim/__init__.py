@@ -25,6 +25,13 @@ from typing import Any, Iterator, Mapping, Optional, Sequence
 import numpy as np
 
 from . import _drillcosim as _native
+
+try:
+    from importlib.metadata import version as _version
+
+    __version__ = _version("drillcosim")
+except Exception:  # pragma: no cover - metadata missing in an unusual install
+    __version__ = "unknown"
 from ._drillcosim import AnalysisError, DrillcosimError, ScenarioError, SimulationError
 
 __all__ = [
