@@ -214,7 +214,7 @@ fn observe_units<U: slave::Unit>(
 
 /// As [`run_timed`], the recorded rows going to `obs` (time and the values of
 /// `plan.recorded`, as the CSV has them) in place of a file: the Python package's in-memory
-/// results. `obs.finish()` is called whatever happens.
+/// results. Once the FMUs are instantiated, `obs.finish()` is called whatever happens.
 pub fn run_observed(
     plan: &Plan,
     sim: &scenario::Simulation,

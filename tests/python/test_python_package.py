@@ -254,6 +254,25 @@ def test_sweep_is_bitwise_the_cli(tmp_path, name, args, kwargs):
     assert set(s.units) == {"duffing.x", "duffing.v"}
 
 
+def test_bifurcation_is_the_clis(tmp_path):
+    # Duffing up and down in ω, stroboscopic at each run's 2π/ω after 100 s: the CLI's lines
+    # (verdict and all: the runs are short, so "too few points" here).
+    out = tmp_path / "cli"
+    cli("sweep", DUFFING, "--parameter", "duffing.omega", "--from", "1.3", "--to", "2.3",
+        "--count", "3", "--continuation", "both", "--jobs", "2", "--out", out)
+    text = cli("analyze", "bifurcation", out, "-c", "duffing.x", "--angular-frequency",
+               "--transient", "100", "--out", tmp_path).stdout
+    s = drillcosim.sweep(DUFFING, "duffing.omega", 1.3, 2.3, count=3, continuation="both")
+    b = drillcosim.bifurcation(s, "duffing.x", angular_frequency=True, transient=100.0)
+    ours = [f"  duffing.omega = {x.value:<12.6f} {x.branch + f' (member {x.member})':<16} "
+            f"{x.verdict}" for x in b]
+    assert [ln for ln in text.splitlines() if ln.startswith("  duffing.omega")] == ours
+    # The large and the small response coexist at ω = 1.8 (the up branch on the large one).
+    mid = [x for x in b if x.value == s.values[1]]
+    assert [x.branch for x in mid] == ["up", "down"]
+    assert abs(mid[0].points).max() > 1.5 > 0.5 > abs(mid[1].points).max()
+
+
 def test_sweep_into_a_folder_matches_the_cli_layout(tmp_path):
     out = tmp_path / "py"
     s = drillcosim.sweep(DUFFING, "duffing.omega", values=[1.5, 2.0], out=out, load=False)

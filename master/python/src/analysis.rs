@@ -22,6 +22,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(relative_tolerance, m)?)?;
     m.add_function(wrap_pyfunction!(classify_motion, m)?)?;
     m.add_function(wrap_pyfunction!(verdict, m)?)?;
+    m.add_function(wrap_pyfunction!(bifurcation_branch, m)?)?;
     m.add_function(wrap_pyfunction!(chaos_report, m)?)?;
     m.add_function(wrap_pyfunction!(largest_lyapunov, m)?)?;
     m.add_function(wrap_pyfunction!(lle_auto, m)?)?;
@@ -428,6 +429,84 @@ fn verdict(
         v => format!("{v} ({motion:?})"),
     };
     Ok((kind.to_string(), text, k, period))
+}
+
+/// One run's branch of a bifurcation diagram (`signal::bifurcation_diagram`): the values of `x`
+/// after `transient` s at the stroboscopic points `k·period` (from t = 0) or, without a period,
+/// at its local maxima; the motion and the verdict `analyze bifurcation` prints.
+/// Returns `(points, period or None, distinct, verdict text)`.
+#[pyfunction]
+#[pyo3(signature = (t, x, parameter, period=None, transient=0.0, tolerance=1e-3, max_period=32))]
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+fn bifurcation_branch<'py>(
+    py: Python<'py>,
+    t: PyReadonlyArray1<'py, f64>,
+    x: PyReadonlyArray1<'py, f64>,
+    parameter: f64,
+    period: Option<f64>,
+    transient: f64,
+    tolerance: f64,
+    max_period: usize,
+) -> PyResult<(
+    Bound<'py, numpy::PyArray1<f64>>,
+    Option<usize>,
+    usize,
+    String,
+)> {
+    if !(tolerance > 0.0 && tolerance < 1.0) {
+        return Err(AnalysisError::new_err(format!(
+            "tolerance {tolerance}: a fraction in (0, 1)"
+        )));
+    }
+    if !(transient.is_finite() && transient >= 0.0) {
+        return Err(AnalysisError::new_err(format!(
+            "transient {transient}: a finite time ≥ 0"
+        )));
+    }
+    let (t, x) = (t.as_slice()?, x.as_slice()?);
+    if let (Some(p), Some(a), Some(b)) = (period, t.first(), t.last()) {
+        // The CLI's bounds: at least one sample interval, at most the record's duration.
+        let dt = if t.len() > 1 { t[1] - t[0] } else { 0.0 };
+        if !(p.is_finite() && p >= dt * (1.0 - 1e-9) && p <= (b - a) * (1.0 + 1e-9)) {
+            return Err(AnalysisError::new_err(format!(
+                "period {p:?}: the section period must lie between the sample interval {dt:?} s and the record's duration {:?} s",
+                b - a
+            )));
+        }
+    }
+    let run = s::SweepRun {
+        parameter,
+        t,
+        x,
+        period,
+        section: None,
+    };
+    let sampling = match period {
+        Some(_) => s::Sampling::Stroboscopic { phase: 0.0 },
+        None => s::Sampling::Maxima,
+    };
+    let opts = s::BifurcationOptions {
+        transient,
+        tolerance,
+        max_period,
+    };
+    let d =
+        s::bifurcation_diagram(std::slice::from_ref(&run), sampling, &opts).map_err(signal_err)?;
+    let b = d
+        .branches
+        .into_iter()
+        .next()
+        .ok_or_else(|| AnalysisError::new_err("no branch"))?;
+    let (per, distinct) = match b.motion {
+        s::Motion::Periodic(n) => (Some(n), n),
+        s::Motion::NonPeriodic { distinct } => (None, distinct),
+    };
+    Ok((
+        b.points.into_pyarray(py),
+        per,
+        distinct,
+        b.verdict.to_string(),
+    ))
 }
 
 fn fit_dict<'py>(py: Python<'py>, f: &c::LineFit) -> PyResult<Bound<'py, PyDict>> {

@@ -16,6 +16,7 @@ exit code 1; ``.results`` holds the rows recorded before the failure), ``Analysi
 """
 from __future__ import annotations
 
+import math
 import os
 import tempfile
 import warnings
@@ -38,7 +39,7 @@ __all__ = [
     "run", "sweep", "read_csv", "Results", "SweepResult", "SweepRun",
     "spectrum", "Spectrum", "Peak", "band_energy", "spectrogram", "Spectrogram",
     "derivative", "stroboscopic_section", "crossing_section", "crossing_times", "Section",
-    "classify_motion", "Motion", "poincare", "Poincare",
+    "classify_motion", "Motion", "poincare", "Poincare", "bifurcation", "BifurcationBranch",
     "chaos", "ChaosReport", "largest_lyapunov", "lle", "Lyapunov", "LineFit",
     "correlation_dimension", "CorrelationDimension", "zero_one_test", "ZeroOne",
     "mutual_information", "find_delay", "mean_period", "cao", "kaplan_glass_test", "severity",
@@ -459,6 +460,52 @@ def poincare(t, x, v=None, *, period: Optional[float] = None,
     kind, text, k, _ = _native.verdict(sec.points, tx, ty, max_period)
     motion = Motion(*_native.classify_motion(sec.points, tx, ty, max_period))
     return Poincare(sec, motion, kind, text, k)
+
+
+@dataclass(frozen=True)
+class BifurcationBranch:
+    """One run of a sweep in a bifurcation diagram: the swept ``value``, the run's ``branch``
+    and ``member``, the ``points`` (the column at the Poincaré points after the transient), the
+    ``motion`` and the ``verdict`` ``analyze bifurcation`` prints (period-n, quasi-periodic or
+    chaotic by the 0–1 test, …)."""
+    value: float
+    branch: str
+    member: int
+    points: np.ndarray
+    motion: Motion
+    verdict: str
+
+
+def bifurcation(sweep: "SweepResult", column: str, *, period: Optional[float] = None,
+                angular_frequency: bool = False, transient: float = 0.0,
+                transient_periods: Optional[float] = None, tolerance: float = 1e-3
+                ) -> list[BifurcationBranch]:
+    """``drillcosim analyze bifurcation`` on a loaded sweep: each run's ``column`` sampled
+    stroboscopically at ``period`` (from t = 0), at its own 2π/ω with ``angular_frequency``
+    (the swept parameter is ω), or else at its local maxima; ``transient`` s dropped (or
+    ``transient_periods`` forcing periods with ``angular_frequency``); ``tolerance`` a
+    fraction of the run's range of the column."""
+    if angular_frequency and period is not None:
+        raise AnalysisError("give period or angular_frequency, not both")
+    if transient_periods is not None and not angular_frequency:
+        raise AnalysisError("transient_periods needs angular_frequency")
+    out = []
+    for run in sweep.runs:
+        if run.results is None:
+            raise AnalysisError(f"{run.file}: not loaded (sweep(..., load=True))")
+        p = period
+        skip = transient
+        if angular_frequency:
+            if not (run.value > 0 and math.isfinite(run.value)):
+                raise AnalysisError("angular_frequency: every swept value must be finite and > 0")
+            p = math.tau / run.value
+            if transient_periods is not None:
+                skip = transient_periods * math.tau / run.value
+        pts, per, distinct, verdict = _native.bifurcation_branch(
+            run.results.time, run.results[column], run.value, p, skip, tolerance)
+        out.append(BifurcationBranch(run.value, run.branch, run.member, pts,
+                                     Motion(per, distinct), verdict))
+    return out
 
 
 # ----------------------------------------------------------------------------- chaos
