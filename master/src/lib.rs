@@ -90,16 +90,28 @@ pub fn run(
     let mut csv = CsvRecorder::create(out, &headers)?
         .integer_columns(integer)
         .text_columns(text);
-    let result = run_observed(plan, options, &mut csv, progress);
-    // Keep what was written, whatever happened.
-    let flushed = csv.finish();
-    let outcome = result.map_err(|e| format!("{e} (results so far kept in {})", out.display()))?;
-    flushed?;
+    // What was written is kept (flushed), whatever happened.
+    run_observed(plan, options, &mut csv, progress)
+        .map_err(|e| format!("{e} (results so far kept in {})", out.display()))
+}
+
+/// As [`run`], handing each recorded row (time and the values of the plan's `recorded`
+/// columns, as the CSV has them) to `obs`: the Python package's in-memory results.
+/// `obs.finish()` is called whatever happens.
+pub fn run_observed(
+    plan: &Plan,
+    options: &RunOptions,
+    obs: &mut dyn Observer,
+    progress: &mut dyn FnMut(usize),
+) -> Result<Outcome, String> {
+    let result = run_unfinished(plan, options, obs, progress);
+    let finished = obs.finish();
+    let outcome = result?;
+    finished?;
     Ok(outcome)
 }
 
-/// As [`run`], handing each recorded row (the plan's `recorded` columns) to `obs`.
-pub fn run_observed(
+fn run_unfinished(
     plan: &Plan,
     options: &RunOptions,
     obs: &mut dyn Observer,
