@@ -119,6 +119,14 @@ fn ssv(name: &str, starts: &[(ScalarVariable, f64)]) -> String {
 /// `scenario.toml` → `out` (an .ssp).
 pub fn export(scenario: &Path, out: &Path) -> Result<(), String> {
     let plan = crate::scenario::load(scenario)?;
+    if let Some(inst) = plan.instances.iter().find(|i| !i.text_starts.is_empty()) {
+        return Err(format!(
+            "{}: fmus.{}.start.{}: String start values are not exported to SSP (the reader refuses String parameters too)",
+            scenario.display(),
+            inst.name,
+            inst.text_starts[0].0.name
+        ));
+    }
     let text =
         std::fs::read_to_string(scenario).map_err(|e| format!("{}: {e}", scenario.display()))?;
     let raw: toml::Table =
