@@ -224,6 +224,19 @@ fn run_units<U: Unit>(
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
+    // The delayed signal over a whole step must already be in the buffer (τ ≥ h): a shorter
+    // delay would need the source's future within the step, i.e. extrapolation.
+    for d in &delays {
+        if let coupling::DelayKind::Time(tau) = d.kind {
+            if tau < sim.step {
+                return Err(format!(
+                    "{}: the delay time {tau} s is shorter than the communication step {} s; \
+                     take a step ≤ {tau} s (the delayed signal over a step must be known)",
+                    d.label, sim.step
+                ));
+            }
+        }
+    }
     let mut elements = plan.elements();
     elements.constraints = &constraints;
     elements.delays = &delays;

@@ -235,6 +235,28 @@ fn delay_field_errors_name_the_line() {
         err.contains("time = \"m.w\" = 0 must be finite and > 0"),
         "{err}"
     );
+    // A delay shorter than the step (here m.w = 0.005 s < h = 0.01 s) is refused when evaluated.
+    let short = dir.path().join("short.toml");
+    std::fs::write(
+        &short,
+        std::fs::read_to_string(&scen)
+            .unwrap()
+            .replace("w = 0.0", "w = 0.005"),
+    )
+    .unwrap();
+    let plan = drillcosim::scenario::load(&short).unwrap();
+    let err = drillcosim::run(
+        &plan,
+        &Default::default(),
+        &dir.path().join("short.csv"),
+        &mut |_| {},
+    )
+    .err()
+    .unwrap();
+    assert!(
+        err.contains("delay m.x -> m.u: the delay time 0.005 s is shorter than the communication step 0.01 s"),
+        "{err}"
+    );
 }
 
 /// seed000_external.toml's delay reads `delta = "2 * pi / bit.z"` (an Integer parameter):
