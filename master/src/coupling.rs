@@ -102,6 +102,30 @@ impl Simulation {
     pub fn steps(&self) -> usize {
         ((self.stop - self.start) / self.step).round() as usize
     }
+
+    /// The checks of a stop time and step given in place of the scenario's (`--stop`,
+    /// `--step`; `dash` = "--" names them as the CLI's flags, "" as keywords).
+    pub fn check_grid(&self, dash: &str) -> Result<(), String> {
+        if !(self.stop.is_finite()
+            && self.step.is_finite()
+            && self.step > 0.0
+            && self.stop > self.start
+            && self.step <= self.stop - self.start)
+        {
+            return Err(format!(
+                "{dash}stop {} / {dash}step {}: need finite values, step > 0, stop > start ({}) and step ≤ stop − start",
+                self.stop, self.step, self.start
+            ));
+        }
+        let steps = (self.stop - self.start) / self.step;
+        if steps > crate::scenario::MAX_STEPS {
+            return Err(format!(
+                "{dash}stop/{dash}step: {steps:.3e} steps, more than the {:e} a run may take",
+                crate::scenario::MAX_STEPS
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// A resolved connection: `to = gain · from + offset`.

@@ -5,7 +5,6 @@
 
 use clap::{Args, Parser, Subcommand};
 use drillcosim::model_description::ModelDescription;
-use drillcosim::scenario;
 use drillcosim::slave::Fmu;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -196,25 +195,7 @@ fn run_scenario(args: RunArgs) -> Result<(), Failure> {
     if let Some(x) = step {
         plan.sim.step = x;
     }
-    let sim = &plan.sim;
-    if !(sim.stop.is_finite()
-        && sim.step.is_finite()
-        && sim.step > 0.0
-        && sim.stop > sim.start
-        && sim.step <= sim.stop - sim.start)
-    {
-        return Err(Failure::Input(format!(
-            "--stop {} / --step {}: need finite values, step > 0, stop > start ({}) and step ≤ stop − start",
-            sim.stop, sim.step, sim.start
-        )));
-    }
-    let steps = (sim.stop - sim.start) / sim.step;
-    if steps > scenario::MAX_STEPS {
-        return Err(Failure::Input(format!(
-            "--stop/--step: {steps:.3e} steps, more than the {:e} a run may take",
-            scenario::MAX_STEPS
-        )));
-    }
+    plan.sim.check_grid("--").map_err(Failure::Input)?;
     let overrides = set
         .iter()
         .map(|kv| plan.parse_set(kv))
@@ -344,8 +325,15 @@ fn sweep(args: SweepArgs) -> Result<(), Failure> {
         periods,
         steps_per_period,
     } = args;
-    check_sweep_size(count, jobs).map_err(Failure::Input)?;
-    check_sweep_runs(count, ensemble, periods, steps_per_period).map_err(Failure::Input)?;
+    drillcosim::sweep::check_sizes(
+        count,
+        jobs,
+        ensemble,
+        periods,
+        steps_per_period,
+        drillcosim::sweep::Spelling::Cli,
+    )
+    .map_err(Failure::Input)?;
     let timing = periods.map(|periods| drillcosim::sweep::PeriodTiming {
         periods,
         steps_per_period,
@@ -497,60 +485,6 @@ fn validate(scenario: &std::path::Path) -> Result<(), Failure> {
         plan.recorded.len(),
         plan.output_file.display()
     );
-    Ok(())
-}
-
-/// Most points one sweep may have (each writes its own CSV).
-const MAX_SWEEP_POINTS: usize = 100_000;
-/// Most parallel runs: beyond a few per core they only compete for memory.
-const MAX_JOBS: usize = 256;
-
-fn check_sweep_size(count: usize, jobs: Option<usize>) -> Result<(), String> {
-    if !(1..=MAX_SWEEP_POINTS).contains(&count) {
-        return Err(format!(
-            "--count {count}: a sweep has 1 to {MAX_SWEEP_POINTS} points"
-        ));
-    }
-    if let Some(j) = jobs.filter(|j| !(1..=MAX_JOBS).contains(j)) {
-        return Err(format!(
-            "--jobs {j}: between 1 and {MAX_JOBS} parallel runs"
-        ));
-    }
-    Ok(())
-}
-
-/// Most initial states per point.
-const MAX_ENSEMBLE: usize = 10_000;
-
-/// Ensemble size, total runs and --periods × --steps-per-period within bounds.
-fn check_sweep_runs(
-    count: usize,
-    ensemble: usize,
-    periods: Option<usize>,
-    steps_per_period: usize,
-) -> Result<(), String> {
-    if !(1..=MAX_ENSEMBLE).contains(&ensemble) {
-        return Err(format!(
-            "--ensemble {ensemble}: 1 to {MAX_ENSEMBLE} initial states per point"
-        ));
-    }
-    if count.saturating_mul(ensemble) > MAX_SWEEP_POINTS {
-        return Err(format!(
-            "--count {count} × --ensemble {ensemble}: a sweep has at most {MAX_SWEEP_POINTS} runs per branch"
-        ));
-    }
-    if let Some(p) = periods {
-        if p == 0 || steps_per_period == 0 {
-            return Err("--periods and --steps-per-period must be at least 1".into());
-        }
-        let steps = p as f64 * steps_per_period as f64;
-        if steps > drillcosim::scenario::MAX_STEPS {
-            return Err(format!(
-                "--periods {p} × --steps-per-period {steps_per_period} = {steps:.3e} steps, more than the {:e} a run may take",
-                drillcosim::scenario::MAX_STEPS
-            ));
-        }
-    }
     Ok(())
 }
 

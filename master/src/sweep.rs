@@ -395,3 +395,85 @@ pub fn run(
         progress,
     )
 }
+
+/// How arguments are named in messages: the CLI's flags (`--steps-per-period`) or the Python
+/// package's keywords (`steps_per_period`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Spelling {
+    Cli,
+    Python,
+}
+
+impl Spelling {
+    /// `name` as written in this interface (`steps-per-period` → `--steps-per-period` or
+    /// `steps_per_period`).
+    pub fn arg(self, name: &str) -> String {
+        match self {
+            Spelling::Cli => format!("--{name}"),
+            Spelling::Python => name.replace('-', "_"),
+        }
+    }
+}
+
+/// Most points one sweep may have (each writes its own CSV).
+pub const MAX_SWEEP_POINTS: usize = 100_000;
+/// Most parallel runs: beyond a few per core they only compete for memory.
+pub const MAX_JOBS: usize = 256;
+/// Most initial states per point.
+pub const MAX_ENSEMBLE: usize = 10_000;
+
+/// The size checks of a sweep: points, parallel runs, ensemble, per-period timing.
+pub fn check_sizes(
+    count: usize,
+    jobs: Option<usize>,
+    ensemble: usize,
+    periods: Option<usize>,
+    steps_per_period: usize,
+    how: Spelling,
+) -> Result<(), String> {
+    let a = |name: &str| how.arg(name);
+    if !(1..=MAX_SWEEP_POINTS).contains(&count) {
+        return Err(format!(
+            "{} {count}: a sweep has 1 to {MAX_SWEEP_POINTS} points",
+            a("count")
+        ));
+    }
+    if let Some(j) = jobs.filter(|j| !(1..=MAX_JOBS).contains(j)) {
+        return Err(format!(
+            "{} {j}: between 1 and {MAX_JOBS} parallel runs",
+            a("jobs")
+        ));
+    }
+    if !(1..=MAX_ENSEMBLE).contains(&ensemble) {
+        return Err(format!(
+            "{} {ensemble}: 1 to {MAX_ENSEMBLE} initial states per point",
+            a("ensemble")
+        ));
+    }
+    if count.saturating_mul(ensemble) > MAX_SWEEP_POINTS {
+        return Err(format!(
+            "{} {count} × {} {ensemble}: a sweep has at most {MAX_SWEEP_POINTS} runs per branch",
+            a("count"),
+            a("ensemble")
+        ));
+    }
+    if let Some(p) = periods {
+        if p == 0 || steps_per_period == 0 {
+            return Err(format!(
+                "{} and {} must be at least 1",
+                a("periods"),
+                a("steps-per-period")
+            ));
+        }
+        let steps = p as f64 * steps_per_period as f64;
+        if steps > crate::scenario::MAX_STEPS {
+            return Err(format!(
+                "{} {p} × {} {steps_per_period} = {steps:.3e} steps, more than the {:e} a run may take",
+                a("periods"),
+                a("steps-per-period"),
+                crate::scenario::MAX_STEPS
+            ));
+        }
+    }
+    Ok(())
+}

@@ -104,29 +104,6 @@ fn put_values<'py>(
     Ok(())
 }
 
-/// The checks `drillcosim run` makes of --stop/--step, with its messages.
-fn check_timing(sim: &drillcosim::coupling::Simulation) -> Result<(), String> {
-    if !(sim.stop.is_finite()
-        && sim.step.is_finite()
-        && sim.step > 0.0
-        && sim.stop > sim.start
-        && sim.step <= sim.stop - sim.start)
-    {
-        return Err(format!(
-            "stop {} / step {}: need finite values, step > 0, stop > start ({}) and step ≤ stop − start",
-            sim.stop, sim.step, sim.start
-        ));
-    }
-    let steps = (sim.stop - sim.start) / sim.step;
-    if steps > scenario::MAX_STEPS {
-        return Err(format!(
-            "stop/step: {steps:.3e} steps, more than the {:e} a run may take",
-            scenario::MAX_STEPS
-        ));
-    }
-    Ok(())
-}
-
 /// Loads a scenario with the GIL released (opening FMUs unzips them).
 fn load(py: Python<'_>, path: &Path) -> PyResult<Plan> {
     let path = path.to_path_buf();
@@ -161,7 +138,7 @@ fn run<'py>(
     if let Some(x) = step {
         plan.sim.step = x;
     }
-    check_timing(&plan.sim).map_err(ScenarioError::new_err)?;
+    plan.sim.check_grid("").map_err(ScenarioError::new_err)?;
     let overrides = overrides_of(&plan, &set)?;
     let cols = columns_of(&plan);
     let stop_flag = AtomicBool::new(false);
@@ -236,52 +213,6 @@ fn linspace(from: f64, to: f64, count: usize) -> Vec<f64> {
     sweep::linspace(from, to, count)
 }
 
-/// Most points one sweep may have, most parallel runs, most ensemble members: the CLI's limits.
-const MAX_SWEEP_POINTS: usize = 100_000;
-const MAX_JOBS: usize = 256;
-const MAX_ENSEMBLE: usize = 10_000;
-
-/// The argument checks of `drillcosim sweep` (sizes, ensemble, per-period timing).
-fn check_sweep(
-    count: usize,
-    jobs: Option<usize>,
-    ensemble: usize,
-    periods: Option<usize>,
-    steps_per_period: usize,
-) -> Result<(), String> {
-    if !(1..=MAX_SWEEP_POINTS).contains(&count) {
-        return Err(format!(
-            "count {count}: a sweep has 1 to {MAX_SWEEP_POINTS} points"
-        ));
-    }
-    if let Some(j) = jobs.filter(|j| !(1..=MAX_JOBS).contains(j)) {
-        return Err(format!("jobs {j}: between 1 and {MAX_JOBS} parallel runs"));
-    }
-    if !(1..=MAX_ENSEMBLE).contains(&ensemble) {
-        return Err(format!(
-            "ensemble {ensemble}: 1 to {MAX_ENSEMBLE} initial states per point"
-        ));
-    }
-    if count.saturating_mul(ensemble) > MAX_SWEEP_POINTS {
-        return Err(format!(
-            "count {count} × ensemble {ensemble}: a sweep has at most {MAX_SWEEP_POINTS} runs per branch"
-        ));
-    }
-    if let Some(p) = periods {
-        if p == 0 || steps_per_period == 0 {
-            return Err("periods and steps_per_period must be at least 1".into());
-        }
-        let steps = p as f64 * steps_per_period as f64;
-        if steps > scenario::MAX_STEPS {
-            return Err(format!(
-                "periods {p} × steps_per_period {steps_per_period} = {steps:.3e} steps, more than the {:e} a run may take",
-                scenario::MAX_STEPS
-            ));
-        }
-    }
-    Ok(())
-}
-
 /// `drillcosim sweep`: the scenario run once per value of `parameter`, in parallel, one CSV
 /// per run and `index.csv` in `out` (the layout of the CLI's sweep). `values` are the points
 /// (the CLI's are `linspace(from, to, count)`); `perturb` are `(instance.variable, lo, hi)`.
@@ -303,8 +234,15 @@ fn sweep_runs<'py>(
     periods: Option<usize>,
     steps_per_period: usize,
 ) -> PyResult<Bound<'py, PyDict>> {
-    check_sweep(values.len(), jobs, ensemble, periods, steps_per_period)
-        .map_err(ScenarioError::new_err)?;
+    sweep::check_sizes(
+        values.len(),
+        jobs,
+        ensemble,
+        periods,
+        steps_per_period,
+        sweep::Spelling::Python,
+    )
+    .map_err(ScenarioError::new_err)?;
     let continuation: sweep::Continuation = continuation.parse().map_err(ScenarioError::new_err)?;
     let timing = periods.map(|periods| sweep::PeriodTiming {
         periods,
