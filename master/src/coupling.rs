@@ -66,14 +66,14 @@ impl std::fmt::Display for Method {
                 tolerance,
             } => write!(
                 f,
-                "fixed-point iteration (≤ {iterations} sweeps, tolerance {tolerance})"
+                "fixed-point iteration (≤ {iterations} sweeps, tolerance {tolerance:e})"
             ),
             Method::Newton {
                 iterations,
                 tolerance,
             } => write!(
                 f,
-                "Newton coupling (≤ {iterations} evaluations, tolerance {tolerance})"
+                "Newton coupling (≤ {iterations} evaluations, tolerance {tolerance:e})"
             ),
         }
     }

@@ -298,8 +298,7 @@ fn run_scenario(args: RunArgs) -> Result<(), Failure> {
     }
     if stats.unconverged > 0 {
         eprintln!(
-            "warning: the {} hit its cap of {} iterations without converging in {} of {} steps",
-            plan.sim.method,
+            "warning: the iterative coupling hit its cap of {} sweeps without converging in {} of {} steps",
             plan.sim.method.iterations(),
             stats.unconverged,
             stats.steps

@@ -71,8 +71,12 @@ def experiment(md_xml):
     else:
         for v in root.find("ModelVariables"):
             if v.get("causality") == "output" and v.tag == "Float64":
-                vrs.append(v.get("valueReference"))
-                names.append(v.get("name"))
+                # An array (fixed <Dimension start="n">) is read whole: VR:count, n names.
+                dims = [int(d.get("start")) for d in v.findall("Dimension")]
+                count = int(np.prod(dims)) if dims else 1
+                vrs.append(f"{v.get('valueReference')}:{count}" if dims else v.get("valueReference"))
+                names.extend([f"{v.get('name')}[{k + 1}]" for k in range(count)] if dims
+                             else [v.get("name")])
     return (version, guid, de.get("startTime", "0"), de.get("stopTime"), de.get("stepSize"),
             de.get("tolerance", "1e-8"), vrs, names)
 

@@ -178,13 +178,14 @@ int main(int argc, char **argv)
     int version, status;
     const char *guid;
     double start, stop, h, tolerance;
-    size_t nvr, k;
+    size_t nvr, nvalues = 0, k;
     long steps, n;
     uint32_t *vr;
     double *values;
 
     if (argc < 9 || (strcmp(argv[1], "2") != 0 && strcmp(argv[1], "3") != 0)) {
-        fprintf(stderr, "usage: loader 2|3 LIBRARY GUID START STOP STEP TOLERANCE VR...\n");
+        fprintf(stderr, "usage: loader 2|3 LIBRARY GUID START STOP STEP TOLERANCE VR[:COUNT]...\n"
+                        "  (COUNT: the number of elements of an FMI 3.0 array, default 1)\n");
         return 2;
     }
     version = argv[1][0] - '0';
@@ -199,11 +200,23 @@ int main(int argc, char **argv)
     }
     nvr = (size_t)(argc - 8);
     vr = calloc(nvr, sizeof *vr);
-    values = calloc(nvr, sizeof *values);
-    if (!vr || !values)
+    if (!vr)
         return 2;
-    for (k = 0; k < nvr; k++)
-        vr[k] = (uint32_t)strtoul(argv[8 + k], NULL, 10);
+    for (k = 0; k < nvr; k++) {
+        char *end;
+        unsigned long count = 1;
+        vr[k] = (uint32_t)strtoul(argv[8 + k], &end, 10);
+        if (*end == ':')
+            count = strtoul(end + 1, &end, 10);
+        if (*end != '\0' || count == 0 || (version == 2 && count != 1)) {
+            fprintf(stderr, "loader: bad value reference %s\n", argv[8 + k]);
+            return 2;
+        }
+        nvalues += count;
+    }
+    values = calloc(nvalues, sizeof *values);
+    if (!values)
+        return 2;
     /* The same step count and the same communication points on both platforms. */
     steps = (long)((stop - start) / h + 0.5);
 
@@ -275,9 +288,9 @@ int main(int argc, char **argv)
             return failed("fmi3EnterInitializationMode", status, start);
         if ((status = exit_init(i)) != 0)
             return failed("fmi3ExitInitializationMode", status, start);
-        if ((status = get_float64(i, vr, nvr, values, nvr)) != 0)
+        if ((status = get_float64(i, vr, nvr, values, nvalues)) != 0)
             return failed("fmi3GetFloat64", status, start);
-        put_row(start, values, nvr);
+        put_row(start, values, nvalues);
         for (n = 0; n < steps; n++) {
             double t = start + (double)n * h;
             bool event = false, terminate_now = false, early = false;
@@ -288,9 +301,9 @@ int main(int argc, char **argv)
                 fprintf(stderr, "loader: the FMU asked to terminate at t = %.17g\n", last);
                 return 1;
             }
-            if ((status = get_float64(i, vr, nvr, values, nvr)) != 0)
+            if ((status = get_float64(i, vr, nvr, values, nvalues)) != 0)
                 return failed("fmi3GetFloat64", status, t + h);
-            put_row(start + (double)(n + 1) * h, values, nvr);
+            put_row(start + (double)(n + 1) * h, values, nvalues);
         }
         if ((status = terminate(i)) != 0)
             return failed("fmi3Terminate", status, stop);
