@@ -49,14 +49,7 @@ fn columns_of(plan: &Plan) -> Vec<(String, String, String, String, String)> {
     plan.recorded
         .iter()
         .map(|r| {
-            let inst = &plan.instances[r.instance];
-            let var = inst
-                .fmu
-                .md()
-                .model_variables
-                .variables
-                .iter()
-                .find(|v| v.value_reference == r.vr && v.ty() == r.ty);
+            let var = plan.variable_of(r.instance, r.vr, r.ty);
             let (name, unit) = match r.header.rsplit_once(" [") {
                 Some((n, u)) => (n.to_string(), u.trim_end_matches(']').to_string()),
                 None => (r.header.clone(), String::new()),

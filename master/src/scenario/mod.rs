@@ -179,17 +179,25 @@ impl Plan {
         Ok((instance, v))
     }
 
-    /// `instance.variable` of a Real value reference, for messages.
-    pub fn variable_name(&self, i: usize, vr: u32) -> String {
-        let inst = &self.instances[i];
-        let var = inst
+    /// Instance `i`'s variable of type `ty` with value reference `vr`.
+    pub fn variable_of(&self, i: usize, vr: u32, ty: Type) -> Option<&ScalarVariable> {
+        self.instances[i]
             .fmu
             .md()
             .model_variables
             .variables
             .iter()
-            .find(|v| v.value_reference == vr && v.ty() == Type::Real);
-        format!("{}.{}", inst.name, var.map_or("?", |v| v.name.as_str()))
+            .find(|v| v.value_reference == vr && v.ty() == ty)
+    }
+
+    /// `instance.variable` of a Real value reference, for messages.
+    pub fn variable_name(&self, i: usize, vr: u32) -> String {
+        let var = self.variable_of(i, vr, Type::Real);
+        format!(
+            "{}.{}",
+            self.instances[i].name,
+            var.map_or("?", |v| v.name.as_str())
+        )
     }
 
     pub fn steps(&self) -> usize {
