@@ -167,6 +167,53 @@ def cli_error(*args) -> str:
     return re.sub(r"^(error|simulation failed): ", "", line)
 
 
+def stopper_fmu(tmp_path: pathlib.Path) -> pathlib.Path:
+    """master/tests/stopper (Integer, Boolean and String variables) built as an FMU with gcc."""
+    import zipfile
+    src = ROOT / "master" / "tests" / "stopper"
+    so = tmp_path / "Stopper.so"
+    subprocess.run(["gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-shared", "-fPIC",
+                    "-o", str(so), str(src / "stopper.c")], check=True)
+    fmu = tmp_path / "Stopper.fmu"
+    with zipfile.ZipFile(fmu, "w") as z:
+        z.write(src / "modelDescription.xml", "modelDescription.xml")
+        z.write(so, "binaries/linux64/Stopper.so")
+    return fmu
+
+
+def test_string_variables_take_text_in_set_and_come_back_as_text(tmp_path):
+    fmu = stopper_fmu(tmp_path)
+    scenario = tmp_path / "string.toml"
+    scenario.write_text(f"""connections = ["a.message -> b.label"]
+[simulation]
+stop = 1.0
+step = 0.5
+algorithm = "jacobi"
+[fmus.a]
+path = '{fmu}'
+[fmus.b]
+path = '{fmu}'
+[output]
+variables = ["a.count", "a.message", "b.message"]
+""")
+    out = tmp_path / "string.csv"
+    cli("run", scenario, "--out", out, "--quiet", "--set", "a.label=bit, A")
+    r = drillcosim.run(scenario, set={"a.label": "bit, A"})
+    with open(out, newline="") as f:
+        rows = list(csv.reader(f))[1:]
+    assert r.types["a.message"] == "String"
+    # The texts are the CLI's, row by row (its CSV quotes the comma).
+    assert list(r["a.message"]) == [row[2] for row in rows] == ["bit, A 0", "bit, A 1", "bit, A 2"]
+    assert list(r["b.message"]) == [row[3] for row in rows]
+    assert list(r["b.message"]) == ["bit, A 0 0", "bit, A 0 1", "bit, A 1 2"]
+    assert_bitwise(r["a.count"], [float(row[1]) for row in rows], "a.count")
+    # Text for a number, a number for a String: the master's messages.
+    with pytest.raises(drillcosim.ScenarioError, match="is a Integer, not a String"):
+        drillcosim.run(scenario, set={"a.base": "three"})
+    with pytest.raises(drillcosim.ScenarioError, match="is a String: give text"):
+        drillcosim.run(scenario, set={"a.label": 3.0})
+
+
 def test_errors_carry_the_masters_messages(tmp_path):
     scenario = SCENARIOS / "chain_bit_gs.toml"
     out = tmp_path / "x.csv"

@@ -22,15 +22,25 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     Ok(())
 }
 
-/// The recorded rows, column by column, in memory.
+/// The recorded rows, column by column, in memory; String columns' texts beside (their numbers
+/// are NaN).
 struct Memory<'a> {
     time: Vec<f64>,
     columns: Vec<Vec<f64>>,
+    /// Per String column (in column order): its index and its texts.
+    texts: Vec<(usize, Vec<String>)>,
     /// Set when Python has a pending signal (Ctrl-C): the next row ends the run.
     stop: &'a AtomicBool,
 }
 
 impl Observer for Memory<'_> {
+    fn record_texts(&mut self, texts: &[String]) -> Result<(), String> {
+        for ((_, column), text) in self.texts.iter_mut().zip(texts) {
+            column.push(text.clone());
+        }
+        Ok(())
+    }
+
     fn record(&mut self, t: f64, values: &[f64]) -> Result<(), String> {
         if self.stop.load(Ordering::Relaxed) {
             return Err("interrupted".into());
@@ -82,16 +92,21 @@ fn put_columns<'py>(
     Ok(())
 }
 
+/// `time` and `values` (one numpy array per column; a String column a list of its texts).
 fn put_values<'py>(
     py: Python<'py>,
     d: &Bound<'py, PyDict>,
     time: Vec<f64>,
     columns: Vec<Vec<f64>>,
+    mut texts: Vec<(usize, Vec<String>)>,
 ) -> PyResult<()> {
     d.set_item("time", time.into_pyarray(py))?;
     let arrays = PyList::empty(py);
-    for c in columns {
-        arrays.append(c.into_pyarray(py))?;
+    for (k, c) in columns.into_iter().enumerate() {
+        match texts.iter().position(|(j, _)| *j == k) {
+            Some(p) => arrays.append(std::mem::take(&mut texts[p].1))?,
+            None => arrays.append(c.into_pyarray(py))?,
+        }
     }
     d.set_item("values", arrays)?;
     Ok(())
@@ -104,9 +119,19 @@ fn load(py: Python<'_>, path: &Path) -> PyResult<Plan> {
         .map_err(ScenarioError::new_err)
 }
 
-fn overrides_of(plan: &Plan, set: &[(String, f64)]) -> PyResult<Vec<Override>> {
+/// A value of `set`: a number, or text for a String variable.
+#[derive(FromPyObject)]
+enum SetValue {
+    Number(f64),
+    Text(String),
+}
+
+fn overrides_of(plan: &Plan, set: &[(String, SetValue)]) -> PyResult<Vec<Override>> {
     set.iter()
-        .map(|(k, v)| plan.override_start(k.trim(), *v))
+        .map(|(k, v)| match v {
+            SetValue::Number(x) => plan.override_start(k.trim(), *x),
+            SetValue::Text(t) => plan.override_text(k.trim(), t),
+        })
         .collect::<Result<Vec<_>, String>>()
         .map_err(ScenarioError::new_err)
 }
@@ -120,7 +145,7 @@ fn overrides_of(plan: &Plan, set: &[(String, f64)]) -> PyResult<Vec<Override>> {
 fn run<'py>(
     py: Python<'py>,
     scenario: PathBuf,
-    set: Vec<(String, f64)>,
+    set: Vec<(String, SetValue)>,
     stop: Option<f64>,
     step: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
@@ -139,6 +164,13 @@ fn run<'py>(
     let mut mem = Memory {
         time: Vec::with_capacity(plan.steps() / plan.every.max(1) + 2),
         columns: vec![Vec::new(); cols.len()],
+        texts: plan
+            .recorded
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| r.ty == drillcosim::model_description::Type::String)
+            .map(|(k, _)| (k, Vec::new()))
+            .collect(),
         stop: &stop_flag,
     };
     let result = py.detach(|| {
@@ -167,7 +199,7 @@ fn run<'py>(
     d.set_item("stop", plan.sim.stop)?;
     d.set_item("step", plan.sim.step)?;
     d.set_item("iterations", plan.sim.method.iterations())?;
-    put_values(py, &d, mem.time, mem.columns)?;
+    put_values(py, &d, mem.time, mem.columns, mem.texts)?;
     match result {
         Ok((stats, end)) => {
             let s = PyDict::new(py);
@@ -338,6 +370,6 @@ fn read_csv<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyDict>>
     let d = PyDict::new(py);
     d.set_item("headers", headers)?;
     let rest = cols.split_off(1.min(cols.len()));
-    put_values(py, &d, cols.pop().unwrap_or_default(), rest)?;
+    put_values(py, &d, cols.pop().unwrap_or_default(), rest, Vec::new())?;
     Ok(d)
 }

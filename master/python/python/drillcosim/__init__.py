@@ -57,7 +57,7 @@ class Results(Mapping[str, np.ndarray]):
     ``"instance.variable [unit]"``, and ``"time"``) to numpy arrays, with per column the unit
     and description of the FMU's modelDescription (``units``, ``descriptions``, ``types``).
     Integer, Boolean and Enumeration columns hold their exact values as floats, as the CLI's CSV
-    (written as integers there) reads back.
+    (written as integers there) reads back; String columns are object arrays of their texts.
     """
 
     def __init__(self, d: dict, *, file: Optional[str] = None):
@@ -70,7 +70,10 @@ class Results(Mapping[str, np.ndarray]):
         self.descriptions["time"] = "communication point"
         self.types: dict[str, str] = dict(zip(self.names, d["types"]))
         self.types["time"] = "Real"
-        self.columns: dict[str, np.ndarray] = dict(zip(self.names, d["values"]))
+        # String columns come as lists of their texts: object arrays here.
+        self.columns: dict[str, np.ndarray] = {
+            n: np.array(v, dtype=object) if isinstance(v, list) else v
+            for n, v in zip(self.names, d["values"])}
         self._by_header = dict(zip(self.headers, self.names))
         self._by_header["time [s]"] = "time"
         self.stats: dict[str, Any] = dict(d.get("stats") or {})
@@ -148,19 +151,20 @@ def _warn(d: dict) -> None:
                           RuntimeWarning, stacklevel=3)
 
 
-def _set_items(set: Optional[Mapping[str, float]]) -> list[tuple[str, float]]:
+def _set_items(set: Optional[Mapping[str, "float | str"]]) -> list[tuple[str, "float | str"]]:
+    """Numbers as floats; text (for String variables) as it is."""
     if set is None:
         return []
     items = set.items() if isinstance(set, Mapping) else set
-    return [(str(k), float(v)) for k, v in items]
+    return [(str(k), v if isinstance(v, str) else float(v)) for k, v in items]
 
 
-def run(scenario: "str | os.PathLike", set: Optional[Mapping[str, float]] = None, *,
+def run(scenario: "str | os.PathLike", set: Optional[Mapping[str, "float | str"]] = None, *,
         stop: Optional[float] = None, step: Optional[float] = None) -> Results:
     """Run a scenario (TOML) as ``drillcosim run`` does and return its recorded columns.
 
     ``set``: start values overriding the scenario's, ``{"instance.variable": value}`` (the CLI's
-    ``--set``, applied in order); ``stop``, ``step``: stop time and communication step in place
+    ``--set``, applied in order; a ``str`` value for a String variable); ``stop``, ``step``: stop time and communication step in place
     of the scenario's (``--stop``, ``--step``). The results are those the CLI writes to its CSV,
     bit for bit; nothing is written to disk. The master's warnings (unconverged coupling,
     truncated delay buffers) become ``RuntimeWarning``s. Ctrl-C stops the run
