@@ -367,9 +367,9 @@ fn unsupported_elements_are_refused_by_name_and_line() {
             "string parameter",
             variant(
                 "<v:Integer value=\"0\"/>",
-                "<v:String value=\"zero\"/>",
+                "<v:Enumeration value=\"zero\"/>",
             ),
-            "<ssv:String> parameter \"kinematics\" is not supported",
+            "<ssv:Enumeration> parameter \"kinematics\" is not supported",
         ),
         (
             "inout",
@@ -642,4 +642,38 @@ fn cli_runs_and_exports_ssp() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("not a valid SSP package"));
+}
+
+/// String start values travel as `<ssv:String>` (quotes and a comma in the text kept) and a
+/// String → String connection as an ordinary connection: the SSP run equals the TOML run.
+#[test]
+fn string_parameters_and_connections_round_trip() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::build_c_fmu(dir.path(), "stopper", "stopper.c", "Stopper");
+    let scenario = dir.path().join("strings.toml");
+    std::fs::write(
+        &scenario,
+        format!(
+            "connections = [\"a.message -> b.label\"]\n\n[simulation]\nstop = 1.0\nstep = 0.5\n\
+             algorithm = \"jacobi\"\n\n[fmus.a]\npath = '{fmu}'\n[fmus.a.start]\n\
+             label = 'say \"bit\", A & <B>'\n\n[fmus.b]\npath = '{fmu}'\n\n\
+             [output]\nvariables = [\"a.message\", \"b.message\"]\n",
+            fmu = fmu.display()
+        ),
+    )
+    .unwrap();
+    let ssp = dir.path().join("strings.ssp");
+    drillcosim::ssp::export(&scenario, &ssp).unwrap();
+    let from_ssp = drillcosim::ssp::load(&ssp, None).unwrap();
+    assert_eq!(
+        from_ssp.instances[0].text_starts[0].1,
+        "say \"bit\", A & <B>"
+    );
+    let a = run(&from_ssp, &dir.path().join("ssp.csv"));
+    let b = run(
+        &drillcosim::scenario::load(&scenario).unwrap(),
+        &dir.path().join("toml.csv"),
+    );
+    assert!(String::from_utf8_lossy(&a).contains("\"say \"\"bit\"\", A & <B> 2\""));
+    assert!(a == b, "the SSP run and the TOML run differ");
 }

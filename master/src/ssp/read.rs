@@ -292,6 +292,7 @@ enum ParamValue {
     Real(f64, Option<String>),
     Integer(i64),
     Boolean(bool),
+    Text(String),
 }
 
 /// The parameters of an `ssv:ParameterSet` (`file` names it in messages), and its own units.
@@ -341,9 +342,11 @@ fn parameter_set(
                 "false" | "0" => false,
                 _ => return Err(bad("a boolean (true, false, 1, 0)")),
             }),
-            "String" | "Enumeration" | "Binary" => {
+            // The text as written: no trimming.
+            "String" => ParamValue::Text(v.attr("value").unwrap_or("").to_string()),
+            "Enumeration" | "Binary" => {
                 return Err(format!(
-                    "{}: <ssv:{}> parameter {name:?} is not supported: this master sets Real, Integer and Boolean start values",
+                    "{}: <ssv:{}> parameter {name:?} is not supported: this master sets Real, Integer, Boolean and String start values",
                     at(v),
                     v.local
                 ))
@@ -496,6 +499,7 @@ fn apply(
             }
             ParamValue::Integer(n) => toml::Value::Integer(*n),
             ParamValue::Boolean(b) => toml::Value::Boolean(*b),
+            ParamValue::Text(t) => toml::Value::String(t.clone()),
         };
         match c.starts.iter_mut().find(|(n, _)| *n == var.name) {
             Some(slot) => slot.1 = value,

@@ -88,7 +88,7 @@ fn unit_definitions(root: &Path) -> Result<Vec<(String, String)>, String> {
     Ok(out)
 }
 
-fn ssv(name: &str, starts: &[(ScalarVariable, f64)]) -> String {
+fn ssv(name: &str, starts: &[(ScalarVariable, f64)], texts: &[(ScalarVariable, String)]) -> String {
     let mut s = format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet xmlns:ssv=\"{SSV}\" version=\"1.0\" name=\"{}\">\n  <ssv:Parameters>\n",
         escape(name)
@@ -112,6 +112,13 @@ fn ssv(name: &str, starts: &[(ScalarVariable, f64)]) -> String {
             escape(&v.name)
         ));
     }
+    for (v, text) in texts {
+        s.push_str(&format!(
+            "    <ssv:Parameter name=\"{}\"><ssv:String value=\"{}\"/></ssv:Parameter>\n",
+            escape(&v.name),
+            escape(text)
+        ));
+    }
     s.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
     s
 }
@@ -119,14 +126,6 @@ fn ssv(name: &str, starts: &[(ScalarVariable, f64)]) -> String {
 /// `scenario.toml` → `out` (an .ssp).
 pub fn export(scenario: &Path, out: &Path) -> Result<(), String> {
     let plan = crate::scenario::load(scenario)?;
-    if let Some(inst) = plan.instances.iter().find(|i| !i.text_starts.is_empty()) {
-        return Err(format!(
-            "{}: fmus.{}.start.{}: String start values are not exported to SSP (the reader refuses String parameters too)",
-            scenario.display(),
-            inst.name,
-            inst.text_starts[0].0.name
-        ));
-    }
     let text =
         std::fs::read_to_string(scenario).map_err(|e| format!("{}: {e}", scenario.display()))?;
     let raw: toml::Table =
@@ -239,7 +238,7 @@ pub fn export(scenario: &Path, out: &Path) -> Result<(), String> {
             }
             s.push_str("        </ssd:Connectors>\n");
         }
-        if !inst.starts.is_empty() {
+        if !inst.starts.is_empty() || !inst.text_starts.is_empty() {
             s.push_str(&format!(
                 "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding type=\"application/x-ssp-parameter-set\" source=\"resources/{}.ssv\"/>\n        </ssd:ParameterBindings>\n",
                 escape(&inst.name)
@@ -331,10 +330,10 @@ fn write_zip(out: &Path, ssd: &str, plan: &Plan, resource: &[String]) -> Result<
             zip.write_all(&bytes).map_err(|e| err(&e))?;
             written.push(&resource[i]);
         }
-        if !inst.starts.is_empty() {
+        if !inst.starts.is_empty() || !inst.text_starts.is_empty() {
             zip.start_file(format!("resources/{}.ssv", inst.name), deflated)
                 .map_err(|e| err(&e))?;
-            zip.write_all(ssv(&inst.name, &inst.starts).as_bytes())
+            zip.write_all(ssv(&inst.name, &inst.starts, &inst.text_starts).as_bytes())
                 .map_err(|e| err(&e))?;
         }
     }
