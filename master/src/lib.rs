@@ -118,34 +118,29 @@ fn run_unfinished(
     progress: &mut dyn FnMut(usize),
 ) -> Result<Outcome, String> {
     let sim = options.sim.as_ref().unwrap_or(&plan.sim);
-    let units = instantiate(plan, &options.overrides)?;
-    if options.profile {
-        let mut units: Vec<Timed<AnySlave>> = units.into_iter().map(Timed::new).collect();
-        let (stats, end_state) = run_units(plan, sim, &mut units, obs, progress)?;
+    let mut units = instantiate(plan, &options.overrides)?;
+    // Profiling wraps every unit in a timer; otherwise the units run bare (no timing cost).
+    let (stats, end_state, profile) = if options.profile {
+        let mut timed: Vec<Timed<AnySlave>> = units.into_iter().map(Timed::new).collect();
+        let (stats, end) = run_units(plan, sim, &mut timed, obs, progress)?;
         let profile = Profile {
-            busy: units.iter().map(|u| u.busy).sum(),
-            calls: units.iter().map(|u| u.calls).sum(),
+            busy: timed.iter().map(|u| u.busy).sum(),
+            calls: timed.iter().map(|u| u.calls).sum(),
         };
-        for u in &mut units {
-            u.inner.terminate()?;
-        }
-        Ok(Outcome {
-            stats,
-            end_state,
-            profile: Some(profile),
-        })
+        units = timed.into_iter().map(|u| u.inner).collect();
+        (stats, end, Some(profile))
     } else {
-        let mut units = units;
-        let (stats, end_state) = run_units(plan, sim, &mut units, obs, progress)?;
-        for u in &mut units {
-            u.terminate()?;
-        }
-        Ok(Outcome {
-            stats,
-            end_state,
-            profile: None,
-        })
+        let (stats, end) = run_units(plan, sim, &mut units, obs, progress)?;
+        (stats, end, None)
+    };
+    for u in &mut units {
+        u.terminate()?;
     }
+    Ok(Outcome {
+        stats,
+        end_state,
+        profile,
+    })
 }
 
 /// Instantiates, sets up and initialises every FMU of the plan, then frees them: what

@@ -276,9 +276,7 @@ impl<U: Unit> Stepper<'_, U> {
             for (d, l) in w.delays.iter().enumerate() {
                 self.s.windows[d] = Window::constant(self.value(l.y));
             }
-            for &(from, ..) in &w.texts_in[i] {
-                self.read(from, start).map_err(during_init)?;
-            }
+            // Texts are read from their sources directly: no numeric read needed for them.
             self.copy_texts(i).map_err(during_init)?;
             if !w.inputs[i].is_empty() {
                 let u = self.input_values(i, self.units[i].input_order());
