@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FluidPipe" instantiationToken="{30be0e01-986f-dd27-e5b2-f310c383c856}" description="Simply supported pipe conveying pulsating fluid, N-mode Galerkin model (seed 001, eqs 5-13). Dimensionless: time is tau = t sqrt(EI/(m_f + m_d))/l^2. FMI 3.0: the arrays have fixed sizes, no structural parameter: the sizes are compile-time constants of this binary, which builds its variable table and value layout once, so configuration mode is refused; variant binaries give other sizes." generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FluidPipe" instantiationToken="{0361d98d-cffd-fdf1-3caa-3481aeda111d}" description="Simply supported pipe conveying pulsating fluid, N-mode Galerkin model (seed 001, eqs 5-13). Dimensionless: time is tau = t sqrt(EI/(m_f + m_d))/l^2. FMI 3.0: the arrays have n_modes elements, a structural parameter set in Configuration Mode (1..=32)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="FluidPipe" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <CoSimulation modelIdentifier="FluidPipe" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false" providesIntermediateUpdate="false" recommendedIntermediateInputSmoothness="1" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <UnitDefinitions>
@@ -17,7 +17,7 @@
   <DefaultExperiment startTime="0.0" stopTime="20.0" tolerance="1e-8" stepSize="0.02"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
-    <Int32 name="n_modes" valueReference="1" description="Number of Galerkin modes N (structural: fixed per binary, it sets the 2N states; build a variant FMU for another N). Seed 001 uses N = 2" causality="parameter" variability="fixed" start="2" min="2" max="2"/>
+    <UInt64 name="n_modes" valueReference="1" description="Number of Galerkin modes N (seed 001 uses N = 2): a structural parameter, set in Configuration Mode; it sizes the modal arrays (2N states)" causality="structuralParameter" variability="fixed" start="2" min="1" max="32"/>
     <Float64 name="beta" valueReference="2" description="Mass ratio beta = m_f/(m_f + m_d) (eq 4). Default 0.06: seed Table 1 densities with d_in = 76.8 mm, d_out = 127 mm (the table prints d1 &gt; d2)" causality="parameter" variability="fixed" start="0.06" min="0.0" max="1.0"/>
     <Float64 name="alpha" valueReference="3" description="Dimensionless Kelvin-Voigt damping alpha (eq 4). Default 0.005: chosen, the seed gives no value" causality="parameter" variability="fixed" start="0.005" min="0.0" max="1.0"/>
     <Float64 name="kappa" valueReference="4" description="Mid-plane stretching nonlinearity kappa = A l^2/(2 I) (eq 4). Default 5000: chosen (Table 1 section, span l = 3.7 m)" causality="parameter" variability="fixed" start="5000.0" min="0.0" max="100000000.0"/>
@@ -42,16 +42,16 @@
     <Float64 name="E" valueReference="23" description="Mechanical energy: kinetic + bending + stretching + constraints - u^2 S/2 with the current u (conserved for steady flow and alpha = 0)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="P_diss" valueReference="24" description="Power dissipated by Kelvin-Voigt damping (dE/dtau = -P_diss for steady flow)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="q" valueReference="25" description="Modal coordinates q_1 ... q_N of the modes phi_r = sqrt(2) sin(r pi xi) (eq 7)" causality="output" variability="continuous" initial="exact" start="0.01 0.0">
-      <Dimension start="2"/>
+      <Dimension valueReference="1"/>
     </Float64>
     <Float64 name="q_dot" valueReference="27" description="Modal velocities dq_r/dtau" causality="output" variability="continuous" initial="exact" start="0.0 0.0">
-      <Dimension start="2"/>
+      <Dimension valueReference="1"/>
     </Float64>
     <Float64 name="der(q)" valueReference="29" description="dq_r/dtau" causality="local" variability="continuous" initial="calculated" derivative="25">
-      <Dimension start="2"/>
+      <Dimension valueReference="1"/>
     </Float64>
     <Float64 name="der(q_dot)" valueReference="31" description="Modal accelerations d2q_r/dtau2 (eq 8)" causality="local" variability="continuous" initial="calculated" derivative="27">
-      <Dimension start="2"/>
+      <Dimension valueReference="1"/>
     </Float64>
     <Float64 name="der(u0)" valueReference="33" description="Time derivative of u0 over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="10"/>
     <Float64 name="der(mu)" valueReference="34" description="Time derivative of mu over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="11"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TorsionChain_p50" instantiationToken="{a6c0db7f-3f8f-632b-3c89-6e7f61622466}" description="Lumped torsional drill string: top drive, p elements, BHA (seed 002, eqs 3-10). FMI 3.0: the arrays have fixed sizes, no structural parameter: the sizes are compile-time constants of this binary, which builds its variable table and value layout once, so configuration mode is refused; variant binaries give other sizes." generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TorsionChain_p50" instantiationToken="{ee8828e1-17cd-11df-5d7b-2763327d4e4e}" description="Lumped torsional drill string: top drive, p elements, BHA (seed 002, eqs 3-10). FMI 3.0: the arrays have p elements, a structural parameter set in Configuration Mode (1..=200)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="TorsionChain_p50" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <CoSimulation modelIdentifier="TorsionChain_p50" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false" providesIntermediateUpdate="false" recommendedIntermediateInputSmoothness="1" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <UnitDefinitions>
@@ -37,7 +37,7 @@
   <DefaultExperiment startTime="0.0" stopTime="60.0" tolerance="1e-8" stepSize="0.02"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
-    <Int32 name="p" valueReference="1" description="Number of string elements p (structural: fixed in this binary, seed 002 uses p = 4)" causality="parameter" variability="fixed" start="50" min="50" max="50"/>
+    <UInt64 name="p" valueReference="1" description="Number of string elements p (seed 002 uses p = 4): a structural parameter, set in Configuration Mode; it sizes the element arrays" causality="structuralParameter" variability="fixed" start="50" min="1" max="200"/>
     <Int32 name="params" valueReference="2" description="Parameter set: 0 = the values of J_s ... c_top below (defaults: seed 002 Table 2, laboratory scale); 1 = field scale (5-in pipe, 3000 m + 8-in collars, 200 m; README), which replaces J_s ... c_top (their values are overwritten with the ones used)" causality="parameter" variability="fixed" start="0" min="0" max="1"/>
     <Int32 name="init_mode" valueReference="3" description="Initial state: 0 = static twist shape of initial_twist at initial_speed (phi_b = 0; overwrites the states' start values); 1 = the states' start values as set" causality="parameter" variability="fixed" start="0" min="0" max="1"/>
     <Float64 name="J_s" valueReference="4" description="Top-drive inertia J_s (Table 2)" causality="parameter" variability="fixed" start="0.518" declaredType="kg.m2" min="1e-9" max="1000000000.0"/>
@@ -69,16 +69,16 @@
     <Float64 name="P_diss" valueReference="30" description="Power dissipated by the link dashpots and the ground damping" causality="output" variability="continuous" initial="calculated" declaredType="W"/>
     <Float64 name="P_in" valueReference="31" description="Power of the external torques, T_drive Omega + (T_Y + T_bit) omega" causality="output" variability="continuous" initial="calculated" declaredType="W"/>
     <Float64 name="phi_elem" valueReference="32" description="Angles of the string elements 1..p (FMI 2.0: phi_1 ... phi_p; start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0" declaredType="rad">
-      <Dimension start="50"/>
+      <Dimension valueReference="1"/>
     </Float64>
     <Float64 name="omega_elem" valueReference="33" description="Speeds of the string elements 1..p (FMI 2.0: omega_1 ... omega_p; start used when init_mode = 1)" causality="local" variability="continuous" initial="exact" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0" declaredType="rad/s">
-      <Dimension start="50"/>
+      <Dimension valueReference="1"/>
     </Float64>
     <Float64 name="der(phi_elem)" valueReference="132" description="Derivatives of phi_elem" causality="local" variability="continuous" initial="calculated" derivative="32" declaredType="rad/s">
-      <Dimension start="50"/>
+      <Dimension valueReference="1"/>
     </Float64>
     <Float64 name="der(omega_elem)" valueReference="133" description="Angular accelerations of the string elements" causality="local" variability="continuous" initial="calculated" derivative="33" declaredType="rad/s2">
-      <Dimension start="50"/>
+      <Dimension valueReference="1"/>
     </Float64>
     <Float64 name="der(T_drive)" valueReference="232" description="Time derivative of T_drive over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="15" declaredType="N.m/s"/>
     <Float64 name="der(T_bit)" valueReference="233" description="Time derivative of T_bit over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="16" declaredType="N.m/s"/>

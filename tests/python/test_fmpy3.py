@@ -211,3 +211,142 @@ def test_serialized_state_round_trip(fmu3, tmp_path):
     s.freeFMUState(state)
     s.terminate()
     s.freeInstance()
+
+
+# Structural parameters: TorsionChain's p and FluidPipe's n_modes size their arrays. Set in
+# Configuration Mode, the FMI 3.0 FMU becomes the variant binary built for that size (same
+# physics crate, same table builder), so it must reproduce the FMI 2.0 variant bit for bit.
+RESIZED = [("TorsionChain", "p", 50, "TorsionChain_p50"),
+           ("FluidPipe", "n_modes", 4, "FluidPipe_N4")]
+
+
+def configured(fmu3, name, size, tmp_path, cls=FMU3Slave):
+    md = fmpy.read_model_description(str(fmu3))
+    vr = next(v.valueReference for v in md.modelVariables if v.name == name)
+    interface = md.coSimulation if cls is FMU3Slave else md.modelExchange
+    m = cls(guid=md.instantiationToken, modelIdentifier=interface.modelIdentifier,
+            unzipDirectory=fmpy.extract(str(fmu3), unzipdir=str(tmp_path / "3")),
+            instanceName="resized")
+    m.instantiate()
+    m.enterConfigurationMode()
+    m.setUInt64([vr], [size])
+    m.exitConfigurationMode()
+    return md, m, vr
+
+
+@pytest.mark.parametrize("model,name,size,variant", RESIZED, ids=[r[0] for r in RESIZED])
+def test_structural_parameter_gives_the_variant_binary_in_co_simulation(model, name, size, variant,
+                                                                       tmp_path):
+    from fmpy.fmi2 import FMU2Slave
+    md, s3, vr = configured(DIST3 / f"{model}.fmu", name, size, tmp_path)
+    md2 = fmpy.read_model_description(str(DIST / f"{variant}.fmu"))
+    s2 = FMU2Slave(guid=md2.guid, modelIdentifier=md2.coSimulation.modelIdentifier,
+                   unzipDirectory=fmpy.extract(str(DIST / f"{variant}.fmu"),
+                                               unzipdir=str(tmp_path / "2")),
+                   instanceName="variant")
+    names2 = {v.name: v.valueReference for v in md2.modelVariables}
+    scalars = [v for v in md.modelVariables if v.causality == "output" and not v.shape]
+    arrs = arrays(md)
+    vr2 = [names2[v.name] for v in scalars] + [
+        names2[fmi2_name(a.name, k, names2)] for a in arrs for k in range(1, size + 1)]
+    vr3 = [v.valueReference for v in scalars] + [a.valueReference for a in arrs]
+    h = float(md2.defaultExperiment.stepSize)
+    steps = round(float(md2.defaultExperiment.stopTime) / h)
+    s2.instantiate()
+    s2.setupExperiment(startTime=0.0)
+    s2.enterInitializationMode()
+    s2.exitInitializationMode()
+    s3.enterInitializationMode(startTime=0.0)
+    s3.exitInitializationMode()
+    assert s3.getUInt64([vr]) == [size]
+    worst = 0.0
+    for k in range(steps):
+        y3 = s3.getFloat64(vr3, len(vr2))
+        y2 = s2.getReal(vr2)
+        assert y3 == y2, f"step {k}: FMI 3.0 with {name} = {size} differs from {variant}"
+        s3.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+        s2.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+        worst = max(worst, max(abs(x) for x in y3))
+    assert np.isfinite(worst) and worst > 0.0
+    for m in (s3, s2):
+        m.terminate()
+        m.freeInstance()
+
+
+@pytest.mark.parametrize("model,name,size,variant", RESIZED, ids=[r[0] for r in RESIZED])
+def test_structural_parameter_sizes_the_model_exchange_states(model, name, size, variant, tmp_path):
+    from fmpy.fmi2 import FMU2Model
+    from fmpy.fmi3 import FMU3Model
+    md3, m3, _ = configured(DIST3 / f"{model}.fmu", name, size, tmp_path, cls=FMU3Model)
+    md2 = fmpy.read_model_description(str(DIST / f"{variant}.fmu"))
+    m2 = FMU2Model(guid=md2.guid, modelIdentifier=md2.modelExchange.modelIdentifier,
+                   unzipDirectory=fmpy.extract(str(DIST / f"{variant}.fmu"),
+                                               unzipdir=str(tmp_path / "2")),
+                   instanceName="variant")
+    n = len(md2.derivatives)
+    assert m3.getNumberOfContinuousStates() == n
+    names2 = {v.name for v in md2.modelVariables}
+    order2 = [d.variable.derivative.name for d in md2.derivatives]
+    order3 = []
+    for d in md3.derivatives:
+        v = d.variable.derivative
+        order3 += ([fmi2_name(v.name, k, names2) for k in range(1, size + 1)]
+                   if v.shape else [v.name])
+    perm = [order2.index(x) for x in order3]
+    m3.enterInitializationMode(startTime=0.0)
+    m3.exitInitializationMode()
+    m3.updateDiscreteStates()
+    m3.enterContinuousTimeMode()
+    m2.instantiate()
+    m2.setupExperiment(startTime=0.0)
+    m2.enterInitializationMode()
+    m2.exitInitializationMode()
+    m2.newDiscreteStates()
+    m2.enterContinuousTimeMode()
+    x3, x2, d3, d2 = (np.zeros(n) for _ in range(4))
+    y2 = np.random.default_rng(3).normal(scale=0.1, size=n)
+    y3 = y2[perm].copy()
+    m2.setContinuousStates(y2.ctypes.data_as(POINTER(c_double)), n)
+    m3.setContinuousStates(y3.ctypes.data_as(POINTER(c_double)), n)
+    m3.getContinuousStates(x3.ctypes.data_as(POINTER(c_double)), n)
+    m3.getContinuousStateDerivatives(d3.ctypes.data_as(POINTER(c_double)), n)
+    m2.getDerivatives(d2.ctypes.data_as(POINTER(c_double)), n)
+    np.testing.assert_array_equal(x3, y3)
+    assert np.all(np.isfinite(d3)) and np.any(d3 != 0.0)
+    np.testing.assert_array_equal(d3, d2[perm])
+    for m in (m3, m2):
+        m.terminate()
+        m.freeInstance()
+
+
+def test_structural_parameter_is_set_only_in_configuration_mode(tmp_path):
+    md, s = slave(DIST3 / "TorsionChain.fmu", tmp_path)
+    p = next(v for v in md.modelVariables if v.name == "p")
+    assert (p.type, p.causality, p.variability) == ("UInt64", "structuralParameter", "fixed")
+    assert p.start == "4"  # fmpy reads no min/max for UInt64; the bounds 1..200 are tested below
+    s.instantiate()
+    with pytest.raises(FMICallException):
+        s.setUInt64([p.valueReference], [8])  # Instantiated, not Configuration Mode
+    with pytest.raises(FMICallException):
+        s.exitConfigurationMode()
+    s.enterConfigurationMode()
+    for bad in (0, 201):
+        with pytest.raises(FMICallException):
+            s.setUInt64([p.valueReference], [bad])
+    j = next(v for v in md.modelVariables if v.name == "J")
+    with pytest.raises(FMICallException):
+        s.setFloat64([j.valueReference], [0.1])  # only structural parameters here
+    with pytest.raises(FMICallException):
+        s.enterInitializationMode(startTime=0.0)
+    s.setUInt64([p.valueReference], [7])
+    s.exitConfigurationMode()
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    phi = next(v for v in md.modelVariables if v.name == "phi_elem")
+    assert len(s.getFloat64([phi.valueReference], 7)) == 7
+    with pytest.raises(FMICallException):
+        s.getFloat64([phi.valueReference], 4)  # the description's size is no longer the size
+    with pytest.raises(FMICallException):
+        s.getInt32([p.valueReference])  # p is a UInt64
+    s.terminate()
+    s.freeInstance()

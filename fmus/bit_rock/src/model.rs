@@ -230,6 +230,7 @@ depth of cut (seed 000 eqs 1-4, 6) or the Spanos torque law (seed 002 eqs 19-25)
         // A fine sampling of the history in prescribed mode: 0.05 rad at 10 rad/s, 32 samples
         // per cutter pitch (the cubic Hermite lookup is exact for constant speeds anyway).
         max_step: 5e-3,
+        structural: None,
     };
 
     fn initialize(v: &mut Values) -> Result<Self, String> {

@@ -104,6 +104,7 @@ impl Model for Duffing {
         },
         // About 60 internal steps per natural period at most.
         max_step: 0.1,
+        structural: None,
     };
 
     fn initialize(v: &mut Values) -> Result<Self, String> {

@@ -5,9 +5,11 @@
 //! declares it so for every model).
 //!
 //! The number of Galerkin modes N is structural: FMI 2.0 fixes the number of continuous states
-//! in the modelDescription, so N is a constant of the binary ([`N`]). The table is the named
-//! variables of [`V`] (value references independent of N) followed by the N-dependent modal
-//! block built once at run time ([`Modal`]).
+//! in the modelDescription, so N is a constant of the binary ([`N`]); in FMI 3.0 it is a
+//! structural parameter (1..=[`MAX_MODES`], Configuration Mode) and the model reads N from the
+//! values. The table is the named variables of [`V`] (value references independent of N)
+//! followed by the N-dependent modal block built once per N at run time ([`Modal`],
+//! [`table_for`]).
 //!
 //! N is a type parameter ([`Modes`]): [`FluidPipe`] is the N = 2 binary of the seed,
 //! [`FluidPipeN4`] the `FluidPipe_N4` binary (crate `fmu_n4/`). [`N`], [`NAME`] and the
@@ -16,12 +18,14 @@
 
 use crate::dynamics::{dot, shapes, Compiled};
 use crate::energy::energy_at;
+use crate::params::MAX_MODES;
 use crate::{dissipation, flow, FlowMode, Inputs, Params};
-use fmu_runtime::{variables, Experiment, Model, ModelInfo, Values, VarId, Variable};
+use fmu_runtime::{
+    variables, Experiment, Model, ModelInfo, Structural, Tables, Values, VarId, Variable,
+};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::marker::PhantomData;
-use std::sync::OnceLock;
 
 /// Galerkin modes of this binary (MODELS.md: N is fixed per binary; N = 2 as the seed).
 pub const N: usize = 2;
@@ -46,12 +50,21 @@ const fn default_step(n: usize) -> f64 {
     }
 }
 
-/// The structural constant of one binary: N, its modelIdentifier and its table.
+/// The structural constant of one binary: its N (FMI 2.0's, FMI 3.0's default), its
+/// modelIdentifier and its table.
 pub trait Modes: Clone + Send + Sync + std::fmt::Debug + 'static {
     const N: usize;
     const NAME: &'static str;
-    /// `build_table(Self::N)`, built once (a `static OnceLock` in the impl).
-    fn table() -> &'static [Variable];
+    /// `table_for(Self::N)`.
+    fn table() -> &'static [Variable] {
+        table_for(Self::N)
+    }
+}
+
+/// The variable table for `n` modes, built once per n ([`build_table`]).
+pub fn table_for(n: usize) -> &'static [Variable] {
+    static TABLES: Tables = Tables::new();
+    TABLES.get(n, build_table)
 }
 
 /// N = 2, the seed's truncation: the `FluidPipe` binary.
@@ -61,10 +74,6 @@ pub struct N2;
 impl Modes for N2 {
     const N: usize = N;
     const NAME: &'static str = NAME;
-    fn table() -> &'static [Variable] {
-        static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
-        TABLE.get_or_init(|| build_table(Self::N))
-    }
 }
 
 /// N = 4: the `FluidPipe_N4` binary (the truncation check of the seed's diagrams).
@@ -74,10 +83,6 @@ pub struct N4;
 impl Modes for N4 {
     const N: usize = 4;
     const NAME: &'static str = "FluidPipe_N4";
-    fn table() -> &'static [Variable] {
-        static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
-        TABLE.get_or_init(|| build_table(Self::N))
-    }
 }
 
 const N_MODES: &str = "Number of Galerkin modes N (structural: fixed per binary, it sets the 2N \
@@ -179,7 +184,7 @@ fn leak(s: String) -> &'static str {
 }
 
 /// The full table for `n` modes: named variables (with `n_modes` fixed to `n`), then the
-/// modal block. Called once per binary (the names are leaked).
+/// modal block. Its names are leaked: build it through [`table_for`], once per n.
 pub fn build_table(n: usize) -> Vec<Variable> {
     {
         let mut t = V::TABLE.to_vec();
@@ -340,10 +345,19 @@ impl<S: Modes> Model for Pipe<S> {
             tolerance: 1e-8,
         },
         max_step: max_step(S::N),
+        structural: Some(Structural {
+            vr: V::n_modes as usize,
+            min: 1,
+            max: MAX_MODES,
+            table: table_for,
+            max_step,
+            description: "Number of Galerkin modes N (seed 001 uses N = 2): a structural parameter, set in Configuration Mode; it sizes the modal arrays (2N states)",
+        }),
     };
 
     fn initialize(v: &mut Values) -> Result<Self, String> {
-        let p = params_of(v, S::N);
+        // The table's N: the binary's, or the one FMI 3.0's Configuration Mode set.
+        let p = params_of(v, v.int(V::n_modes) as usize);
         p.validate()?;
         Ok(Pipe::new(p))
     }
@@ -351,7 +365,7 @@ impl<S: Modes> Model for Pipe<S> {
     fn evaluate(&self, v: &mut Values, t: f64) -> Result<(), String> {
         let p = &self.p;
         let inp = inputs_from(v);
-        let n = S::N;
+        let n = p.n_modes;
         // The table holds q[1..N], q_dot[1..N], der(q), der(q_dot) contiguously from
         // Modal::Q(1) (build_table): the state and its derivative are slices of the values.
         let base = Modal::Q(1).vr_in(n);

@@ -16,8 +16,8 @@ pub use dynamics::{derivatives, initial_state, linear_matrices, n_states, shapes
 pub use energy::{dissipation, energy, Energy};
 pub use flow::{flow, Flow, Inputs};
 pub use fmu::{
-    build_table, params_from, params_of, FluidPipe, FluidPipeN4, Id, Modal, Modes, Pipe, N, N2, N4,
-    NAME, V,
+    build_table, params_from, params_of, table_for, FluidPipe, FluidPipeN4, Id, Modal, Modes, Pipe,
+    N, N2, N4, NAME, V,
 };
 pub use outputs::{displacement, outputs, velocity, Outputs};
 pub use params::{FlowMode, Params, MAX_MODES};

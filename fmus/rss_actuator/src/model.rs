@@ -126,6 +126,7 @@ impl Model for RssActuator {
         // The fast (pad) mode is ~640 Hz with the contact, the two-mass mode 453 Hz: a cap of
         // 1e-4 s keeps >= 15 internal steps per period even when the error estimate is quiet.
         max_step: 1e-4,
+        structural: None,
     };
 
     fn initialize(v: &mut Values) -> Result<Self, String> {

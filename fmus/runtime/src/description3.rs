@@ -8,11 +8,11 @@
 //! its value reference is its first element's, its elements follow in table order (the FMI 2.0
 //! scalars `phi_1`, `q[1]`, … are its elements 1, 2, …), and the value references of the other
 //! elements are no FMI 3.0 variables. An array of derivatives is `der(<state array>)` with
-//! `derivative` = the state array. The sizes are `<Dimension start="…"/>`, fixed: p and N are
-//! compile-time sizes of each binary (the variable table, hence the value layout and the value
-//! references, is built once per binary), so they are no structural parameters (a Dimension
-//! may only reference a UInt64 structural parameter or constant) and configuration mode is
-//! refused; variant binaries (TorsionChain_p50, FluidPipe_N4) give other sizes.
+//! `derivative` = the state array. A model with a structural parameter ([`crate::Structural`]:
+//! TorsionChain's p, FluidPipe's N) declares it a UInt64 `structuralParameter` and every array
+//! `<Dimension valueReference="…"/>` of it; the importer may resize in Configuration Mode, and
+//! the value references stay those of the binary's own table ([`Layout::resized`]). Arrays of a
+//! model without one have fixed sizes, `<Dimension start="…"/>`.
 //!
 //! FMI 3.0 sets input derivatives as variables: every Real input `u` gets a Float64 input
 //! `der(u)` (value references after the table, in input order) that the core uses for its linear
@@ -23,8 +23,10 @@ use crate::variables::{fmi_name, Array, Causality, Initial, VarType, Variable};
 use crate::ModelInfo;
 use std::fmt::Write;
 
-/// Why the arrays have fixed sizes, in the description of a model with arrays.
-const ARRAYS: &str = "the arrays have fixed sizes, no structural parameter: the sizes are compile-time constants of this binary, which builds its variable table and value layout once, so configuration mode is refused; variant binaries give other sizes.";
+/// Why the arrays have fixed sizes, in the description of a model with arrays and no
+/// structural parameter.
+const ARRAYS: &str =
+    "the arrays have fixed sizes (no structural parameter), so configuration mode is refused.";
 
 const BASE: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
 
@@ -64,22 +66,50 @@ fn unit_element(name: &str, e: [i32; 8], factor: f64) -> String {
 /// One FMI 3.0 variable: a scalar of the table, or an array of table variables.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Var3 {
-    /// Its FMI 3.0 value reference: the table index of its (first) element.
+    /// Its FMI 3.0 value reference: the table index of its (first) element in the binary's
+    /// own table (the same for every size of the structural parameter).
     pub vr: usize,
     /// Table indices of its elements in order (one for a scalar).
     pub elements: Vec<usize>,
     pub array: Option<Array>,
+    /// Its (first element's) identifier in the table: what a resized table matches it by.
+    pub ident: &'static str,
 }
 
-/// The FMI 3.0 variables over a variable table (the `der(u)` inputs aside).
+/// What an FMI 3.0 value reference below [`Layout::der_base`] is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ref3 {
+    /// Variable `k` of [`Layout::vars`].
+    Var(usize),
+    /// No FMI 3.0 variable: in the binary's own table, element `index` (0-based) of the array
+    /// `Var(k)`'s.
+    Element { var: usize, index: usize },
+}
+
+/// One value an FMI 3.0 value reference stands for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Slot {
+    /// A table variable (by table index).
+    Var(u32),
+    /// The derivative `der(u)` of the Real input with this table index.
+    Der(usize),
+}
+
+/// The FMI 3.0 variables over a variable table: the arrays grouped, the value references of
+/// the FMI 3.0 description mapped to table indices. A resized table (structural parameter set
+/// in Configuration Mode) keeps the value references of the binary's own table
+/// ([`Layout::resized`]).
 #[derive(Clone, Debug)]
 pub struct Layout {
     pub vars: Vec<Var3>,
-    /// Per table index: the index in `vars` of the variable it is the value reference of,
-    /// or `None` for an array element after the first.
-    by_vr: Vec<Option<usize>>,
+    /// Per FMI 3.0 value reference below `der_base`.
+    refs: Vec<Ref3>,
     /// Per table index: the index in `vars` of the variable it belongs to.
     owner: Vec<usize>,
+    /// Value reference of the first `der(u)` input (the binary's table length).
+    pub der_base: usize,
+    /// Table indices of the Real inputs, in order: `der(u)` of the j-th has `der_base + j`.
+    pub der_inputs: Vec<usize>,
     /// Whether any variable is an array.
     pub has_arrays: bool,
     /// The FMI 3.0 continuous-state order (the ContinuousStateDerivative list, arrays expanded)
@@ -88,74 +118,52 @@ pub struct Layout {
 }
 
 impl Layout {
-    /// Groups the table's arrays. An `Err` names an inconsistency (elements that differ in an
-    /// attribute, a derivative array that does not match its state array).
+    /// Groups the table's arrays; the value references are this table's indices. An `Err`
+    /// names an inconsistency (elements that differ in an attribute, a derivative array that
+    /// does not match its state array).
     pub fn new(table: &[Variable]) -> Result<Layout, String> {
-        let mut vars: Vec<Var3> = Vec::new();
-        let mut by_vr = vec![None; table.len()];
-        let mut owner = vec![0; table.len()];
-        for (i, v) in table.iter().enumerate() {
-            let found = v.array.and_then(|a| {
-                vars.iter()
-                    .position(|w| w.array.is_some_and(|b| b.name == a.name))
-            });
-            match found {
-                Some(k) => {
-                    let first = &table[vars[k].elements[0]];
-                    let same = first.ty == v.ty
-                        && first.causality == v.causality
-                        && first.variability == v.variability
-                        && first.initial == v.initial
-                        && first.unit == v.unit
-                        && first.min.to_bits() == v.min.to_bits()
-                        && first.max.to_bits() == v.max.to_bits()
-                        && first.derivative_of.is_some() == v.derivative_of.is_some();
-                    if !same {
-                        return Err(format!(
-                            "{}: element {} differs from {} in type, causality, variability, initial, unit, bounds or derivative",
-                            v.array.map_or("", |a| a.name),
-                            fmi_name(table, i),
-                            fmi_name(table, vars[k].elements[0])
-                        ));
-                    }
-                    if v.causality == Causality::Input {
-                        return Err(format!(
-                            "{}: input arrays are not supported",
-                            fmi_name(table, i)
-                        ));
-                    }
-                    vars[k].elements.push(i);
-                    owner[i] = k;
-                }
-                None => {
-                    by_vr[i] = Some(vars.len());
-                    owner[i] = vars.len();
-                    vars.push(Var3 {
-                        vr: i,
-                        elements: vec![i],
-                        array: v.array,
-                    });
-                }
+        let (vars, owner) = group(table)?;
+        let mut refs: Vec<Ref3> = owner.iter().map(|&k| Ref3::Var(k)).collect();
+        for (k, w) in vars.iter().enumerate() {
+            for (index, &e) in w.elements.iter().enumerate().skip(1) {
+                refs[e] = Ref3::Element { var: k, index };
             }
         }
-        // A derivative variable's elements are the derivatives of its state variable's, in order.
-        for w in &vars {
-            let states: Vec<usize> = w
-                .elements
+        Ok(Self::finish(table, vars, refs, owner, table.len()))
+    }
+
+    /// The layout of `table`, a table of another size of the same model, with the value
+    /// references of `base` (the binary's own table's layout): the same variables in the same
+    /// order, only the arrays' lengths differ.
+    pub fn resized(table: &[Variable], base: &Layout) -> Result<Layout, String> {
+        let (mut vars, owner) = group(table)?;
+        let same = vars.len() == base.vars.len()
+            && vars
                 .iter()
-                .filter_map(|&e| table[e].derivative_of)
-                .collect();
-            if states.is_empty() {
-                continue;
-            }
-            let s = &vars[owner[states[0]]];
-            if s.elements != states || s.array.is_some() != w.array.is_some() {
-                return Err(format!(
-                    "{}: its elements are not the derivatives of one state variable's elements in order",
-                    fmi_name(table, w.vr)
-                ));
-            }
+                .zip(&base.vars)
+                .all(|(a, b)| a.array == b.array && a.ident == b.ident);
+        if !same {
+            return Err(
+                "the resized variable table does not have the variables of the binary's own".into(),
+            );
         }
+        for (w, b) in vars.iter_mut().zip(&base.vars) {
+            w.vr = b.vr;
+        }
+        let l = Self::finish(table, vars, base.refs.clone(), owner, base.der_base);
+        if l.der_inputs.len() != base.der_inputs.len() {
+            return Err("the resized variable table has other inputs".into());
+        }
+        Ok(l)
+    }
+
+    fn finish(
+        table: &[Variable],
+        vars: Vec<Var3>,
+        refs: Vec<Ref3>,
+        owner: Vec<usize>,
+        der_base: usize,
+    ) -> Layout {
         let has_arrays = vars.iter().any(|w| w.array.is_some());
         // The core's states follow the table's derivatives; FMI 3.0's follow the
         // ContinuousStateDerivative list, one entry per (array) variable.
@@ -164,7 +172,7 @@ impl Layout {
             .collect();
         let fmi3: Vec<usize> = vars
             .iter()
-            .filter(|w| table[w.vr].derivative_of.is_some())
+            .filter(|w| table[w.elements[0]].derivative_of.is_some())
             .flat_map(|w| w.elements.iter().copied())
             .collect();
         let state_order = (core != fmi3).then(|| {
@@ -172,18 +180,26 @@ impl Layout {
                 .map(|d| core.iter().position(|c| c == d).unwrap_or(0))
                 .collect()
         });
-        Ok(Layout {
+        let der_inputs = (0..table.len())
+            .filter(|&i| table[i].causality == Causality::Input && table[i].ty == VarType::Real)
+            .collect();
+        Layout {
             vars,
-            by_vr,
+            refs,
             owner,
+            der_base,
+            der_inputs,
             has_arrays,
             state_order,
-        })
+        }
     }
 
-    /// The FMI 3.0 variable whose value reference is table index `vr`, if any.
+    /// The FMI 3.0 variable with value reference `vr`, if any.
     pub fn var(&self, vr: usize) -> Option<&Var3> {
-        self.by_vr.get(vr).copied().flatten().map(|k| &self.vars[k])
+        match self.refs.get(vr) {
+            Some(Ref3::Var(k)) => Some(&self.vars[*k]),
+            _ => None,
+        }
     }
 
     /// The FMI 3.0 variable table index `i` belongs to.
@@ -193,12 +209,125 @@ impl Layout {
 
     /// The FMI 3.0 name of `w`: the table's for a scalar, the array's or `der(<state array>)`.
     pub fn name(&self, table: &[Variable], w: &Var3) -> String {
-        match (w.array, table[w.vr].derivative_of) {
-            (None, _) => fmi_name(table, w.vr),
+        let first = w.elements[0];
+        match (w.array, table[first].derivative_of) {
+            (None, _) => fmi_name(table, first),
             (Some(_), Some(s)) => format!("der({})", self.name(table, self.owner(s))),
             (Some(a), None) => a.name.to_string(),
         }
     }
+
+    /// Whether every reference is a scalar whose table index is its value reference (the
+    /// common case: nothing to translate).
+    pub fn is_identity(&self, vrs: &[u32]) -> bool {
+        vrs.iter().all(|&v| match self.refs.get(v as usize) {
+            Some(Ref3::Var(k)) => {
+                let w = &self.vars[*k];
+                w.array.is_none() && w.elements[0] == v as usize
+            }
+            _ => false,
+        })
+    }
+
+    /// The values FMI 3.0 value references stand for, in order: an array's elements, a
+    /// scalar, a `der(u)`. An `Err` names a reference that is no FMI 3.0 variable.
+    pub fn resolve(&self, table: &[Variable], vrs: &[u32]) -> Result<Vec<Slot>, String> {
+        let mut out = Vec::with_capacity(vrs.len());
+        for &v in vrs {
+            let u = v as usize;
+            match self.refs.get(u) {
+                Some(Ref3::Var(k)) => {
+                    out.extend(self.vars[*k].elements.iter().map(|&e| Slot::Var(e as u32)))
+                }
+                Some(Ref3::Element { var, index }) => {
+                    let w = &self.vars[*var];
+                    return Err(format!(
+                        "value reference {v} is no FMI 3.0 variable: it is element {} of the array {} (value reference {})",
+                        index + 1,
+                        self.name(table, w),
+                        w.vr
+                    ));
+                }
+                None => match u
+                    .checked_sub(self.der_base)
+                    .and_then(|j| self.der_inputs.get(j))
+                {
+                    Some(&input) => out.push(Slot::Der(input)),
+                    None => return Err(format!("unknown value reference {v}")),
+                },
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// The table's variables grouped into FMI 3.0 variables, and per table index its variable.
+fn group(table: &[Variable]) -> Result<(Vec<Var3>, Vec<usize>), String> {
+    let mut vars: Vec<Var3> = Vec::new();
+    let mut owner = vec![0; table.len()];
+    for (i, v) in table.iter().enumerate() {
+        let found = v.array.and_then(|a| {
+            vars.iter()
+                .position(|w| w.array.is_some_and(|b| b.name == a.name))
+        });
+        match found {
+            Some(k) => {
+                let first = &table[vars[k].elements[0]];
+                let same = first.ty == v.ty
+                    && first.causality == v.causality
+                    && first.variability == v.variability
+                    && first.initial == v.initial
+                    && first.unit == v.unit
+                    && first.min.to_bits() == v.min.to_bits()
+                    && first.max.to_bits() == v.max.to_bits()
+                    && first.derivative_of.is_some() == v.derivative_of.is_some();
+                if !same {
+                    return Err(format!(
+                        "{}: element {} differs from {} in type, causality, variability, initial, unit, bounds or derivative",
+                        v.array.map_or("", |a| a.name),
+                        fmi_name(table, i),
+                        fmi_name(table, vars[k].elements[0])
+                    ));
+                }
+                if v.causality == Causality::Input {
+                    return Err(format!(
+                        "{}: input arrays are not supported",
+                        fmi_name(table, i)
+                    ));
+                }
+                vars[k].elements.push(i);
+                owner[i] = k;
+            }
+            None => {
+                owner[i] = vars.len();
+                vars.push(Var3 {
+                    vr: i,
+                    elements: vec![i],
+                    array: v.array,
+                    ident: v.ident,
+                });
+            }
+        }
+    }
+    // A derivative variable's elements are the derivatives of its state variable's, in order.
+    for w in &vars {
+        let states: Vec<usize> = w
+            .elements
+            .iter()
+            .filter_map(|&e| table[e].derivative_of)
+            .collect();
+        if states.is_empty() {
+            continue;
+        }
+        let s = &vars[owner[states[0]]];
+        if s.elements != states || s.array.is_some() != w.array.is_some() {
+            return Err(format!(
+                "{}: its elements are not the derivatives of one state variable's elements in order",
+                fmi_name(table, w.vr)
+            ));
+        }
+    }
+    Ok((vars, owner))
 }
 
 /// Value reference of each Real input's derivative variable, with the input's: after the
@@ -230,15 +359,33 @@ fn body(info: &ModelInfo) -> String {
     let ders = input_derivatives(info);
     let mut x = String::new();
     let e = info.experiment;
+    let structural = info.structural;
+    if let Some(st) = structural {
+        for w in layout.vars.iter().filter(|w| w.array.is_some()) {
+            assert_eq!(
+                w.elements.len() as f64,
+                vars[st.vr].start,
+                "{}: array {} must have as many elements as the structural parameter says",
+                info.name,
+                layout.name(vars, w)
+            );
+        }
+    }
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         x,
         r#"<fmiModelDescription fmiVersion="3.0" modelName="{n}" instantiationToken="{{TOKEN}}" description="{d}" generationTool="drillcosim fmu_runtime {ver}" variableNamingConvention="structured">"#,
         n = info.name,
-        d = escape(&if layout.has_arrays {
-            format!("{}. FMI 3.0: {ARRAYS}", info.description)
-        } else {
-            info.description.to_string()
+        d = escape(&match (layout.has_arrays, structural) {
+            (true, None) => format!("{}. FMI 3.0: {ARRAYS}", info.description),
+            (_, Some(st)) => format!(
+                "{}. FMI 3.0: the arrays have {} elements, a structural parameter set in Configuration Mode ({}..={})",
+                info.description,
+                vars[st.vr].ident,
+                st.min,
+                st.max
+            ),
+            (false, None) => info.description.to_string(),
         }),
         ver = env!("CARGO_PKG_VERSION"),
     );
@@ -314,6 +461,19 @@ fn body(info: &ModelInfo) -> String {
     let _ = writeln!(x, "  <ModelVariables>");
     for w in &layout.vars {
         let (vr, v) = (w.vr, &vars[w.vr]);
+        if let Some(st) = structural.filter(|st| st.vr == vr) {
+            // FMI 3.0 §2.4.7.3: the size of an array is a UInt64 structural parameter.
+            let _ = writeln!(
+                x,
+                r#"    <UInt64 name="{}" valueReference="{vr}" description="{}" causality="structuralParameter" variability="fixed" start="{}" min="{}" max="{}"/>"#,
+                escape(v.ident),
+                escape(st.description),
+                v.start as u64,
+                st.min,
+                st.max
+            );
+            continue;
+        }
         let element = match v.ty {
             VarType::Real => "Float64",
             VarType::Integer => "Int32",
@@ -368,7 +528,14 @@ fn body(info: &ModelInfo) -> String {
         }
         if w.array.is_some() {
             let _ = writeln!(x, ">");
-            let _ = writeln!(x, r#"      <Dimension start="{}"/>"#, w.elements.len());
+            match structural {
+                Some(st) => {
+                    let _ = writeln!(x, r#"      <Dimension valueReference="{}"/>"#, st.vr);
+                }
+                None => {
+                    let _ = writeln!(x, r#"      <Dimension start="{}"/>"#, w.elements.len());
+                }
+            }
             let _ = writeln!(x, "    </{element}>");
         } else {
             let _ = writeln!(x, "/>");
@@ -428,42 +595,51 @@ fn body(info: &ModelInfo) -> String {
 mod tests {
     use super::*;
 
-    /// time, a scalar state s, an interleaved pair of 2-element arrays (x, v) and their
-    /// derivatives in the same interleaved order, as TorsionChain's table has them.
-    fn table() -> Vec<Variable> {
-        let x = |i: &'static str| Variable {
-            ident: i,
-            ..Variable::state(0.5, "m", "").hidden().element_of("x", "xs")
-        };
-        let v = |i: &'static str| Variable {
-            ident: i,
-            ..Variable::state(0.0, "m/s", "")
-                .hidden()
-                .element_of("v", "vs")
-        };
-        let d = |i: &'static str, of: usize, u: &'static str, a: &'static str| Variable {
-            ident: i,
-            ..Variable::derivative(of, u, "").element_of(a, "ds")
-        };
-        vec![
+    /// time, a scalar state s, an interleaved pair of n-element arrays (x, v) and their
+    /// derivatives in the same interleaved order, as TorsionChain's table has them; then a Real
+    /// input u.
+    fn table_of(n: usize) -> Vec<Variable> {
+        let leak = |s: String| -> &'static str { Box::leak(s.into_boxed_str()) };
+        let mut t = vec![
             Variable::TIME,
             Variable {
                 ident: "s",
                 ..Variable::state(1.0, "m", "")
             },
-            x("x_1"),
-            v("v_1"),
-            x("x_2"),
-            v("v_2"),
-            Variable {
-                ident: "der_s",
-                ..Variable::derivative(1, "m/s", "")
-            },
-            d("der_x_1", 2, "m/s", "der_x"),
-            d("der_v_1", 3, "m/s2", "der_v"),
-            d("der_x_2", 4, "m/s", "der_x"),
-            d("der_v_2", 5, "m/s2", "der_v"),
-        ]
+        ];
+        for k in 1..=n {
+            t.push(Variable {
+                ident: leak(format!("x_{k}")),
+                ..Variable::state(0.5, "m", "").hidden().element_of("x", "xs")
+            });
+            t.push(Variable {
+                ident: leak(format!("v_{k}")),
+                ..Variable::state(0.0, "m/s", "")
+                    .hidden()
+                    .element_of("v", "vs")
+            });
+        }
+        t.push(Variable {
+            ident: "der_s",
+            ..Variable::derivative(1, "m/s", "")
+        });
+        for k in 0..n {
+            for (of, u, a) in [(2 + 2 * k, "m/s", "der_x"), (3 + 2 * k, "m/s2", "der_v")] {
+                t.push(Variable {
+                    ident: leak(format!("{a}_{}", k + 1)),
+                    ..Variable::derivative(of, u, "").element_of(a, "ds")
+                });
+            }
+        }
+        t.push(Variable {
+            ident: "u",
+            ..Variable::input(0.0, "N", "")
+        });
+        t
+    }
+
+    fn table() -> Vec<Variable> {
+        table_of(2)
     }
 
     #[test]
@@ -471,7 +647,10 @@ mod tests {
         let t = table();
         let l = Layout::new(&t).unwrap();
         let names: Vec<String> = l.vars.iter().map(|w| l.name(&t, w)).collect();
-        assert_eq!(names, ["time", "s", "x", "v", "der(s)", "der(x)", "der(v)"]);
+        assert_eq!(
+            names,
+            ["time", "s", "x", "v", "der(s)", "der(x)", "der(v)", "u"]
+        );
         let x = l.var(2).unwrap();
         assert_eq!(x.elements, [2, 4]);
         assert!(l.var(4).is_none(), "x_2 is no FMI 3.0 variable");
@@ -490,5 +669,40 @@ mod tests {
         t[7].derivative_of = Some(4);
         t[9].derivative_of = Some(2);
         assert!(Layout::new(&t).unwrap_err().contains("in order"));
+    }
+
+    #[test]
+    fn a_resized_table_keeps_the_value_references_of_the_binary() {
+        let (t2, t3) = (table(), table_of(3));
+        let base = Layout::new(&t2).unwrap();
+        let l = Layout::resized(&t3, &base).unwrap();
+        // FMI 3.0 value references stay those of the 2-element table: x = 2, v = 3,
+        // der(x) = 7, der(v) = 8, der(u) = 12 (after the 12-variable table); the elements and u are
+        // the 3-element table's indices.
+        let slots = l.resolve(&t3, &[3, 7, 12]).unwrap();
+        let var = |i: u32| Slot::Var(i);
+        assert_eq!(
+            slots,
+            [
+                var(3),
+                var(5),
+                var(7),
+                var(9),
+                var(11),
+                var(13),
+                Slot::Der(15)
+            ]
+        );
+        assert_eq!(l.resolve(&t3, &[1]).unwrap(), [var(1)]);
+        assert!(l.is_identity(&[0, 1]) && !l.is_identity(&[2]));
+        let e = l.resolve(&t3, &[4]).unwrap_err();
+        assert!(e.contains("element 2 of the array x"), "{e}");
+        assert!(l.resolve(&t3, &[13]).unwrap_err().contains("unknown"));
+        // FMI 3.0 state order over the 3-element table: s, x_1..x_3, v_1..v_3.
+        assert_eq!(l.state_order.as_deref(), Some(&[0, 1, 3, 5, 2, 4, 6][..]));
+        // A table with other variables is refused.
+        let mut other = table_of(3);
+        other.pop();
+        assert!(Layout::resized(&other, &base).is_err());
     }
 }

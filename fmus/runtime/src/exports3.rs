@@ -200,9 +200,9 @@ macro_rules! export_fmi3 {
             }
             $crate::fmi3_no_such_type! {
                 fmi3GetFloat32, fmi3GetInt8, fmi3GetUInt8, fmi3GetInt16, fmi3GetUInt16,
-                fmi3GetUInt32, fmi3GetInt64, fmi3GetUInt64, fmi3GetString,
+                fmi3GetUInt32, fmi3GetInt64, fmi3GetString,
                 fmi3SetFloat32, fmi3SetInt8, fmi3SetUInt8, fmi3SetInt16, fmi3SetUInt16,
-                fmi3SetUInt32, fmi3SetInt64, fmi3SetUInt64, fmi3SetString,
+                fmi3SetUInt32, fmi3SetInt64, fmi3SetString,
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetBinary(
@@ -338,11 +338,31 @@ macro_rules! export_fmi3 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
-                f::not_provided::<M>(c, "fmi3EnterConfigurationMode", "the model has no structural parameters (its array sizes are fixed per binary)")
+                f::enter_configuration_mode::<M>(c)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
-                f::not_provided::<M>(c, "fmi3ExitConfigurationMode", "the model has no structural parameters (its array sizes are fixed per binary)")
+                f::exit_configuration_mode::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetUInt64(
+                c: fmi3Instance,
+                vr: *const fmi3ValueReference,
+                nvr: usize,
+                v: *mut u64,
+                nv: usize,
+            ) -> fmi3Status {
+                f::get_uint64::<M>(c, vr, nvr, v, nv)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetUInt64(
+                c: fmi3Instance,
+                vr: *const fmi3ValueReference,
+                nvr: usize,
+                v: *const u64,
+                nv: usize,
+            ) -> fmi3Status {
+                f::set_uint64::<M>(c, vr, nvr, v, nv)
             }
             $crate::fmi3_no_clocks! {
                 fmi3GetIntervalDecimal(_a: *mut fmi3Float64, _b: *mut std::ffi::c_int),

@@ -8,19 +8,21 @@
 //! variables (`der(u)`, value references after the table, see [`crate::description3`]), and
 //! arrays: an array's value reference stands for its elements (nValues counts the elements) and
 //! the continuous states are in the order of the ContinuousStateDerivative list, arrays
-//! expanded ([`Layout`]). Features the models do not have (clocks, structural parameters, event mode in
-//! Co-Simulation, intermediate update, adjoint derivatives, the integer and float types other
-//! than Int32 and Float64, strings and binaries) are refused with a message naming the call.
+//! expanded ([`Layout`]), and Configuration Mode for a model's structural parameter (UInt64, the
+//! size of its arrays: [`crate::Structural`]). Features the models do not have (clocks, event
+//! mode in Co-Simulation, intermediate update, adjoint derivatives, the integer and float types
+//! other than Int32, UInt64 and Float64, strings and binaries) are refused with a message naming
+//! the call.
 
 // The functions mirror fmi3Functions.h, whose signatures have many arguments.
 #![allow(clippy::too_many_arguments)]
 
 use crate::abi::{FMI2_CO_SIMULATION, FMI2_MODEL_EXCHANGE};
 use crate::abi3::*;
-use crate::description3::Layout;
+use crate::description3::{Layout, Slot};
 use crate::ffi::{cstr, guarded, slice, slice_mut, snapshot, store, with};
 use crate::handles;
-use crate::instance::{Callbacks, Fail, Fmi, Instance, Outcome, Snapshot};
+use crate::instance::{Callbacks, Fail, Fmi, Instance, Mode, Outcome, Snapshot};
 use crate::variables::VarType;
 use crate::Model;
 use std::borrow::Cow;
@@ -35,18 +37,59 @@ pub fn get_version() -> *const c_char {
     c"3.0".as_ptr()
 }
 
-/// The `der(u)` variables as (value reference, input's table index): the rule of the
-/// description ([`crate::description3::input_derivatives`]), so the two cannot disagree.
-fn input_derivative_vrs<M: Model>() -> Vec<(u32, usize)> {
-    crate::description3::input_derivatives(&M::INFO)
-        .into_iter()
-        .map(|(vr, i)| (vr as u32, i))
-        .collect()
+/// What FMI 3.0 value references stand for: table variables only (borrowed when nothing needs
+/// translating), or a mix with `der(u)` inputs.
+enum Resolved<'a> {
+    Table(Cow<'a, [u32]>),
+    Mixed(Vec<Slot>),
 }
 
-/// Whether every reference is a table variable (no `der(u)`): the common, allocation-free case.
-fn plain<M: Model>(vrs: &[u32]) -> bool {
-    vrs.iter().all(|&v| (v as usize) < M::INFO.vars().len())
+/// The values behind FMI 3.0 value references in this instance's table: an array's stand for
+/// its elements, in order; a reference that is no FMI 3.0 variable is refused.
+fn resolve<'a, M: Model>(i: &Instance<M>, name: &str, vrs: &'a [u32]) -> Outcome<Resolved<'a>> {
+    let Some(l) = i.layout3.as_deref() else {
+        return refuse(format!("{name}: not an FMI 3.0 instance"));
+    };
+    if l.is_identity(vrs) {
+        return Ok(Resolved::Table(Cow::Borrowed(vrs)));
+    }
+    let slots = l
+        .resolve(i.table, vrs)
+        .map_err(|e| Fail::Refused(format!("{name}: {e}")))?;
+    let table: Option<Vec<u32>> = slots
+        .iter()
+        .map(|s| match s {
+            Slot::Var(v) => Some(*v),
+            Slot::Der(_) => None,
+        })
+        .collect();
+    Ok(match table {
+        Some(t) => Resolved::Table(Cow::Owned(t)),
+        None => Resolved::Mixed(slots),
+    })
+}
+
+/// Table variables behind the references; a `der(u)` (a Float64 input) is refused as not of
+/// the type `ty` names.
+fn table_refs<'a, M: Model>(
+    i: &Instance<M>,
+    name: &str,
+    vrs: &'a [u32],
+    ty: &str,
+) -> Outcome<Cow<'a, [u32]>> {
+    match resolve(i, name, vrs)? {
+        Resolved::Table(t) => Ok(t),
+        Resolved::Mixed(slots) => {
+            let input = slots.iter().find_map(|s| match s {
+                Slot::Der(u) => Some(*u),
+                Slot::Var(_) => None,
+            });
+            let u = input.map_or("", |u| i.table[u].ident);
+            refuse(format!(
+                "{name}: der({u}) is a Float64 input derivative, not {ty}"
+            ))
+        }
+    }
 }
 
 /// # Safety
@@ -81,8 +124,9 @@ unsafe fn instantiate<M: Model>(
 ) -> fmi3Instance {
     let r = guarded(|| {
         let name = cstr(name).unwrap_or_default();
+        // The core builds the same layout; checked here to refuse the instantiation.
         let layout = Layout::new(M::INFO.vars());
-        let mut inst = Instance::<M>::with_callbacks(
+        let inst = Instance::<M>::with_callbacks(
             &name,
             kind,
             Callbacks::V3 { environment, log },
@@ -109,7 +153,6 @@ unsafe fn instantiate<M: Model>(
             inst.log(FMI3_ERROR, 0, &msg);
             return std::ptr::null_mut();
         }
-        inst.layout3 = layout.ok().map(Arc::new);
         handles::register(inst) as fmi3Instance
     });
     r.unwrap_or(std::ptr::null_mut())
@@ -216,6 +259,8 @@ simple! {
     reset => reset, "fmi3Reset";
     enter_event_mode => enter_event_mode, "fmi3EnterEventMode";
     enter_continuous_time_mode => enter_continuous_time_mode, "fmi3EnterContinuousTimeMode";
+    enter_configuration_mode => enter_configuration_mode, "fmi3EnterConfigurationMode";
+    exit_configuration_mode => exit_configuration_mode, "fmi3ExitConfigurationMode";
 }
 
 /// A call the FMU's capabilities exclude (its modelDescription says so): fmi3Error.
@@ -223,47 +268,6 @@ simple! {
 /// `c` from this library's fmi3Instantiate* (or null).
 pub unsafe fn not_provided<M: Model>(c: fmi3Instance, name: &str, why: &str) -> fmi3Status {
     with::<M>(c, name, |_| refuse(format!("{name}: {why}")))
-}
-
-/// The table value references behind FMI 3.0 value references: an array's stands for its
-/// elements, in order; `der(u)` and unknown references pass through (the core and the `der(u)`
-/// path refuse unknown ones). Borrowed when no array is referenced.
-fn expand<'a, M: Model>(i: &Instance<M>, name: &str, vrs: &'a [u32]) -> Outcome<Cow<'a, [u32]>> {
-    let table = M::INFO.vars();
-    let Some(l) = i.layout3.as_deref().filter(|l| l.has_arrays) else {
-        return Ok(Cow::Borrowed(vrs));
-    };
-    let mut arrays = false;
-    for &v in vrs {
-        let v = v as usize;
-        if v >= table.len() {
-            continue;
-        }
-        match l.var(v) {
-            Some(w) => arrays |= w.array.is_some(),
-            None => {
-                let w = l.owner(v);
-                let k = w.elements.iter().position(|&e| e == v).unwrap_or(0);
-                return refuse(format!(
-                    "{name}: value reference {v} is no FMI 3.0 variable: it is element {} of the array {} (value reference {})",
-                    k + 1,
-                    l.name(table, w),
-                    w.vr
-                ));
-            }
-        }
-    }
-    if !arrays {
-        return Ok(Cow::Borrowed(vrs));
-    }
-    let mut out = Vec::with_capacity(vrs.len());
-    for &v in vrs {
-        match l.var(v as usize) {
-            Some(w) => out.extend(w.elements.iter().map(|&e| e as u32)),
-            None => out.push(v),
-        }
-    }
-    Ok(Cow::Owned(out))
 }
 
 /// nValues must be the number of values the references stand for (arrays: their elements).
@@ -288,21 +292,23 @@ pub unsafe fn get_float64<M: Model>(
     let name = "fmi3GetFloat64";
     with::<M>(c, name, |i| {
         let vrs = slice("valueReferences", vr, nvr)?;
-        let vrs = &*expand(i, name, vrs)?;
-        check_counts(name, nvr, vrs.len(), nv)?;
+        let slots = match resolve(i, name, vrs)? {
+            Resolved::Table(t) => {
+                check_counts(name, nvr, t.len(), nv)?;
+                return i.get(name, &t, VarType::Real, slice_mut("values", out, nv)?);
+            }
+            Resolved::Mixed(slots) => slots,
+        };
+        check_counts(name, nvr, slots.len(), nv)?;
         let out = slice_mut("values", out, nv)?;
-        if plain::<M>(vrs) {
-            return i.get(name, vrs, VarType::Real, out);
-        }
-        let ders = input_derivative_vrs::<M>();
         // Mixed with input derivatives: one at a time (they are read from the core's store).
-        for (o, &v) in out.iter_mut().zip(vrs) {
-            match ders.iter().find(|d| d.0 == v) {
-                Some(&(_, input)) => {
+        for (o, s) in out.iter_mut().zip(slots) {
+            match s {
+                Slot::Der(input) => {
                     i.get(name, &[], VarType::Real, &mut [])?;
                     *o = i.s.input_derivatives[input];
                 }
-                None => i.get(name, &[v], VarType::Real, std::slice::from_mut(o))?,
+                Slot::Var(v) => i.get(name, &[v], VarType::Real, std::slice::from_mut(o))?,
             }
         }
         Ok(())
@@ -321,21 +327,23 @@ pub unsafe fn set_float64<M: Model>(
     let name = "fmi3SetFloat64";
     with::<M>(c, name, |i| {
         let vrs = slice("valueReferences", vr, nvr)?;
-        let vrs = &*expand(i, name, vrs)?;
-        check_counts(name, nvr, vrs.len(), nv)?;
+        let slots = match resolve(i, name, vrs)? {
+            Resolved::Table(t) => {
+                check_counts(name, nvr, t.len(), nv)?;
+                return i.set(name, &t, VarType::Real, slice("values", vals, nv)?);
+            }
+            Resolved::Mixed(slots) => slots,
+        };
+        check_counts(name, nvr, slots.len(), nv)?;
         let vals = slice("values", vals, nv)?;
-        if plain::<M>(vrs) {
-            return i.set(name, vrs, VarType::Real, vals);
-        }
-        let ders = input_derivative_vrs::<M>();
         let (mut plain, mut pv, mut dvr, mut dv) = (vec![], vec![], vec![], vec![]);
-        for (&v, &x) in vrs.iter().zip(vals) {
-            match ders.iter().find(|d| d.0 == v) {
-                Some(&(_, input)) => {
+        for (s, &x) in slots.into_iter().zip(vals) {
+            match s {
+                Slot::Der(input) => {
                     dvr.push(input as u32);
                     dv.push(x);
                 }
-                None => {
+                Slot::Var(v) => {
                     plain.push(v);
                     pv.push(x);
                 }
@@ -351,11 +359,51 @@ pub unsafe fn set_float64<M: Model>(
     })
 }
 
-/// Int32 and Boolean values live as f64 in the core.
+/// Refuses the structural parameter where a non-UInt64 function names it (the core holds it as
+/// an Integer).
+fn not_structural<M: Model>(i: &Instance<M>, name: &str, vrs: &[u32], ty: &str) -> Outcome {
+    match vrs.iter().find(|&&v| i.is_structural(v as usize)) {
+        Some(&v) => refuse(format!(
+            "{name}: value reference {v} ({}) is a UInt64 structural parameter, not {ty}",
+            i.table[v as usize].ident
+        )),
+        None => Ok(()),
+    }
+}
+
+/// Only the structural parameter is a UInt64.
+fn only_structural<M: Model>(i: &Instance<M>, name: &str, vrs: &[u32]) -> Outcome {
+    match vrs.iter().find(|&&v| !i.is_structural(v as usize)) {
+        Some(&v) => refuse(format!(
+            "{name}: value reference {v} is not a UInt64 variable ({})",
+            match M::INFO.structural {
+                Some(st) => format!(
+                    "the only one is the structural parameter {}, value reference {}",
+                    i.table[st.vr].ident, st.vr
+                ),
+                None => "the model has none".into(),
+            }
+        )),
+        None => Ok(()),
+    }
+}
+
+/// The FMI 3.0 name of a core value type, for messages.
+fn type_name(ty: VarType, unsigned: bool) -> &'static str {
+    match (ty, unsigned) {
+        (VarType::Integer, true) => "a UInt64",
+        (VarType::Integer, false) => "an Int32",
+        (VarType::Boolean, _) => "a Boolean",
+        (VarType::Real, _) => "a Float64",
+    }
+}
+
+/// Int32, UInt64 (`unsigned`: the structural parameter) and Boolean values live as f64 in the
+/// core.
 unsafe fn get_as<M: Model, T>(
     c: fmi3Instance,
     name: &str,
-    ty: VarType,
+    (ty, unsigned): (VarType, bool),
     vr: *const fmi3ValueReference,
     nvr: usize,
     out: *mut T,
@@ -364,7 +412,7 @@ unsafe fn get_as<M: Model, T>(
 ) -> fmi3Status {
     with::<M>(c, name, |i| {
         let vrs = slice("valueReferences", vr, nvr)?;
-        let vrs = &*expand(i, name, vrs)?;
+        let vrs = &*typed_refs(i, name, vrs, (ty, unsigned))?;
         check_counts(name, nvr, vrs.len(), nv)?;
         let out = slice_mut("values", out, nv)?;
         let mut tmp = vec![0.0; nv];
@@ -376,10 +424,25 @@ unsafe fn get_as<M: Model, T>(
     })
 }
 
+/// The table variables behind references of a non-Float64 type.
+fn typed_refs<'a, M: Model>(
+    i: &Instance<M>,
+    name: &str,
+    vrs: &'a [u32],
+    (ty, unsigned): (VarType, bool),
+) -> Outcome<Cow<'a, [u32]>> {
+    let t = table_refs(i, name, vrs, type_name(ty, unsigned))?;
+    match unsigned {
+        true => only_structural(i, name, &t)?,
+        false => not_structural(i, name, &t, type_name(ty, false))?,
+    }
+    Ok(t)
+}
+
 unsafe fn set_as<M: Model, T: Copy>(
     c: fmi3Instance,
     name: &str,
-    ty: VarType,
+    (ty, unsigned): (VarType, bool),
     vr: *const fmi3ValueReference,
     nvr: usize,
     vals: *const T,
@@ -388,7 +451,7 @@ unsafe fn set_as<M: Model, T: Copy>(
 ) -> fmi3Status {
     with::<M>(c, name, |i| {
         let vrs = slice("valueReferences", vr, nvr)?;
-        let vrs = &*expand(i, name, vrs)?;
+        let vrs = &*typed_refs(i, name, vrs, (ty, unsigned))?;
         check_counts(name, nvr, vrs.len(), nv)?;
         let vals = slice("values", vals, nv)?;
         let tmp: Vec<f64> = vals.iter().map(|&x| conv(x)).collect();
@@ -405,9 +468,8 @@ pub unsafe fn get_int32<M: Model>(
     out: *mut i32,
     nv: usize,
 ) -> fmi3Status {
-    get_as::<M, i32>(c, "fmi3GetInt32", VarType::Integer, vr, nvr, out, nv, |x| {
-        x as i32
-    })
+    let ty = (VarType::Integer, false);
+    get_as::<M, i32>(c, "fmi3GetInt32", ty, vr, nvr, out, nv, |x| x as i32)
 }
 
 /// # Safety
@@ -419,9 +481,35 @@ pub unsafe fn set_int32<M: Model>(
     v: *const i32,
     nv: usize,
 ) -> fmi3Status {
-    set_as::<M, i32>(c, "fmi3SetInt32", VarType::Integer, vr, nvr, v, nv, |x| {
-        x as f64
-    })
+    let ty = (VarType::Integer, false);
+    set_as::<M, i32>(c, "fmi3SetInt32", ty, vr, nvr, v, nv, |x| x as f64)
+}
+
+/// # Safety
+/// FMI 3.0 argument contract.
+pub unsafe fn get_uint64<M: Model>(
+    c: fmi3Instance,
+    vr: *const u32,
+    nvr: usize,
+    out: *mut u64,
+    nv: usize,
+) -> fmi3Status {
+    let ty = (VarType::Integer, true);
+    get_as::<M, u64>(c, "fmi3GetUInt64", ty, vr, nvr, out, nv, |x| x as u64)
+}
+
+/// # Safety
+/// FMI 3.0 argument contract.
+pub unsafe fn set_uint64<M: Model>(
+    c: fmi3Instance,
+    vr: *const u32,
+    nvr: usize,
+    v: *const u64,
+    nv: usize,
+) -> fmi3Status {
+    // Exact up to 2^53, far above any size's range (the core checks the range).
+    let ty = (VarType::Integer, true);
+    set_as::<M, u64>(c, "fmi3SetUInt64", ty, vr, nvr, v, nv, |x| x as f64)
 }
 
 /// # Safety
@@ -436,7 +524,7 @@ pub unsafe fn get_boolean<M: Model>(
     get_as::<M, u8>(
         c,
         "fmi3GetBoolean",
-        VarType::Boolean,
+        (VarType::Boolean, false),
         vr,
         nvr,
         out,
@@ -454,9 +542,16 @@ pub unsafe fn set_boolean<M: Model>(
     v: *const fmi3Boolean,
     nv: usize,
 ) -> fmi3Status {
-    set_as::<M, u8>(c, "fmi3SetBoolean", VarType::Boolean, vr, nvr, v, nv, |x| {
-        (x != 0) as i32 as f64
-    })
+    set_as::<M, u8>(
+        c,
+        "fmi3SetBoolean",
+        (VarType::Boolean, false),
+        vr,
+        nvr,
+        v,
+        nv,
+        |x| (x != 0) as i32 as f64,
+    )
 }
 
 /// A type none of the models' variables has: any value reference is refused, an empty call
@@ -487,6 +582,11 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState)
     with::<M>(c, name, |i| {
         if state.is_null() {
             return refuse(format!("{name}: FMUState is a null pointer"));
+        }
+        if i.s.mode == Mode::ConfigurationMode {
+            return refuse(format!(
+                "{name}: illegal call sequence (instance is in ConfigurationMode)"
+            ));
         }
         store(name, state, i.snapshot())
     })
@@ -566,12 +666,12 @@ pub unsafe fn deserialize<M: Model>(
     size: usize,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
-    with::<M>(c, "fmi3DeserializeFMUState", |_| {
+    with::<M>(c, "fmi3DeserializeFMUState", |i| {
         if state.is_null() {
             return refuse("fmi3DeserializeFMUState: FMUState is a null pointer".into());
         }
         let bytes = slice("serializedState", buf, size)?;
-        let snap = Instance::<M>::deserialize_as(Fmi::V3, bytes)?;
+        let snap = i.deserialize_state(bytes)?;
         store("fmi3DeserializeFMUState", state, snap)
     })
 }
@@ -593,7 +693,8 @@ pub unsafe fn directional_derivative<M: Model>(
     with::<M>(c, name, |i| {
         let u = slice("unknowns", unknowns, nu)?;
         let k = slice("knowns", knowns, nk)?;
-        let (u, k) = (&*expand(i, name, u)?, &*expand(i, name, k)?);
+        let ty = "a Float64 variable";
+        let (u, k) = (&*table_refs(i, name, u, ty)?, &*table_refs(i, name, k, ty)?);
         if nseed != k.len() || nout != u.len() {
             return refuse(format!("{name}: nSeed = {nseed} and nSensitivity = {nout} must equal the numbers of values of the knowns ({}) and of the unknowns ({}) (arrays count their elements)", k.len(), u.len()));
         }
@@ -779,15 +880,12 @@ pub unsafe fn get_number_of_continuous_states<M: Model>(
     c: fmi3Instance,
     n: *mut usize,
 ) -> fmi3Status {
-    with::<M>(c, "fmi3GetNumberOfContinuousStates", |_| {
+    with::<M>(c, "fmi3GetNumberOfContinuousStates", |i| {
         if n.is_null() {
             return refuse("fmi3GetNumberOfContinuousStates: null pointer".into());
         }
-        *n = M::INFO
-            .vars()
-            .iter()
-            .filter(|v| v.derivative_of.is_some())
-            .count();
+        // This instance's table: the size of its structural parameter.
+        *n = i.table.iter().filter(|v| v.derivative_of.is_some()).count();
         Ok(())
     })
 }

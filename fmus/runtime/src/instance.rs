@@ -6,10 +6,13 @@
 
 use crate::abi::*;
 use crate::abi3::{fmi3InstanceEnvironment, fmi3LogMessageCallback};
+use crate::description3::Layout;
 use crate::integrator::{Dopri5, OdeSystem};
-use crate::variables::{fmi_name, Causality, VarType, Variability};
+use crate::variables::{fmi_name, Causality, VarType, Variability, Variable};
 use crate::{Model, Values};
+use std::collections::HashMap;
 use std::ffi::CString;
+use std::sync::Arc;
 
 /// The FMI version of the C ABI an instance was created through.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -42,6 +45,8 @@ impl Callbacks {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Mode {
     Instantiated,
+    /// FMI 3.0 Configuration Mode: only the structural parameter may be set.
+    ConfigurationMode,
     InitializationMode,
     /// Co-simulation, between communication steps.
     StepComplete,
@@ -104,12 +109,17 @@ pub struct Instance<M: Model> {
     start_time: f64,
     stop_time: Option<f64>,
     tolerance: Option<f64>,
+    /// The variable table: the binary's, or the one of the size the structural parameter was
+    /// given in Configuration Mode (FMI 3.0).
+    pub table: &'static [Variable],
+    /// Largest internal Co-Simulation step for this table.
+    max_step: f64,
     /// Value references of the continuous states and of their derivatives, in state order.
     states: Vec<usize>,
     derivatives: Vec<usize>,
     inputs: Vec<usize>,
-    /// The FMI 3.0 variables (arrays) over the table; set by the FMI 3.0 layer.
-    pub layout3: Option<std::sync::Arc<crate::description3::Layout>>,
+    /// The FMI 3.0 variables (arrays, value references) over the table; FMI 3.0 instances only.
+    pub layout3: Option<Arc<Layout>>,
 }
 
 // The callbacks hold raw pointers owned by the importer; FMI 2.0 lets an instance be used
@@ -130,18 +140,8 @@ impl<M: Model> Instance<M> {
     /// An instance of the FMI version the callbacks belong to.
     pub fn with_callbacks(name: &str, kind: fmi2Type, callbacks: Callbacks, logging: bool) -> Self {
         let table = M::INFO.vars();
-        let derivatives: Vec<usize> = (0..table.len())
-            .filter(|&i| table[i].derivative_of.is_some())
-            .collect();
-        let states = derivatives
-            .iter()
-            .map(|&d| table[d].derivative_of.unwrap_or(0))
-            .collect();
-        let inputs = (0..table.len())
-            .filter(|&i| table[i].causality == Causality::Input)
-            .collect();
         let e = M::INFO.experiment;
-        Instance {
+        let mut i = Instance {
             name: name.to_string(),
             kind,
             version: callbacks.version(),
@@ -160,11 +160,35 @@ impl<M: Model> Instance<M> {
             start_time: e.start,
             stop_time: None,
             tolerance: None,
-            states,
-            derivatives,
-            inputs,
+            table,
+            max_step: M::INFO.max_step,
+            states: vec![],
+            derivatives: vec![],
+            inputs: vec![],
             layout3: None,
+        };
+        i.index_table();
+        if i.version == Fmi::V3 {
+            // A table without an FMI 3.0 layout is refused by fmi3Instantiate* (it checks first).
+            i.layout3 = Layout::new(table).ok().map(Arc::new);
         }
+        i
+    }
+
+    /// The states, their derivatives and the inputs of the table, by value reference.
+    fn index_table(&mut self) {
+        let table = self.table;
+        self.derivatives = (0..table.len())
+            .filter(|&i| table[i].derivative_of.is_some())
+            .collect();
+        self.states = self
+            .derivatives
+            .iter()
+            .map(|&d| table[d].derivative_of.unwrap_or(0))
+            .collect();
+        self.inputs = (0..table.len())
+            .filter(|&i| table[i].causality == Causality::Input)
+            .collect();
     }
 
     // ---------------------------------------------------------------- logging
@@ -344,6 +368,115 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    // ---------------------------------------------------------------- structural parameter
+
+    /// Whether table variable `i` is the structural parameter (FMI 3.0 instances only: FMI 2.0
+    /// has none, its size is fixed to the start value like any fixed parameter's bounds).
+    pub fn is_structural(&self, i: usize) -> bool {
+        self.version == Fmi::V3 && M::INFO.structural.is_some_and(|st| st.vr == i)
+    }
+
+    /// fmi3EnterConfigurationMode (from Instantiated; Co-Simulation and Model Exchange alike).
+    pub fn enter_configuration_mode(&mut self) -> Outcome {
+        let f = "fmi3EnterConfigurationMode";
+        if M::INFO.structural.is_none() {
+            return refuse(format!("{f}: the model has no structural parameters"));
+        }
+        self.expect(f, &[Mode::Instantiated])?;
+        self.s.mode = Mode::ConfigurationMode;
+        self.log(FMI2_OK, 2, "entered configuration mode");
+        Ok(())
+    }
+
+    /// fmi3ExitConfigurationMode: back to Instantiated, with the variable table of the size the
+    /// structural parameter now has. Variables outside the arrays keep their values; the
+    /// resized arrays take the new table's start values (FMI 3.0 §2.4.7.3: a changed dimension
+    /// invalidates the values).
+    pub fn exit_configuration_mode(&mut self) -> Outcome {
+        let f = "fmi3ExitConfigurationMode";
+        self.expect(f, &[Mode::ConfigurationMode])?;
+        let Some(st) = M::INFO.structural else {
+            return refuse(format!("{f}: the model has no structural parameters"));
+        };
+        let n = self.s.values.0[st.vr];
+        if n != self.table[st.vr].start {
+            self.resize(n as usize)
+                .map_err(|e| Fail::Refused(format!("{f}: {e}")))?;
+        }
+        self.s.mode = Mode::Instantiated;
+        self.log(
+            FMI2_OK,
+            2,
+            &format!(
+                "left configuration mode with {} = {n}",
+                fmi_name(self.table, st.vr)
+            ),
+        );
+        Ok(())
+    }
+
+    /// fmi3Set* in Configuration Mode: only the structural parameter, an integer in its range.
+    fn set_structural(&mut self, function: &str, vrs: &[u32], vals: &[f64]) -> Outcome {
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            let i = vr as usize;
+            let st = match M::INFO.structural {
+                Some(st) if st.vr == i => st,
+                _ => {
+                    let what = self
+                        .table
+                        .get(i)
+                        .map_or(format!("value reference {vr}"), |_| fmi_name(self.table, i));
+                    return refuse(format!(
+                        "{function}: {what} is not a structural parameter: Configuration Mode sets only those"
+                    ));
+                }
+            };
+            if x.fract() != 0.0 || x < st.min as f64 || x > st.max as f64 {
+                return refuse(format!(
+                    "{function}: {} = {x} is outside its range [{}, {}]",
+                    fmi_name(self.table, i),
+                    st.min,
+                    st.max
+                ));
+            }
+        }
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            self.s.values.0[vr as usize] = x;
+        }
+        Ok(())
+    }
+
+    /// Switches to the table of size `n`, keeping what the importer set outside the arrays.
+    fn resize(&mut self, n: usize) -> Result<(), String> {
+        let (table, max_step) = M::INFO.sized(n);
+        let layout = match &self.layout3 {
+            Some(l) => Some(Arc::new(Layout::resized(table, l)?)),
+            None => None,
+        };
+        let kept: HashMap<&str, usize> = (0..self.table.len())
+            .filter(|&i| self.table[i].array.is_none())
+            .map(|i| (self.table[i].ident, i))
+            .collect();
+        let mut values = Values::from_start(table);
+        let mut input_derivatives = vec![0.0; table.len()];
+        for (j, v) in table.iter().enumerate() {
+            if let Some(&i) = kept.get(v.ident).filter(|_| v.array.is_none()) {
+                values.0[j] = self.s.values.0[i];
+                input_derivatives[j] = self.s.input_derivatives[i];
+            }
+        }
+        let ig = &self.s.integrator;
+        self.s.integrator = Dopri5::new(ig.rtol, ig.atol, max_step);
+        self.s.values = values;
+        self.s.input_derivatives = input_derivatives;
+        self.s.stale = true;
+        self.table = table;
+        self.max_step = max_step;
+        self.layout3 = layout;
+        self.index_table();
+        Ok(())
+    }
+
     /// A model failure: the instance enters Error (recoverable through fmi2SetFMUstate).
     pub fn fail(&mut self) {
         self.s.mode = Mode::Error;
@@ -352,17 +485,17 @@ impl<M: Model> Instance<M> {
     // ---------------------------------------------------------------- values
 
     fn check_bounds(&self, vr: usize, x: f64) -> Outcome {
-        let v = &M::INFO.vars()[vr];
+        let v = &self.table[vr];
         if !x.is_finite() {
             return refuse(format!(
                 "{} = {x} is not a finite number",
-                fmi_name(M::INFO.vars(), vr)
+                fmi_name(self.table, vr)
             ));
         }
         if x < v.min || x > v.max {
             return refuse(format!(
                 "{} = {x} is outside its range [{}, {}] {}",
-                fmi_name(M::INFO.vars(), vr),
+                fmi_name(self.table, vr),
                 v.min,
                 v.max,
                 v.unit
@@ -372,7 +505,7 @@ impl<M: Model> Instance<M> {
     }
 
     fn check_all_bounds(&self) -> Outcome {
-        for (vr, v) in M::INFO.vars().iter().enumerate() {
+        for (vr, v) in self.table.iter().enumerate() {
             if matches!(v.causality, Causality::Parameter | Causality::Input) {
                 self.check_bounds(vr, self.s.values.0[vr])?;
             }
@@ -381,7 +514,7 @@ impl<M: Model> Instance<M> {
     }
 
     fn lookup(&self, function: &str, vr: fmi2ValueReference, ty: VarType) -> Outcome<usize> {
-        let table = M::INFO.vars();
+        let table = self.table;
         let i = vr as usize;
         match table.get(i) {
             None => refuse(format!("{function}: unknown value reference {vr}")),
@@ -408,7 +541,7 @@ impl<M: Model> Instance<M> {
                 let mut v = self.s.values.clone();
                 let m = M::initialize(&mut v).map_err(Fail::Refused)?;
                 m.evaluate(&mut v, t).map_err(Fail::Refused)?;
-                for (i, var) in M::INFO.vars().iter().enumerate() {
+                for (i, var) in self.table.iter().enumerate() {
                     if !matches!(var.causality, Causality::Parameter | Causality::Input) {
                         self.s.values.0[i] = v.0[i];
                     }
@@ -466,8 +599,11 @@ impl<M: Model> Instance<M> {
         ty: VarType,
         vals: &[f64],
     ) -> Outcome {
-        let table = M::INFO.vars();
+        let table = self.table;
         let mode = self.s.mode;
+        if mode == Mode::ConfigurationMode {
+            return self.set_structural(function, vrs, vals);
+        }
         let before_init = matches!(mode, Mode::Instantiated | Mode::InitializationMode);
         let running = matches!(
             mode,
@@ -483,6 +619,12 @@ impl<M: Model> Instance<M> {
         for (&vr, &x) in vrs.iter().zip(vals) {
             let i = self.lookup(function, vr, ty)?;
             let v = &table[i];
+            if self.is_structural(i) {
+                return refuse(format!(
+                    "{function}: {} is a structural parameter: it can be set only in Configuration Mode (fmi3EnterConfigurationMode)",
+                    fmi_name(table, i)
+                ));
+            }
             let settable = match v.causality {
                 Causality::Input => true,
                 Causality::Parameter => {
@@ -535,11 +677,8 @@ impl<M: Model> Instance<M> {
         )?;
         for ((&vr, &o), &x) in vrs.iter().zip(orders).zip(d) {
             let i = self.lookup(f, vr, VarType::Real)?;
-            if M::INFO.vars()[i].causality != Causality::Input {
-                return refuse(format!(
-                    "{f}: {} is not an input",
-                    fmi_name(M::INFO.vars(), i)
-                ));
+            if self.table[i].causality != Causality::Input {
+                return refuse(format!("{f}: {} is not an input", fmi_name(self.table, i)));
             }
             if o < 1 {
                 return refuse(format!("{f}: order {o} must be ≥ 1"));
@@ -556,7 +695,7 @@ impl<M: Model> Instance<M> {
             if !x.is_finite() {
                 return refuse(format!(
                     "{f}: derivative of {} is {x}",
-                    fmi_name(M::INFO.vars(), i)
+                    fmi_name(self.table, i)
                 ));
             }
             self.s.input_derivatives[i] = x;
@@ -622,7 +761,7 @@ impl<M: Model> Instance<M> {
         if let Some(bad) = values.0.iter().position(|x| !x.is_finite()) {
             return Err(Fail::Failed(format!(
                 "{f}: {} became {} at t = {t1} s",
-                fmi_name(M::INFO.vars(), bad),
+                fmi_name(self.table, bad),
                 values.0[bad]
             )));
         }
@@ -654,7 +793,7 @@ impl<M: Model> Instance<M> {
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             return refuse(format!(
                 "{f}: {} = {} is not finite",
-                fmi_name(M::INFO.vars(), self.states[k]),
+                fmi_name(self.table, self.states[k]),
                 x[k]
             ));
         }
@@ -699,7 +838,7 @@ impl<M: Model> Instance<M> {
         if let Some(k) = out.iter().position(|v| !v.is_finite()) {
             return Err(Fail::Failed(format!(
                 "{function}: {} = {} at t = {} s",
-                fmi_name(M::INFO.vars(), which[k]),
+                fmi_name(self.table, which[k]),
                 out[k],
                 self.s.time
             )));
@@ -771,7 +910,13 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn restore(&mut self, s: &Snapshot<M>) -> Outcome {
-        Self::validate_snapshot(self.n("fmi2SetFMUstate", "fmi3SetFMUState"), s)?;
+        let f = self.n("fmi2SetFMUstate", "fmi3SetFMUState");
+        if self.s.mode == Mode::ConfigurationMode {
+            return refuse(format!(
+                "{f}: illegal call sequence (instance is in ConfigurationMode)"
+            ));
+        }
+        Self::check_snapshot(f, s, self.table, self.max_step)?;
         self.s = s.clone();
         Ok(())
     }
@@ -797,12 +942,23 @@ impl<M: Model> Instance<M> {
         Ok(crate::state_format::frame(&Self::token(version), &payload))
     }
 
-    /// An FMI 2.0 state from its bytes.
+    /// An FMI 2.0 state from its bytes (the binary's own variable table).
     pub fn deserialize(bytes: &[u8]) -> Outcome<Snapshot<M>> {
-        Self::deserialize_as(Fmi::V2, bytes)
+        Self::read_state(Fmi::V2, bytes, M::INFO.vars(), M::INFO.max_step)
     }
 
-    pub fn deserialize_as(version: Fmi, bytes: &[u8]) -> Outcome<Snapshot<M>> {
+    /// A state from its bytes, serialized by this instance's FMI version and checked against
+    /// its variable table (FMI 3.0: the size its structural parameter was given).
+    pub fn deserialize_state(&self, bytes: &[u8]) -> Outcome<Snapshot<M>> {
+        Self::read_state(self.version, bytes, self.table, self.max_step)
+    }
+
+    fn read_state(
+        version: Fmi,
+        bytes: &[u8],
+        table: &[Variable],
+        max_step: f64,
+    ) -> Outcome<Snapshot<M>> {
         let f = match version {
             Fmi::V2 => "fmi2DeSerializeFMUstate",
             Fmi::V3 => "fmi3DeserializeFMUState",
@@ -815,20 +971,30 @@ impl<M: Model> Instance<M> {
         if !rest.is_empty() {
             return refuse(format!("{f}: {} stray bytes after the state", rest.len()));
         }
-        Self::validate_snapshot(f, &s)?;
+        Self::check_snapshot(f, &s, table, max_step)?;
         Ok(s)
     }
 
     /// Every field of a state checked against what this FMU itself could have produced, so a
     /// foreign or crafted state is refused here rather than making a later call fail or spin.
-    fn validate_snapshot(f: &str, s: &Snapshot<M>) -> Outcome {
-        let table = M::INFO.vars();
+    fn check_snapshot(f: &str, s: &Snapshot<M>, table: &[Variable], max_step: f64) -> Outcome {
         if s.model_name != M::INFO.name {
             return refuse(format!(
                 "{f}: the state belongs to model {:?}, not {:?}",
                 s.model_name,
                 M::INFO.name
             ));
+        }
+        if let Some(st) = M::INFO.structural {
+            let (name, size) = (fmi_name(table, st.vr), table[st.vr].start);
+            match s.values.0.get(st.vr) {
+                Some(&x) if x != size => {
+                    return refuse(format!(
+                        "{f}: the state was taken with {name} = {x}, this instance has {name} = {size} (set it in Configuration Mode first)"
+                    ))
+                }
+                _ => {}
+            }
         }
         if s.values.0.len() != table.len() || s.input_derivatives.len() != table.len() {
             return refuse(format!(
@@ -867,7 +1033,7 @@ impl<M: Model> Instance<M> {
         let settings_ok = (MIN_RTOL..1.0).contains(&ig.rtol)
             && ig.atol > 0.0
             && ig.atol < 1.0
-            && ig.max_step == M::INFO.max_step
+            && ig.max_step == max_step
             && h_ok;
         if !settings_ok {
             return refuse(format!(

@@ -26,7 +26,7 @@ pub mod state_format;
 pub mod testing;
 mod variables;
 
-pub use model::{Experiment, Model, ModelInfo};
+pub use model::{Experiment, Model, ModelInfo, Structural, Tables};
 pub use variables::{
     fmi_name, Array, Causality, Initial, Values, VarId, VarType, Variability, Variable,
 };

@@ -21,7 +21,7 @@ pub use dynamics::{
     angle_index, derivatives, initial_state, n_bodies, n_states, speed_index, state_names,
 };
 pub use energy::{dissipated_power, input_power, kinetic_energy, potential_energy};
-pub use model::{Chain, ChainSize, TorsionChain, TorsionChainP50, P4, P50, V};
+pub use model::{table_for, Chain, ChainSize, TorsionChain, TorsionChainP50, P4, P50, V};
 pub use params::{Params, MAX_ELEMENTS};
 
 /// External torques, N·m, positive in the direction of positive rotation.

@@ -1,10 +1,12 @@
 //! The FMU model: the variable table and the [`Model`] impl mapping FMI values to the physics.
 //!
-//! The number of string elements p is structural (it fixes the state count), so it is a type
-//! parameter: [`ChainSize`] carries p, the modelIdentifier and the variable table, and
-//! [`Chain`] is generic over it. [`TorsionChain`] is the p = 4 binary. A variant such as
-//! `TorsionChain_p50` is one more `ChainSize` impl (three lines, see [`P4`]) plus a cdylib crate
-//! calling `export_fmu!(Chain<P50>)`.
+//! The number of string elements p is structural (it fixes the state count). In FMI 2.0 it is
+//! a constant of the binary (the description lists the states): [`ChainSize`] carries the
+//! binary's p and modelIdentifier, and [`Chain`] is generic over it. [`TorsionChain`] is the
+//! p = 4 binary; a variant such as `TorsionChain_p50` is one more `ChainSize` impl (three
+//! lines, see [`P4`]) plus a cdylib crate calling `export_fmu!(Chain<P50>)`. In FMI 3.0, p is a
+//! structural parameter (1..=[`MAX_ELEMENTS`], Configuration Mode): the model reads p from the
+//! values and [`table_for`] gives the table of any p.
 //!
 //! Variable table: the named variables of [`V`] (parameters, inputs, the top-drive and BHA
 //! states, outputs) come first, so their value references do not depend on p; the element
@@ -14,10 +16,11 @@
 //! (p elements each; `omega` is already the BHA speed).
 
 use crate::{derivatives, initial_state, outputs, Inputs, Params, MAX_ELEMENTS};
-use fmu_runtime::{variables, Experiment, Model, ModelInfo, Values, VarId, Variable};
+use fmu_runtime::{
+    variables, Experiment, Model, ModelInfo, Structural, Tables, Values, VarId, Variable,
+};
 use serde::{Deserialize, Serialize};
 use std::marker::PhantomData;
-use std::sync::OnceLock;
 
 const PARAMS: &str = "Parameter set: 0 = the values of J_s ... c_top below (defaults: seed 002 \
 Table 2, laboratory scale); 1 = field scale (5-in pipe, 3000 m + 8-in collars, 200 m; README), \
@@ -100,8 +103,15 @@ const ANGLES: &str =
     "Angles of the string elements 1..p (FMI 2.0: phi_1 ... phi_p; start used when init_mode = 1)";
 const SPEEDS: &str = "Speeds of the string elements 1..p (FMI 2.0: omega_1 ... omega_p; start used when init_mode = 1)";
 
+/// The variable table for `p` elements, built once per p ([`build_table`]).
+pub fn table_for(p: usize) -> &'static [Variable] {
+    static TABLES: Tables = Tables::new();
+    TABLES.get(p, build_table)
+}
+
 /// The full variable table for `p` elements: [`V::TABLE`] (with `p` fixed to `p`) followed by
-/// the element states and their derivatives. Called once per binary (the names are leaked).
+/// the element states and their derivatives. Its names are leaked: build it through
+/// [`table_for`], once per p.
 pub fn build_table(p: usize) -> Vec<Variable> {
     let leak = |s: String| -> &'static str { Box::leak(s.into_boxed_str()) };
     let mut t = V::TABLE.to_vec();
@@ -153,12 +163,15 @@ pub fn build_table(p: usize) -> Vec<Variable> {
     t
 }
 
-/// The structural constant of one binary: p, its modelIdentifier and its table.
+/// The structural constant of one binary: its p (FMI 2.0's, FMI 3.0's default), its
+/// modelIdentifier and its table.
 pub trait ChainSize: Clone + Send + 'static {
     const P: usize;
     const NAME: &'static str;
-    /// `build_table(Self::P)`, built once (a `static OnceLock` in the impl).
-    fn table() -> &'static [Variable];
+    /// `table_for(Self::P)`.
+    fn table() -> &'static [Variable] {
+        table_for(Self::P)
+    }
 }
 
 /// p = 4, the paper's setup: the `TorsionChain` binary.
@@ -168,10 +181,6 @@ pub struct P4;
 impl ChainSize for P4 {
     const P: usize = 4;
     const NAME: &'static str = "TorsionChain";
-    fn table() -> &'static [Variable] {
-        static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
-        TABLE.get_or_init(|| build_table(Self::P))
-    }
 }
 
 /// p = 50, a finer discretisation of the same string: the `TorsionChain_p50` binary.
@@ -181,10 +190,11 @@ pub struct P50;
 impl ChainSize for P50 {
     const P: usize = 50;
     const NAME: &'static str = "TorsionChain_p50";
-    fn table() -> &'static [Variable] {
-        static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
-        TABLE.get_or_init(|| build_table(Self::P))
-    }
+}
+
+/// The integrator's largest step does not depend on p (see `max_step` below).
+fn max_step(_p: usize) -> f64 {
+    0.05
 }
 
 /// The FMU model for `S::P` elements.
@@ -247,10 +257,20 @@ impl<S: ChainSize> Model for Chain<S> {
         // The fastest mode of the Table 2 chain is 0.52 Hz (field scale p = 4: 2.6 Hz); the
         // adaptive step resolves it; the cap only keeps coupled inputs sampled finely.
         max_step: 0.05,
+        structural: Some(Structural {
+            vr: V::p as usize,
+            min: 1,
+            max: MAX_ELEMENTS,
+            table: table_for,
+            max_step,
+            description: "Number of string elements p (seed 002 uses p = 4): a structural parameter, set in Configuration Mode; it sizes the element arrays",
+        }),
     };
 
     fn initialize(v: &mut Values) -> Result<Self, String> {
-        let params = params_from(v, S::P);
+        // The table's p: the binary's, or the one FMI 3.0's Configuration Mode set.
+        let p = v.int(V::p) as usize;
+        let params = params_from(v, p);
         params.validate()?;
         if v.int(V::params) == 1 {
             // Report the values actually used.
@@ -267,8 +287,8 @@ impl<S: ChainSize> Model for Chain<S> {
         if v.int(V::init_mode) == 0 {
             // Overwrite (not add): initialisation may run more than once on the same values.
             let x0 = initial_state(&params);
-            for b in 0..S::P + 2 {
-                let [a, w, _, _] = body_vrs(S::P, b);
+            for b in 0..p + 2 {
+                let [a, w, _, _] = body_vrs(p, b);
                 v.0[a] = x0[2 * b];
                 v.0[w] = x0[2 * b + 1];
             }
@@ -280,11 +300,12 @@ impl<S: ChainSize> Model for Chain<S> {
     }
 
     fn evaluate(&self, v: &mut Values, t: f64) -> Result<(), String> {
-        let n = 2 * (S::P + 2);
+        let p = self.params.n_elements;
+        let n = 2 * (p + 2);
         let (mut xb, mut dxb) = ([0.0; MAX_STATES], [0.0; MAX_STATES]);
         let (x, dx) = (&mut xb[..n], &mut dxb[..n]);
-        for b in 0..S::P + 2 {
-            let [a, w, _, _] = body_vrs(S::P, b);
+        for b in 0..p + 2 {
+            let [a, w, _, _] = body_vrs(p, b);
             x[2 * b] = v.0[a];
             x[2 * b + 1] = v.0[w];
         }
@@ -294,8 +315,8 @@ impl<S: ChainSize> Model for Chain<S> {
             t_y: v[V::T_Y],
         };
         derivatives(&self.params, t, x, &u, dx);
-        for b in 0..S::P + 2 {
-            let [_, _, da, dw] = body_vrs(S::P, b);
+        for b in 0..p + 2 {
+            let [_, _, da, dw] = body_vrs(p, b);
             v.0[da] = dx[2 * b];
             v.0[dw] = dx[2 * b + 1];
         }

@@ -132,6 +132,7 @@ impl Model for TwoMassTool {
             tolerance: 1e-8,
         },
         max_step: 1e-3,
+        structural: None,
     };
 
     fn initialize(v: &mut Values) -> Result<Self, String> {

@@ -331,7 +331,9 @@ fn arrays_expand_to_their_elements() {
             .iter()
             .map(fmi_conformance::fmi3::fmu_vr)
             .collect();
-        let hole = (0..).find(|r| !known.contains(r)).unwrap();
+        // In the arrays' block of value references (the binary's table indices of their
+        // elements), the first that names no FMI 3.0 variable: an element after an array's first.
+        let hole = (arrays[0].0..).find(|r| !known.contains(r)).unwrap();
         assert!(hole < *known.iter().max().unwrap(), "{}", f.name);
         refused(&i, i.get(&[hole]).0, "is no FMI 3.0 variable");
         checked += 1;

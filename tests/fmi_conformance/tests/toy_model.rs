@@ -35,6 +35,7 @@ impl Model for Decay {
             tolerance: 1e-8,
         },
         max_step: 0.05,
+        structural: None,
     };
     fn initialize(v: &mut Values) -> Result<Self, String> {
         Ok(Decay { a: v[V::a] })
