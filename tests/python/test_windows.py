@@ -69,10 +69,13 @@ def experiment(md_xml):
                 vrs.append(v.get("valueReference"))
                 names.append(v.get("name"))
     else:
+        # A <Dimension valueReference> names a structural parameter: its start is the size.
+        starts = {u.get("valueReference"): u.get("start") for u in root.find("ModelVariables")}
         for v in root.find("ModelVariables"):
             if v.get("causality") == "output" and v.tag == "Float64":
-                # An array (fixed <Dimension start="n">) is read whole: VR:count, n names.
-                dims = [int(d.get("start")) for d in v.findall("Dimension")]
+                # An array is read whole: VR:count, n names.
+                dims = [int(d.get("start") or starts[d.get("valueReference")])
+                        for d in v.findall("Dimension")]
                 count = int(np.prod(dims)) if dims else 1
                 vrs.append(f"{v.get('valueReference')}:{count}" if dims else v.get("valueReference"))
                 names.extend([f"{v.get('name')}[{k + 1}]" for k in range(count)] if dims

@@ -345,14 +345,30 @@ fn cs_grid(s: &Setup) -> Vec<f64> {
     points
 }
 
+/// The structural parameter of an FMI 3.0 description (TorsionChain's p, FluidPipe's
+/// n_modes): its value reference and start value.
+fn structural(md: &fmi::fmi3::schema::Fmi3ModelDescription) -> Option<(u32, u64)> {
+    use fmi::fmi3::schema::{AbstractVariableTrait, Causality};
+    md.model_variables
+        .uint64()
+        .into_iter()
+        .find(|v| v.causality() == Causality::StructuralParameter)
+        .map(|v| {
+            let start = v.start.as_ref().and_then(|s| s.0.first().copied());
+            (v.value_reference(), start.unwrap_or(0))
+        })
+}
+
 /// The FMI 3.0 outputs as fmi-rs's schema reads them, in description order: their value
-/// references (an array's once) and the number of values (an array's elements: the product of
-/// its fixed `<Dimension start>` sizes). The elements must be the FMI 2.0 outputs in the same
-/// order (`q` of size 2 is `q[1]`, `q[2]`; the FMI 3.0 builds keep the scalars' value
-/// references, an array takes its first element's).
+/// references (an array's once) and the number of values (an array's elements: its
+/// `<Dimension start>`, or the value of the structural parameter a `<Dimension
+/// valueReference>` names: its start, or `size` when the run resizes). The elements must be
+/// the FMI 2.0 outputs in the same order (`q` of size 2 is `q[1]`, `q[2]`; the FMI 3.0 builds
+/// keep the scalars' value references, an array takes its first element's).
 fn fmi3_outputs(
     md: &fmi::fmi3::schema::Fmi3ModelDescription,
     s: &Setup,
+    size: Option<u64>,
 ) -> Result<(Vec<u32>, usize), String> {
     use fmi::fmi3::schema::{AbstractVariableTrait, ArrayableVariableTrait, Causality, Dimension};
     let mut vrs = Vec::new();
@@ -367,10 +383,13 @@ fn fmi3_outputs(
             .iter()
             .map(|d| match d {
                 Dimension::Fixed(n) => Ok(*n),
-                Dimension::Variable(vr) => Err(format!(
-                    "{}: size from value reference {vr}; the FMUs have fixed sizes",
-                    v.name()
-                )),
+                Dimension::Variable(vr) => match structural(md) {
+                    Some((p, start)) if p == *vr => Ok(size.unwrap_or(start)),
+                    _ => Err(format!(
+                        "{}: <Dimension valueReference=\"{vr}\"> names no structural parameter",
+                        v.name()
+                    )),
+                },
             })
             .collect::<Result<_, _>>()?;
         match dims.as_slice() {
@@ -390,15 +409,18 @@ fn fmi3_outputs(
 
 /// Co-Simulation of an FMI 3.0 FMU through fmi-rs's FMI 3.0 importer on the same grid,
 /// reading the same outputs ([`fmi3_outputs`]: arrays by their value reference).
-fn run_cs3(fmu: &Path, s: &Setup) -> Result<Rows, String> {
+fn run_cs3(fmu: &Path, s: &Setup, size: Option<u64>) -> Result<Rows, String> {
     use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model as _, GetSet as _};
     let imp = import::from_path::<fmi::fmi3::import::Fmi3Import>(fmu)
         .map_err(|e| format!("fmi-rs cannot import {}: {e}", fmu.display()))?;
-    let (vrs, n) = fmi3_outputs(imp.model_description(), s)?;
+    let (vrs, n) = fmi3_outputs(imp.model_description(), s, size)?;
     let e = |what: &'static str| move |err: fmi::fmi3::Fmi3Error| format!("{what}: {err:?}");
     let mut cs = imp
         .instantiate_cs("fmi_rs_cs3", false, false, false, false, &[])
         .map_err(|err| format!("instantiate_cs: {err}"))?;
+    if let Some(n) = size {
+        configure(&mut cs, imp.model_description(), n)?;
+    }
     cs.enter_initialization_mode(s.tolerance, s.start, Some(s.stop))
         .map_err(e("enter_initialization_mode"))?;
     cs.exit_initialization_mode()
@@ -571,15 +593,18 @@ fn rk4_step(f: &mut Rhs, t: f64, h: f64, t1: f64, x: &mut [f64]) -> Result<(), S
 
 /// Model Exchange of an FMI 3.0 FMU through fmi-rs's FMI 3.0 importer with the same RK4 and grid
 /// as [`run_me`] (our FMUs have no events: an event or termination request is an error).
-fn run_me3(fmu: &Path, s: &Setup, g: &MeGrid) -> Result<Rows, String> {
+fn run_me3(fmu: &Path, s: &Setup, g: &MeGrid, size: Option<u64>) -> Result<Rows, String> {
     use fmi::fmi3::{Common as _, Fmi3Model as _, GetSet as _, ModelExchange as _};
     let imp = import::from_path::<fmi::fmi3::import::Fmi3Import>(fmu)
         .map_err(|e| format!("fmi-rs cannot import {}: {e}", fmu.display()))?;
-    let (vrs, n) = fmi3_outputs(imp.model_description(), s)?;
+    let (vrs, n) = fmi3_outputs(imp.model_description(), s, size)?;
     let e = |what: &'static str| move |err: fmi::fmi3::Fmi3Error| format!("{what}: {err:?}");
     let mut me = imp
         .instantiate_me("fmi_rs_me3", false, false)
         .map_err(|err| format!("instantiate_me: {err}"))?;
+    if let Some(n) = size {
+        configure(&mut me, imp.model_description(), n)?;
+    }
     me.enter_initialization_mode(s.tolerance, s.start, Some(s.stop))
         .map_err(e("enter_initialization_mode"))?;
     me.exit_initialization_mode()
@@ -634,6 +659,22 @@ fn run_me3(fmu: &Path, s: &Setup, g: &MeGrid) -> Result<Rows, String> {
     }
     me.terminate().map_err(e("terminate"))?;
     Ok(rows)
+}
+
+/// Sets the structural parameter to `n` in Configuration Mode (FMI 3.0 §2.3.6).
+fn configure(
+    inst: &mut (impl fmi::fmi3::Common + fmi::fmi3::GetSet),
+    md: &fmi::fmi3::schema::Fmi3ModelDescription,
+    n: u64,
+) -> Result<(), String> {
+    let (vr, _) = structural(md).ok_or("the FMU has no structural parameter")?;
+    let e = |what: &'static str| move |err: fmi::fmi3::Fmi3Error| format!("{what}: {err:?}");
+    inst.enter_configuration_mode()
+        .map_err(e("enter_configuration_mode"))?;
+    inst.set_uint64(&[vr], &[n]).map_err(e("set_uint64"))?;
+    inst.exit_configuration_mode()
+        .map_err(e("exit_configuration_mode"))?;
+    Ok(())
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -791,8 +832,8 @@ fn fmi3_runs_match_the_fmi2_build_bit_for_bit() {
         let s = setup(imp.model_description());
         let g = me_grid(&s);
         let result = [
-            ("CS", run_cs(&imp, &s), run_cs3(&fmu3, &s)),
-            ("ME", run_me(&imp, &s, &g), run_me3(&fmu3, &s, &g)),
+            ("CS", run_cs(&imp, &s), run_cs3(&fmu3, &s, None)),
+            ("ME", run_me(&imp, &s, &g), run_me3(&fmu3, &s, &g, None)),
         ]
         .into_iter()
         .try_for_each(|(kind, two, three)| {
@@ -814,6 +855,43 @@ fn fmi3_runs_match_the_fmi2_build_bit_for_bit() {
         }
     }
     assert!(checked > 0);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// FMI 3.0 structural parameters through fmi-rs: TorsionChain with p = 50 and FluidPipe with
+/// n_modes = 4, set in Configuration Mode, equal bit for bit (CS and ME) fmi-rs's FMI 2.0 runs
+/// of the variant binaries built for those sizes (TorsionChain_p50, FluidPipe_N4), on the
+/// variant's default experiment.
+#[test]
+fn fmi3_structural_parameters_give_the_variant_binaries() {
+    let mut failures = Vec::new();
+    for (model, size, variant) in [
+        ("TorsionChain", 50, "TorsionChain_p50"),
+        ("FluidPipe", 4, "FluidPipe_N4"),
+    ] {
+        let fmu3 = repo_root().join(format!("dist/fmi3/{model}.fmu"));
+        let imp = load(&repo_root().join(format!("dist/fmi2/{variant}.fmu"))).unwrap();
+        let s = setup(imp.model_description());
+        let g = me_grid(&s);
+        for (kind, two, three) in [
+            ("CS", run_cs(&imp, &s), run_cs3(&fmu3, &s, Some(size))),
+            (
+                "ME",
+                run_me(&imp, &s, &g),
+                run_me3(&fmu3, &s, &g, Some(size)),
+            ),
+        ] {
+            let d = three.and_then(|t| compare(&t, &two?, &s.names));
+            match d {
+                Ok(d) if d.max_ulps == 0 => println!(
+                    "ok {model} FMI 3.0 with {size} via fmi-rs vs FMI 2.0 {variant} {kind}: {} rows, 0 ULP",
+                    d.rows
+                ),
+                Ok(d) => failures.push(format!("{model} {kind}: {}", d.worst)),
+                Err(e) => failures.push(format!("{model} {kind}: {e}")),
+            }
+        }
+    }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
