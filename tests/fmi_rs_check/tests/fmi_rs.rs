@@ -370,7 +370,7 @@ fn fmi3_outputs(
     s: &Setup,
     size: Option<u64>,
 ) -> Result<(Vec<u32>, usize), String> {
-    use fmi::fmi3::schema::{AbstractVariableTrait, ArrayableVariableTrait, Causality, Dimension};
+    use fmi::fmi3::schema::{Causality, Dimension};
     let mut vrs = Vec::new();
     let mut names = Vec::new();
     for v in md.model_variables.iter_floating() {
@@ -663,7 +663,7 @@ fn run_me3(fmu: &Path, s: &Setup, g: &MeGrid, size: Option<u64>) -> Result<Rows,
 
 /// Sets the structural parameter to `n` in Configuration Mode (FMI 3.0 §2.3.6).
 fn configure(
-    inst: &mut (impl fmi::fmi3::Common + fmi::fmi3::GetSet),
+    inst: &mut impl fmi::fmi3::Common,
     md: &fmi::fmi3::schema::Fmi3ModelDescription,
     n: u64,
 ) -> Result<(), String> {
