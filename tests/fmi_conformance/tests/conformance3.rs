@@ -341,3 +341,122 @@ fn arrays_expand_to_their_elements() {
     // TorsionChain, TorsionChain_p50, FluidPipe, FluidPipe_N4.
     assert_eq!(checked, 4);
 }
+
+/// The structural parameter of an FMU (name, value reference, start, min, max) from its
+/// committed FMI 3.0 description (the packager keeps it equal to the shipped one).
+fn structural(f: &Loaded) -> Option<(String, u32, u64, u64, u64)> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join(format!("../../modelDescriptions/fmi3/{}.xml", f.name));
+    let xml = std::fs::read_to_string(path).unwrap();
+    let line = xml
+        .lines()
+        .find(|l| l.contains(r#"causality="structuralParameter""#))?;
+    let attr = |a: &str| -> String {
+        let at = line.find(&format!(" {a}=\"")).unwrap() + a.len() + 3;
+        line[at..].split('"').next().unwrap().to_string()
+    };
+    let num = |a: &str| attr(a).parse::<u64>().unwrap();
+    Some((
+        attr("name"),
+        num("valueReference") as u32,
+        num("start"),
+        num("min"),
+        num("max"),
+    ))
+}
+
+/// Configuration Mode through the C ABI: only from Instantiated, only the structural
+/// parameter, only in its range; the resized instance runs, reads its arrays at the new size,
+/// round-trips its FMU state, and its serialized state is refused by an instance of another
+/// size. Models without a structural parameter refuse Configuration Mode.
+#[test]
+fn structural_parameters_resize_in_configuration_mode() {
+    let mut resized = 0;
+    for f in all_fmus() {
+        let a = &f.api;
+        let (enter, exit) = (
+            a.enter_configuration_mode.unwrap(),
+            a.exit_configuration_mode.unwrap(),
+        );
+        let (get_u, set_u) = (a.get_uint64.unwrap(), a.set_uint64.unwrap());
+        let i = f.instance();
+        let Some((name, vr, start, min, max)) = structural(&f) else {
+            unsafe { refused(&i, enter(i.c), "no structural parameters") };
+            continue;
+        };
+        unsafe {
+            refused(&i, exit(i.c), "fmi3ExitConfigurationMode");
+            refused(
+                &i,
+                set_u(i.c, &vr, 1, &(start + 1), 1),
+                "only in Configuration Mode",
+            );
+            assert_eq!(enter(i.c), FMI3_OK, "{}", f.name);
+            refused(&i, enter(i.c), "fmi3EnterConfigurationMode");
+            for bad in [min - 1, max + 1] {
+                refused(&i, set_u(i.c, &vr, 1, &bad, 1), "outside its range");
+            }
+            let other = f.vrs("parameter", Some("fixed"), Type::Real)[0];
+            refused(&i, i.set(&[other], &[1.0]), "not a structural parameter");
+            refused(&i, i.init(), "fmi3EnterInitializationMode");
+            let mut s: fmi3FMUState = std::ptr::null_mut();
+            refused(
+                &i,
+                (a.get_fmu_state.unwrap())(i.c, &mut s),
+                "ConfigurationMode",
+            );
+            let n = start + 3;
+            assert_eq!(set_u(i.c, &vr, 1, &n, 1), FMI3_OK, "{}", f.name);
+            assert_eq!(exit(i.c), FMI3_OK, "{}: {:?}", f.name, i.last_error());
+        }
+        assert_eq!(i.init(), FMI3_OK, "{}: {:?}", f.name, i.last_error());
+        let mut got = 0u64;
+        unsafe {
+            assert_eq!(get_u(i.c, &vr, 1, &mut got, 1), FMI3_OK);
+            let mut k = 0i32;
+            refused(&i, (a.get_int32)(i.c, &vr, 1, &mut k, 1), "UInt64");
+        }
+        assert_eq!(got, start + 3, "{name}");
+        let (array, names) = &f.arrays()[0];
+        let n = names.len() + 3;
+        let read = |i: &Inst, count: usize| -> (i32, Vec<f64>) {
+            let mut v = vec![0.0; count];
+            let s = unsafe { (a.get_float64)(i.c, array, 1, v.as_mut_ptr(), count) };
+            (s, v)
+        };
+        let (s, v) = read(&i, n);
+        assert_eq!(s, FMI3_OK, "{}: {:?}", f.name, i.last_error());
+        assert!(v.iter().all(|x| x.is_finite()));
+        refused(&i, read(&i, names.len()).0, "nValues");
+        // FMU state of the resized instance: rollback repeats the steps bit for bit.
+        let h = f.step_size();
+        i.run(0.0, h, 10);
+        let mut state: fmi3FMUState = std::ptr::null_mut();
+        unsafe {
+            assert_eq!((a.get_fmu_state.unwrap())(i.c, &mut state), FMI3_OK);
+            i.run(10.0 * h, h, 10);
+            let reference = read(&i, n).1;
+            assert_eq!((a.set_fmu_state.unwrap())(i.c, state), FMI3_OK);
+            i.run(10.0 * h, h, 10);
+            assert_eq!(read(&i, n).1, reference, "{}: rollback", f.name);
+            // Serialized, it is refused by an instance of the default size.
+            let mut size = 0usize;
+            (a.serialized_fmu_state_size.unwrap())(i.c, state, &mut size);
+            let mut buf = vec![0u8; size];
+            (a.serialize_fmu_state.unwrap())(i.c, state, buf.as_mut_ptr(), size);
+            (a.free_fmu_state.unwrap())(i.c, &mut state);
+            let j = f.instance();
+            assert_eq!(j.init(), FMI3_OK);
+            let mut back: fmi3FMUState = std::ptr::null_mut();
+            let status = (a.deserialize_fmu_state.unwrap())(j.c, buf.as_ptr(), size, &mut back);
+            refused(&j, status, &format!("taken with {name} = {}", start + 3));
+            // fmi3Reset returns to the binary's size.
+            assert_eq!((a.reset)(i.c), FMI3_OK);
+            assert_eq!(i.init(), FMI3_OK);
+            assert_eq!(read(&i, names.len()).0, FMI3_OK, "{}: after reset", f.name);
+        }
+        resized += 1;
+    }
+    // TorsionChain, TorsionChain_p50, FluidPipe, FluidPipe_N4.
+    assert_eq!(resized, 4);
+}

@@ -1,5 +1,5 @@
-//! Memory of the FMI 3.0 entry points: 1,000 instantiate/initialise/step/free cycles do not grow
-//! the process. Its own test binary, so no concurrently running test moves the RSS it measures.
+//! Memory of the FMI 3.0 entry points: 1,000 instantiate/configure/initialise/step/free cycles
+//! do not grow the process. Its own test binary, so no concurrently running test moves the RSS it measures.
 
 use fmi_conformance::fmi3::all_fmus;
 use fmu_runtime::abi3::*;
@@ -16,15 +16,22 @@ fn a_thousand_instantiate_free_cycles_do_not_grow_memory() {
             .unwrap()
             * 4096
     }
-    // One FMU is enough for the FMI 3.0 entry points (the core is memory.rs's); the FMU with the
-    // most variables makes a leak show soonest.
+    // One FMU is enough for the FMI 3.0 entry points (the core is memory.rs's): TorsionChain_p50,
+    // the one with the most variables (a leak shows soonest) and a structural parameter, p
+    // (value reference 1). Each cycle resizes it to one of 20 sizes, whose tables are built once
+    // in the warm-up and then reused.
     let fmus = all_fmus();
-    let f = fmus
-        .iter()
-        .max_by_key(|f| f.md().model_variables.variables.len())
-        .unwrap();
+    let f = fmus.iter().find(|f| f.name == "TorsionChain_p50").unwrap();
+    let sizes = std::cell::Cell::new(0u64);
     let cycle = |free: bool| {
         let i = f.instance();
+        let n = 40 + sizes.get() % 20;
+        sizes.set(sizes.get() + 1);
+        unsafe {
+            assert_eq!((f.api.enter_configuration_mode.unwrap())(i.c), FMI3_OK);
+            assert_eq!((f.api.set_uint64.unwrap())(i.c, &1, 1, &n, 1), FMI3_OK);
+            assert_eq!((f.api.exit_configuration_mode.unwrap())(i.c), FMI3_OK);
+        }
         assert_eq!(i.init(), FMI3_OK);
         assert_eq!(i.step(0.0, f.step_size()), FMI3_OK);
         let mut s: fmi3FMUState = std::ptr::null_mut();
