@@ -104,29 +104,21 @@ def test_default_experiment_equals_the_fmi2_build(fmu3, kind):
             np.testing.assert_allclose(x3, r2[name], rtol=0, atol=tol * scale, err_msg=name)
 
 
-def test_me_derivatives_equal_the_fmi2_build(fmu3, tmp_path):
-    """Model Exchange states and derivatives in the FMI 3.0 order are the FMI 2.0 ones permuted,
-    bit for bit, at the initial state and at a perturbed state set through
-    fmi3SetContinuousStates."""
-    from fmpy.fmi2 import FMU2Model
-    from fmpy.fmi3 import FMU3Model
-    md3 = fmpy.read_model_description(str(fmu3))
-    md2 = fmpy.read_model_description(str(twin(fmu3)))
+def state_permutation(md3, md2, size=None):
+    """Positions in the FMI 2.0 state vector of the FMI 3.0 states, in order (arrays of `size`
+    elements, default: their description size)."""
     names2 = {v.name for v in md2.modelVariables}
     order2 = [d.variable.derivative.name for d in md2.derivatives]
     order3 = []
     for d in md3.derivatives:
         v = d.variable.derivative
-        order3 += ([fmi2_name(v.name, k, names2) for k in range(1, v.shape[0] + 1)]
-                   if v.shape else [v.name])
-    perm = [order2.index(n) for n in order3]
-    m3 = FMU3Model(guid=md3.instantiationToken, modelIdentifier=md3.modelExchange.modelIdentifier,
-                   unzipDirectory=fmpy.extract(str(fmu3), unzipdir=str(tmp_path / "3")),
-                   instanceName="me3")
-    m2 = FMU2Model(guid=md2.guid, modelIdentifier=md2.modelExchange.modelIdentifier,
-                   unzipDirectory=fmpy.extract(str(twin(fmu3)), unzipdir=str(tmp_path / "2")),
-                   instanceName="me2")
-    m3.instantiate()
+        n = size or (v.shape[0] if v.shape else 1)
+        order3 += [fmi2_name(v.name, k, names2) for k in range(1, n + 1)] if v.shape else [v.name]
+    return [order2.index(x) for x in order3]
+
+
+def enter_continuous_time_mode(m3, m2):
+    """Initialises an instantiated FMI 3.0 and an FMI 2.0 Model Exchange instance at t = 0."""
     m3.enterInitializationMode(startTime=0.0)
     m3.exitInitializationMode()
     m3.updateDiscreteStates()
@@ -137,6 +129,25 @@ def test_me_derivatives_equal_the_fmi2_build(fmu3, tmp_path):
     m2.exitInitializationMode()
     m2.newDiscreteStates()
     m2.enterContinuousTimeMode()
+
+
+def test_me_derivatives_equal_the_fmi2_build(fmu3, tmp_path):
+    """Model Exchange states and derivatives in the FMI 3.0 order are the FMI 2.0 ones permuted,
+    bit for bit, at the initial state and at a perturbed state set through
+    fmi3SetContinuousStates."""
+    from fmpy.fmi2 import FMU2Model
+    from fmpy.fmi3 import FMU3Model
+    md3 = fmpy.read_model_description(str(fmu3))
+    md2 = fmpy.read_model_description(str(twin(fmu3)))
+    perm = state_permutation(md3, md2)
+    m3 = FMU3Model(guid=md3.instantiationToken, modelIdentifier=md3.modelExchange.modelIdentifier,
+                   unzipDirectory=fmpy.extract(str(fmu3), unzipdir=str(tmp_path / "3")),
+                   instanceName="me3")
+    m2 = FMU2Model(guid=md2.guid, modelIdentifier=md2.modelExchange.modelIdentifier,
+                   unzipDirectory=fmpy.extract(str(twin(fmu3)), unzipdir=str(tmp_path / "2")),
+                   instanceName="me2")
+    m3.instantiate()
+    enter_continuous_time_mode(m3, m2)
     n = len(perm)
     x3, x2 = np.zeros(n), np.zeros(n)
     m3.getContinuousStates(x3.ctypes.data_as(POINTER(c_double)), n)
@@ -285,24 +296,8 @@ def test_structural_parameter_sizes_the_model_exchange_states(model, name, size,
                    instanceName="variant")
     n = len(md2.derivatives)
     assert m3.getNumberOfContinuousStates() == n
-    names2 = {v.name for v in md2.modelVariables}
-    order2 = [d.variable.derivative.name for d in md2.derivatives]
-    order3 = []
-    for d in md3.derivatives:
-        v = d.variable.derivative
-        order3 += ([fmi2_name(v.name, k, names2) for k in range(1, size + 1)]
-                   if v.shape else [v.name])
-    perm = [order2.index(x) for x in order3]
-    m3.enterInitializationMode(startTime=0.0)
-    m3.exitInitializationMode()
-    m3.updateDiscreteStates()
-    m3.enterContinuousTimeMode()
-    m2.instantiate()
-    m2.setupExperiment(startTime=0.0)
-    m2.enterInitializationMode()
-    m2.exitInitializationMode()
-    m2.newDiscreteStates()
-    m2.enterContinuousTimeMode()
+    perm = state_permutation(md3, md2, size)
+    enter_continuous_time_mode(m3, m2)
     x3, x2, d3, d2 = (np.zeros(n) for _ in range(4))
     y2 = np.random.default_rng(3).normal(scale=0.1, size=n)
     y3 = y2[perm].copy()
