@@ -48,6 +48,9 @@ fn run(
     run_with(name, stop, step, every, extra, dir, VARIABLES)
 }
 
+/// Explicit Gauss–Seidel with first-order hold, the coupling of the seed-000 runs.
+const GAUSS_SEIDEL_FOH: &str = "algorithm = \"gauss-seidel\"\nextrapolation = \"foh\"\n";
+
 /// As [`run`] with the recorded `variables = [...]` line given.
 fn run_with(
     name: &str,
@@ -57,6 +60,30 @@ fn run_with(
     extra: &[(&str, &str)],
     dir: &Path,
     variables: &str,
+) -> Table {
+    run_method(
+        name,
+        stop,
+        step,
+        every,
+        extra,
+        dir,
+        variables,
+        GAUSS_SEIDEL_FOH,
+    )
+}
+
+/// As [`run_with`] with the `[simulation]` coupling lines (`method`) given.
+#[allow(clippy::too_many_arguments)]
+fn run_method(
+    name: &str,
+    stop: f64,
+    step: f64,
+    every: usize,
+    extra: &[(&str, &str)],
+    dir: &Path,
+    variables: &str,
+    method: &str,
 ) -> Table {
     let src = root().join("scenarios").join(name);
     let mut text = std::fs::read_to_string(&src).unwrap();
@@ -68,12 +95,14 @@ fn run_with(
     text = text.replace("\"../dist/fmi2/", &format!("\"{}/", dist.display()));
     let head = text.find("[simulation]").unwrap();
     let sim_end = text[head..].find("\n[").unwrap() + head;
-    let sim = format!(
-        "[simulation]\nstop = {stop}\nstep = {step}\nalgorithm = \"gauss-seidel\"\nextrapolation = \"foh\"\n"
-    );
+    let sim = format!("[simulation]\nstop = {stop}\nstep = {step}\n{method}");
     text.replace_range(head..sim_end, &sim);
     let out = text.find("[output]").unwrap();
-    let csv = dir.join(format!("{}_{step}.csv", name.trim_end_matches(".toml")));
+    let tag = if method == GAUSS_SEIDEL_FOH { "" } else { "_m" };
+    let csv = dir.join(format!(
+        "{}_{step}{tag}.csv",
+        name.trim_end_matches(".toml")
+    ));
     text.truncate(out);
     text.push_str(&format!(
         "[output]\nfile = \"{}\"\nevery = {every}\n{variables}\n",
@@ -84,7 +113,10 @@ fn run_with(
         let at = text.find(&key).unwrap() + key.len();
         text.insert_str(at, &format!("{line}\n"));
     }
-    let scen = dir.join(format!("{}_{step}.toml", name.trim_end_matches(".toml")));
+    let scen = dir.join(format!(
+        "{}_{step}{tag}.toml",
+        name.trim_end_matches(".toml")
+    ));
     std::fs::write(&scen, text).unwrap();
     let plan = drillcosim::scenario::load(&scen).unwrap();
     drillcosim::run(&plan, &Default::default(), &csv, &mut |_| {}).unwrap();
@@ -574,27 +606,113 @@ fn full_string_sixty_seconds_stay_physical() {
     );
 }
 
-/// Known problem (issue #10, open): the 66-rpm variant `scenarios/full_string_stick_slip.toml`
-/// falls into stick-slip at a few rad/s where the fixed feed forces TOB of 400-900 N m on the
-/// bit, and the explicit coupling does not resolve the bit: with foh a period-2 (Nyquist)
-/// oscillation of w1 grows from ~3 s at h = 1e-4 s (recorded every 10th step it aliases into
-/// a w1 that is not the rate of phi1). Ignored until the coupling resolves it (an implicit
-/// coupling of bit + constraint, or a far smaller step); `cargo test --release -p
-/// seed000_reference --test long_run -- --ignored` reproduces it.
+/// The 66-rpm variant `scenarios/full_string_stick_slip.toml` (issue: its 66-rpm run was not
+/// step-converged). The string slows until the fixed feed forces TOB of 0.4-1.3 kN m on the
+/// bit while it turns inside BitRock's friction band |w1| < omega_eps = 1 rad/s, where the
+/// torque -(M_cut + M_fric) sgn_s(w1) is a damper of rate c = 1.5 (M_cut + M_fric)/omega_eps
+/// on the bit's J1 + m1 d^2 = 0.05 kg m2. BitRock is algebraic in the tool's outputs, so an
+/// explicit coupling samples that damper: the bit speed's step map has the loop gain a = h c/J,
+/// unstable at a > 1 with foh (a > 2 with zoh, and for fixed-point sweeps), which starts a
+/// period-2 (Nyquist) oscillation of w1 (`scripts/stickslip_study.py` measures the onset at
+/// a = 1.0-1.1 for h = 2e-4 ... 2.5e-5 s). The scenario now couples with Newton (an implicit
+/// step: the torque over the step meets the bit law at the step's end), which resolves it at
+/// any a. Checked here over the first 5 s at the shipped h = 2e-4 s, where a reaches > 2
+/// (neither explicit nor fixed-point coupling could run it): no step-to-step oscillation, w1
+/// the rate of phi1, and the same trajectory as explicit Gauss–Seidel at h/8 = 2.5e-5 s, where
+/// that coupling is still stable (a < 1 up to 5 s, asserted) — an independent reference.
 #[test]
-#[ignore = "known open problem: full_string_stick_slip.toml, period-2 oscillation of w1 from ~3 s"]
 fn full_string_stick_slip_has_no_step_to_step_oscillation() {
     let tmp = tempfile_dir("full_string_kin");
     let dir = tmp.path();
-    let vars = r#"variables = ["tool.w1"]"#;
-    let tb = run_with("full_string_stick_slip.toml", 4.0, 1e-4, 1, &[], dir, vars);
-    let w1 = Cols(&tb).c("tool.w1");
+    let vars = r#"variables = ["chain.omega", "tool.phi1", "tool.w1", "bit.M_cut", "bit.M_fric"]"#;
+    let text =
+        std::fs::read_to_string(root().join("scenarios/full_string_stick_slip.toml")).unwrap();
+    let head = text.find("[simulation]").unwrap();
+    let sim_end = text[head..].find("\n[").unwrap() + head;
+    // The shipped coupling lines (all but stop and step).
+    let shipped: String = text[head..sim_end]
+        .lines()
+        .skip(1)
+        .filter(|l| !l.starts_with("stop") && !l.starts_with("step"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert!(shipped.contains("newton"), "{shipped}");
+    let (stop, h) = (5.0, 2e-4);
+    let tb = run_method(
+        "full_string_stick_slip.toml",
+        stop,
+        h,
+        1,
+        &[],
+        dir,
+        vars,
+        &shipped,
+    );
+    let reference = run_method(
+        "full_string_stick_slip.toml",
+        stop,
+        h / 8.0,
+        8,
+        &[],
+        dir,
+        vars,
+        GAUSS_SEIDEL_FOH,
+    );
+    // The loop gain of the bit's friction band, per row (TwoMassTool's J1 = 0.05 kg m2,
+    // m1 = 15 kg, d = 1e-3 m/rad; the scenario's omega_eps = 1 rad/s).
+    let gain = |tb: &Table, h: f64| -> f64 {
+        let c = Cols(tb);
+        let (w1, mc, mf) = (c.c("tool.w1"), c.c("bit.M_cut"), c.c("bit.M_fric"));
+        let j = 0.05 + 15.0 * 1e-6;
+        (0..w1.len())
+            .map(|i| {
+                let y = (w1[i] / 1.0).clamp(-1.0, 1.0);
+                h * 1.5 * (mc[i] + mf[i]) * (1.0 - y * y) / j
+            })
+            .fold(0.0, f64::max)
+    };
+    let (a, a_ref) = (gain(&tb, h), gain(&reference, h / 8.0));
+    eprintln!("stick-slip string: loop gain a up to {a:.2} at h = {h}, {a_ref:.2} at h/8");
+    // The defect's regime is reached (measured a = 5.7): explicit and fixed-point coupling
+    // are unstable there.
+    assert!(a > 2.0, "the run never reaches the stiff band: a = {a}");
+    // The reference is explicit and valid only while a < 1 (measured 0.71).
+    assert!(a_ref < 1.0, "explicit reference unstable: a = {a_ref}");
+    let c = Cols(&tb);
+    let (t, w1, phi1) = (&tb.times, c.c("tool.w1"), c.c("tool.phi1"));
     // Second difference over consecutive steps, ẅ1 h²: the tool's fastest mode (the thread,
-    // 141 rad/s) at an amplitude of 1 rad/s gives 3e6 rad/s³ × 1e-8 s² = 0.03 rad/s; a
-    // period-2 oscillation of amplitude a gives 4a. Measured 0.60 rad/s by 3.1 s, 2.75 by 4 s.
+    // 141 rad/s) at an amplitude of 1 rad/s gives 2e4 rad/s³ × 4e-8 s² = 8e-4 rad/s; a
+    // period-2 oscillation of amplitude A gives 4A (explicit at 1e-4 s: 0.6 rad/s by 3.3 s).
+    // Measured 2.4e-3 (the start transient); bound 0.03 rad/s, an oscillation of 7.5 mrad/s.
     let worst = w1
         .windows(3)
         .map(|w| (w[2] - 2.0 * w[1] + w[0]).abs())
         .fold(0.0, f64::max);
+    eprintln!("stick-slip string: max |Δ²w1| = {worst:e} rad/s");
     assert!(worst < 0.03, "second difference of w1 up to {worst} rad/s");
+    // w1 is the rate of phi1 (trapezoid over every step: error ≲ T |ẅ1| h²/12 = 5 s × 2e4
+    // × 4e-8/12 = 3e-4 rad); measured 2e-7 rad; bound 1e-3 rad.
+    let mut integral = 0.0;
+    let mut drift = 0.0f64;
+    for i in 1..t.len() {
+        integral += 0.5 * (w1[i] + w1[i - 1]) * (t[i] - t[i - 1]);
+        drift = drift.max((integral - (phi1[i] - phi1[0])).abs());
+    }
+    eprintln!("stick-slip string: |∫w1 dt − Δφ1| ≤ {drift:e} rad");
+    assert!(drift < 1e-3, "w1 is not the rate of phi1: {drift} rad");
+    // Against the explicit reference at h/8, at the same instants (every step of h): both are second-order couplings; the seed-000 tool + bit is within 5e-4 of its
+    // signals' ranges of the monolithic reference at 2e-4 s (seed000_reference), so the two
+    // may differ by 1e-3 of the range (measured: w1 1.4e-4, BHA speed 7e-6 of their ranges).
+    let r = Cols(&reference);
+    assert_eq!(reference.times.len(), t.len());
+    for (name, y) in [("tool.w1", &w1), ("chain.omega", &c.c("chain.omega"))] {
+        let yr = r.c(name);
+        let range =
+            yr.iter().fold(f64::MIN, |m, &v| m.max(v)) - yr.iter().fold(f64::MAX, |m, &v| m.min(v));
+        let diff = (0..t.len())
+            .map(|i| (y[i] - yr[i]).abs())
+            .fold(0.0, f64::max);
+        eprintln!("stick-slip string: {name} Newton h vs explicit h/8: max difference {diff:e} of range {range}");
+        assert!(diff < 1e-3 * range, "{name}: {diff} of range {range}");
+    }
 }
