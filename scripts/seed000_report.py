@@ -306,8 +306,8 @@ def main():
       "our chosen c1, J1 + J2) |")
     P(f"| \"slippage\": 0.5 Hz; stick-slip below 1 Hz | {wd['bands'][0]:.1f} % below 1 Hz | "
       "does not match: this tool's stick-slip is its own 1.3–1.6 Hz mode; a sub-Hz stick-slip "
-      "needs a string (scenarios/full_string_stick_slip.toml sticks and slips below 1 Hz, but "
-      "is not step-converged) |")
+      "needs a string with a WOB-controlled feed (scenarios/full_string_stick_slip.toml, with "
+      "its fixed feed, stalls instead) |")
     P(f"| bit paused for tenths of a second | {ss['pauses']} dips below {OMEGA_EPS:g} rad/s, "
       f"median {ss['pause']:.2f} s | " + ("matches |" if ss["pauses"] else
                                           "no full stops: the bit slows, it does not stick |"))

@@ -21,7 +21,8 @@ and measures:
    tolerance = 1e-6, the shipped configuration) at h and h/2 over --stop seconds: no step-to-step
    oscillation, w1 the rate of phi1, and the same trajectory and statistics at h and h/2.
 
-Usage: .venv/bin/python scripts/stickslip_study.py [--stop 60] [--quick]
+Usage: .venv/bin/python scripts/stickslip_study.py [--stop 60] [--quick | --only-explicit |
+       --only-newton]
        (needs dist/fmi2 and target/release/drillcosim; --quick skips the Newton runs; the 60-s
        Newton pair takes ~6 min alone on the 2-core machine, more when shared).
 Writes results/stickslip_study/*.csv and prints the figures.
@@ -116,8 +117,8 @@ def fixed_point():
     t0, worst = onset(c)
     a = loop_gain(c, h)
     i = len(a) if t0 is None else np.searchsorted(c["time"], t0)
-    print(f"onset {t0}, max |d2 w1| {worst:.3g} rad/s, max a before it "
-          f"{a[max(0, i - int(0.05 / h)):i].max():.2f} (limit 2); "
+    print(f"onset {t0}, max |d2 w1| {worst:.3g} rad/s, max a before it {a[:i].max():.2f} "
+          f"(limit 2); "
           f"{msg.splitlines()[-1] if msg else 'every step converged'}")
 
 
@@ -175,12 +176,13 @@ def main():
     ap.add_argument("--stop", type=float, default=60.0)
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--only-newton", action="store_true")
+    ap.add_argument("--only-explicit", action="store_true")
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     if not args.only_newton:
         explicit(args.quick)
         fixed_point()
-    if not args.quick:
+    if not (args.quick or args.only_explicit):
         newton(args.stop)
 
 

@@ -607,10 +607,10 @@ fn full_string_sixty_seconds_stay_physical() {
 }
 
 /// The 66-rpm variant `scenarios/full_string_stick_slip.toml` (issue: its 66-rpm run was not
-/// step-converged). The string slows until the fixed feed forces TOB of 0.4-1.3 kN m on the
-/// bit while it turns inside BitRock's friction band |w1| < omega_eps = 1 rad/s, where the
-/// torque -(M_cut + M_fric) sgn_s(w1) is a damper of rate c = 1.5 (M_cut + M_fric)/omega_eps
-/// on the bit's J1 + m1 d^2 = 0.05 kg m2. BitRock is algebraic in the tool's outputs, so an
+/// step-converged). The string stalls, and the fixed feed presses the bit in until its full
+/// torque M_cut + M_fric is 0.4-1.3 kN m while it creeps inside BitRock's friction band
+/// |w1| < omega_eps = 1 rad/s, where the torque -(M_cut + M_fric) sgn_s(w1) is a damper of
+/// rate c = 1.5 (M_cut + M_fric)/omega_eps on the bit's J1 + m1 d^2 = 0.05 kg m2. BitRock is algebraic in the tool's outputs, so an
 /// explicit coupling samples that damper: the bit speed's step map has the loop gain a = h c/J,
 /// unstable at a > 1 with foh (a > 2 with zoh, and for fixed-point sweeps), which starts a
 /// period-2 (Nyquist) oscillation of w1 (`scripts/stickslip_study.py` measures the onset at
@@ -702,7 +702,7 @@ fn full_string_stick_slip_has_no_step_to_step_oscillation() {
     assert!(drift < 1e-3, "w1 is not the rate of phi1: {drift} rad");
     // Against the explicit reference at h/8, at the same instants (every step of h): both are second-order couplings; the seed-000 tool + bit is within 5e-4 of its
     // signals' ranges of the monolithic reference at 2e-4 s (seed000_reference), so the two
-    // may differ by 1e-3 of the range (measured: w1 1.4e-4, BHA speed 7e-6 of their ranges).
+    // may differ by 1e-3 of the range (measured: w1 1.3e-4, BHA speed 2e-6 of their ranges).
     let r = Cols(&reference);
     assert_eq!(reference.times.len(), t.len());
     for (name, y) in [("tool.w1", &w1), ("chain.omega", &c.c("chain.omega"))] {
