@@ -69,6 +69,8 @@ impl Solver {
             self.p = p;
             return Ok(());
         }
+        // The iterate with the smallest scaled residual so far (kept if the cap is reached).
+        let mut best = (scaled(&r, tol), p.clone());
         if self.jacobian.is_none() {
             let mut j = DMatrix::zeros(n, n);
             for k in 0..n {
@@ -116,8 +118,18 @@ impl Solver {
                 self.p = p;
                 return Ok(());
             }
+            let e = scaled(&r, tol);
+            if e < best.0 {
+                best = (e, p.clone());
+            }
         }
         self.unconverged += 1;
+        // At the cap the last iterate may be far worse than an earlier one (a secant step that
+        // overshot): redo the step at the best one, so the units end in its state.
+        if best.1 != p {
+            self.eval(eval, &best.1)?;
+            p = best.1;
+        }
         self.p = p;
         // A regime change (stick to slip, loss of contact) can leave the carried secant
         // Jacobian stale for every later step: rebuild it by finite differences next time.
@@ -133,6 +145,14 @@ impl Solver {
 
 fn converged(r: &[f64], tol: &[f64]) -> bool {
     r.iter().zip(tol).all(|(r, t)| r.abs() <= *t)
+}
+
+/// The largest residual in units of its tolerance.
+fn scaled(r: &[f64], tol: &[f64]) -> f64 {
+    r.iter()
+        .zip(tol)
+        .map(|(r, t)| r.abs() / t)
+        .fold(0.0, f64::max)
 }
 
 /// A term: a number times the named factors (`instance.variable`s).
@@ -281,6 +301,26 @@ mod tests {
         );
         assert_eq!(s.unconverged, 0);
         // 1 guess + 2 finite differences + 1 Newton step.
+        assert_eq!(s.evaluations, 4);
+    }
+
+    #[test]
+    fn at_the_cap_the_best_iterate_is_kept_and_the_step_redone_there() {
+        // r(p) = atan(p − 3) from p = 0: the Newton step (slope 0.1 there) overshoots to
+        // p ≈ 12.5, where |r| = 1.47 exceeds the guess's 1.25. With one iteration allowed the
+        // solver must end at the guess, and its last evaluation (the units' state) be there.
+        let mut s = Solver::new(1);
+        s.max_iterations = 1;
+        let mut last = f64::NAN;
+        let mut f = |p: &[f64]| -> Result<Vec<f64>, String> {
+            last = p[0];
+            Ok(vec![(p[0] - 3.0).atan()])
+        };
+        s.solve(0.1, false, &[1e-12], &mut f).unwrap();
+        assert_eq!(s.unconverged, 1);
+        assert_eq!(s.unknowns(), &[0.0]);
+        assert_eq!(last, 0.0);
+        // Guess, one finite difference, the overshooting step, the redo at the guess.
         assert_eq!(s.evaluations, 4);
     }
 }
