@@ -23,8 +23,9 @@ and measures:
 
 Usage: .venv/bin/python scripts/stickslip_study.py [--stop 60] [--quick | --only-explicit |
        --only-newton]
-       (needs dist/fmi2 and target/release/drillcosim; --quick skips the Newton runs; the 60-s
-       Newton pair takes ~6 min alone on the 2-core machine, more when shared).
+       (needs dist/fmi2 and target/release/drillcosim; --quick skips the Newton runs. CPU:
+       ~2 min for the explicit and fixed-point runs, ~3 min for the 60-s Newton pair; the wall
+       time is 2-4x that on the shared 2-core machine).
 Writes results/stickslip_study/*.csv and prints the figures.
 """
 
