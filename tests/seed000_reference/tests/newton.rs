@@ -61,9 +61,10 @@ fn newton_coupling_nests_the_masters_morse_cone_constraint() {
     // every Newton evaluation (separate FMU state slots), with the paper's narrow bands.
     let (e_explicit, e_newton) = explicit_and_newton_errors("seed000_external.toml", "ext");
     println!("external cone, narrow bands, h = 1 ms, 0.5 s: explicit {e_explicit:.3e}, Newton {e_newton:.3e}");
-    // Measured: explicit 2.2, Newton 0.27 at 1 ms and 0.25 at 0.5 ms — an error floor the
-    // internal path (3.7e-2) does not have, not yet explained (see the session notes). Asserted:
-    // the nesting works (no failure) and improves the explicit result at least 5×.
-    assert!(e_newton < 0.4, "{e_newton}");
+    // Measured: explicit 0.85, Newton 6.0e-3 at 1 ms (internal path 8.9e-3). Until the Broyden
+    // solver kept its best iterate at the iteration cap (session 6) the external path had a floor
+    // of 0.27: the last secant step at the cap overshot. Asserted as for the internal path:
+    // within 10 % of the range and at least 5× better than explicit.
+    assert!(e_newton < 0.1, "{e_newton}");
     assert!(e_newton * 5.0 < e_explicit, "{e_newton} vs {e_explicit}");
 }
