@@ -196,11 +196,8 @@ fn run_scenario(args: RunArgs) -> Result<(), Failure> {
         plan.sim.step = x;
     }
     plan.sim.check_grid("--").map_err(Failure::Input)?;
-    let overrides = set
-        .iter()
-        .map(|kv| plan.parse_set(kv))
-        .collect::<Result<Vec<_>, String>>()
-        .map_err(Failure::Input)?;
+    // Structural parameters first: they resize the plan the other values are resolved in.
+    let (plan, overrides) = plan.with_cli_sets(&set).map_err(Failure::Input)?;
     let out = out.unwrap_or_else(|| plan.output_file.clone());
     let steps = plan.steps();
     drillcosim::interrupt::install();
@@ -512,12 +509,90 @@ fn print_info(md: &ModelDescription) {
             e.start_time, e.stop_time, e.step_size, e.tolerance
         );
     }
+    for p in &md.structural {
+        println!(
+            "  structural parameter {} = {} (start {}, min {}, max {}){}",
+            p.name,
+            p.value,
+            p.start,
+            p.min.unwrap_or(0),
+            p.max.map_or("none".to_string(), |m| m.to_string()),
+            if p.description.is_empty() {
+                String::new()
+            } else {
+                format!("  {}", p.description)
+            }
+        );
+    }
     println!(
         "  {:<18} {:<11} {:<10} {:<8} {:<10} {:>12}  description",
         "name", "causality", "variability", "type", "unit", "start"
     );
+    // An array is one row, its dimensions as declared: `phi_elem[p]` (p = 4: elements
+    // phi_elem[1] … phi_elem[4]).
+    let mut shown = std::collections::HashSet::new();
     for v in &md.model_variables.variables {
         if v.causality == "local" {
+            continue;
+        }
+        if let Some((array, _)) = v.element {
+            if !shown.insert(array) {
+                continue;
+            }
+            let Some(a) = md.arrays.iter().find(|a| a.value_reference == array) else {
+                continue;
+            };
+            let sizes: Vec<String> = a
+                .extents
+                .iter()
+                .filter_map(|e| match e {
+                    drillcosim::model_description::Extent::Parameter(_, n, x) => {
+                        Some(format!("{n} = {x}"))
+                    }
+                    _ => None,
+                })
+                .collect();
+            let n = a.len();
+            let range = match n {
+                0 => "no elements".to_string(),
+                1 => format!("element {}", v.name),
+                _ => {
+                    let last = md
+                        .model_variables
+                        .variables
+                        .iter()
+                        .rfind(|w| w.element.is_some_and(|e| e.0 == array))
+                        .map_or("", |w| w.name.as_str());
+                    format!("elements {} … {last}", v.name)
+                }
+            };
+            let starts = md
+                .model_variables
+                .variables
+                .iter()
+                .filter(|w| w.element.is_some_and(|e| e.0 == array))
+                .map(|w| w.attrs().start.as_deref().unwrap_or("?"))
+                .collect::<Vec<_>>();
+            let start = if starts.iter().all(|s| *s == "?") {
+                String::new()
+            } else {
+                starts.join(" ")
+            };
+            println!(
+                "  {:<18} {:<11} {:<10} {:<8} {:<10} {:>12}  {}{}",
+                a.symbolic(),
+                v.causality,
+                v.variability,
+                format!("{:?}", v.ty()),
+                v.unit(),
+                start,
+                if sizes.is_empty() {
+                    format!("[{range}] ")
+                } else {
+                    format!("[{}: {range}] ", sizes.join(", "))
+                },
+                v.description
+            );
             continue;
         }
         println!(

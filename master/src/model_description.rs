@@ -26,6 +26,78 @@ pub struct ModelDescription {
     /// FMI 3.0 variables of types this master does not read, described for error messages.
     #[serde(skip)]
     pub unsupported: Vec<String>,
+    /// FMI 3.0 structural parameters (UInt64, `causality="structuralParameter"`) with the
+    /// values the arrays of this description are flattened with.
+    #[serde(skip)]
+    pub structural: Vec<StructuralParameter>,
+    /// FMI 3.0 array variables, with their dimensions as declared (for `drillcosim info`).
+    #[serde(skip)]
+    pub arrays: Vec<ArrayVariable>,
+    /// The FMI 3.0 description's text and origin, to flatten it again with other sizes
+    /// ([`ModelDescription::resized`]); `None` for FMI 2.0.
+    #[serde(skip)]
+    pub source: Option<std::sync::Arc<(String, String)>>,
+}
+
+/// An FMI 3.0 structural parameter (UInt64) that sizes arrays.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StructuralParameter {
+    pub name: String,
+    pub value_reference: u32,
+    pub description: String,
+    /// The description's start value.
+    pub start: u64,
+    pub min: Option<u64>,
+    pub max: Option<u64>,
+    /// The value the arrays are sized with: `start` unless the scenario gives one.
+    pub value: u64,
+    /// The scenario gives the value: the instance sets it in configuration mode.
+    pub given: bool,
+}
+
+/// One extent of an FMI 3.0 array: fixed, or a structural parameter's value.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Extent {
+    Fixed(u64),
+    /// The parameter's value reference, name and the value used.
+    Parameter(u32, String, u64),
+}
+
+/// An FMI 3.0 array variable as declared (its elements are scalars in `model_variables`).
+#[derive(Clone, Debug)]
+pub struct ArrayVariable {
+    pub name: String,
+    pub value_reference: u32,
+    pub extents: Vec<Extent>,
+}
+
+impl ArrayVariable {
+    /// `phi_elem[p]`, `m[2,3]`: the dimensions as declared, a structural parameter by name.
+    pub fn symbolic(&self) -> String {
+        let dims: Vec<String> = self
+            .extents
+            .iter()
+            .map(|e| match e {
+                Extent::Fixed(n) => n.to_string(),
+                Extent::Parameter(_, name, _) => name.clone(),
+            })
+            .collect();
+        format!("{}[{}]", self.name, dims.join(","))
+    }
+
+    /// The number of elements with the sizes used.
+    pub fn len(&self) -> u64 {
+        self.extents
+            .iter()
+            .map(|e| match e {
+                Extent::Fixed(n) | Extent::Parameter(_, _, n) => *n,
+            })
+            .product()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -304,6 +376,49 @@ impl ModelDescription {
             }
         }
         Ok(())
+    }
+
+    /// This FMI 3.0 description flattened with the structural parameters `sizes` (value
+    /// reference, value) on top of those already given; each given parameter is then set by
+    /// the instance in configuration mode.
+    pub fn resized(&self, sizes: &[(u32, u64)]) -> Result<Self, String> {
+        let Some(source) = &self.source else {
+            return Err(format!(
+                "{:?} (FMI {}) has no structural parameters",
+                self.model_name, self.fmi_version
+            ));
+        };
+        let mut all: Vec<(u32, u64)> = self
+            .structural
+            .iter()
+            .filter(|p| p.given)
+            .map(|p| (p.value_reference, p.value))
+            .collect();
+        for &(vr, x) in sizes {
+            all.retain(|(r, _)| *r != vr);
+            all.push((vr, x));
+        }
+        let md = crate::fmi3::model_description::parse_sized(&source.0, &source.1, &all)?;
+        md.validate(&source.1)?;
+        Ok(md)
+    }
+
+    /// The structural parameter `name`, if this is one.
+    pub fn structural_parameter(&self, name: &str) -> Option<&StructuralParameter> {
+        self.structural.iter().find(|p| p.name == name)
+    }
+
+    /// Why this description has no (usable) variable `name`: for messages.
+    pub fn no_variable(&self, name: &str) -> String {
+        let quoted = format!("{name:?} (");
+        match self.unsupported.iter().find(|u| u.starts_with(&quoted)) {
+            Some(u) => format!(
+                "{:?}: variable {u} is of a type this master does not read (of the FMI 3.0 \
+                 UInt64 variables only structural parameters are supported)",
+                self.model_name
+            ),
+            None => format!("{:?} has no variable {name:?}", self.model_name),
+        }
     }
 
     pub fn read(path: &Path) -> Result<Self, String> {

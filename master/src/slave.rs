@@ -184,12 +184,16 @@ pub enum Slot {
 }
 
 /// A loaded FMU: its unpacked files, description and shared library (shared by its instances).
+/// The description is the file's, or (FMI 3.0) flattened with the structural parameters the
+/// scenario gives ([`Fmu::resize`]).
 pub struct Fmu {
-    pub file: FmuFile,
+    pub file: Arc<FmuFile>,
     pub binding: Binding,
+    description: ModelDescription,
 }
 
 /// The shared library's function table, of the FMI version the description declares.
+#[derive(Clone)]
 pub enum Binding {
     Fmi2(Arc<Api>),
     Fmi3(Arc<crate::fmi3::Api>),
@@ -219,11 +223,33 @@ impl Fmu {
         } else {
             Binding::Fmi2(Arc::new(unsafe { Api::load(&binary)? }))
         };
-        Ok(Fmu { file, binding })
+        let description = file.description.clone();
+        Ok(Fmu {
+            file: Arc::new(file),
+            binding,
+            description,
+        })
+    }
+
+    /// The same unpacked FMU and loaded library, with the file's description (as described,
+    /// no structural parameter given): re-resolving a plan does not unpack again.
+    pub fn share(&self) -> Fmu {
+        Fmu {
+            file: self.file.clone(),
+            binding: self.binding.clone(),
+            description: self.file.description.clone(),
+        }
+    }
+
+    /// Gives FMI 3.0 structural parameters (value reference, value): the arrays they size
+    /// are flattened anew, and the instances set them in configuration mode.
+    pub fn resize(&mut self, sizes: &[(u32, u64)]) -> Result<(), String> {
+        self.description = self.description.resized(sizes)?;
+        Ok(())
     }
 
     pub fn md(&self) -> &ModelDescription {
-        &self.file.description
+        &self.description
     }
 }
 

@@ -37,6 +37,10 @@ crate::fmi2::function_table! {
     set_string: "fmi3SetString" => fn(I, Vr, usize, *const fmi3String, usize) -> S;
     get_int64: "fmi3GetInt64" => fn(I, Vr, usize, *mut i64, usize) -> S;
     set_int64: "fmi3SetInt64" => fn(I, Vr, usize, *const i64, usize) -> S;
+    get_uint64: "fmi3GetUInt64" => fn(I, Vr, usize, *mut u64, usize) -> S;
+    set_uint64: "fmi3SetUInt64" => fn(I, Vr, usize, *const u64, usize) -> S;
+    enter_configuration_mode: "fmi3EnterConfigurationMode" => fn(I) -> S;
+    exit_configuration_mode: "fmi3ExitConfigurationMode" => fn(I) -> S;
     instantiate_co_simulation: "fmi3InstantiateCoSimulation" => fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3Boolean, fmi3Boolean, Vr, usize, fmi3InstanceEnvironment, fmi3LogMessageCallback, fmi3IntermediateUpdateCallback) -> I;
     instantiate_model_exchange: "fmi3InstantiateModelExchange" => fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3InstanceEnvironment, fmi3LogMessageCallback) -> I;
     do_step: "fmi3DoStep" => fn(I, f64, f64, fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut f64) -> S;

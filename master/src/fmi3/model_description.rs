@@ -13,7 +13,8 @@
 //! scenario that names one gets "has no variable".
 
 use crate::model_description::{
-    DefaultExperiment, Interface, ModelDescription, ModelVariables, ScalarVariable, TypeAttrs,
+    ArrayVariable, DefaultExperiment, Extent, Interface, ModelDescription, ModelVariables,
+    ScalarVariable, StructuralParameter, TypeAttrs,
 };
 use serde::Deserialize;
 use std::collections::HashMap;
@@ -106,9 +107,9 @@ struct Attrs3 {
     #[serde(rename = "@declaredType")]
     declared_type: Option<String>,
     #[serde(rename = "@min")]
-    min: Option<f64>,
+    min_text: Option<String>,
     #[serde(rename = "@max")]
-    max: Option<f64>,
+    max_text: Option<String>,
     #[serde(rename = "@derivative")]
     derivative: Option<u32>,
     #[serde(rename = "Dimension", default)]
@@ -157,25 +158,79 @@ fn element_names(name: &str, extents: &[u64]) -> Vec<String> {
 }
 
 pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
+    parse_sized(xml, origin, &[])
+}
+
+/// As [`parse`], with the UInt64 structural parameters `sizes` (value reference, value) in place
+/// of their start values: the arrays they size are flattened with those. The element start
+/// values of an array so resized are unknown unless the description gives one for all (the FMU
+/// resets a resized array to its own defaults).
+pub fn parse_sized(
+    xml: &str,
+    origin: &str,
+    sizes: &[(u32, u64)],
+) -> Result<ModelDescription, String> {
     let md: Md3 = quick_xml::de::from_str(xml)
         .map_err(|e| format!("{origin}: invalid FMI 3.0 modelDescription.xml: {e}"))?;
     let vars = md
         .model_variables
         .ok_or_else(|| format!("{origin}: no <ModelVariables> element"))?;
-    // Sizes set by structural parameters: their start values (the master does not enter
-    // configuration mode, so the sizes stay as described).
-    let mut structural: HashMap<u32, u64> = HashMap::new();
+    // Sizes set by structural parameters: the given value, else the start value. Int32
+    // structural parameters (not FMI 3.0's kind for sizes) are read at their start.
+    let mut structural_params = Vec::new();
+    let mut dims: HashMap<u32, (String, u64, u64)> = HashMap::new();
     for v in &vars.list {
-        if let Var3::UInt64(a) | Var3::Int32(a) = v {
-            if a.causality == "structuralParameter" {
-                if let Some(s) = a
-                    .start
-                    .as_deref()
-                    .and_then(|s| s.trim().parse::<f64>().ok())
-                {
-                    structural.insert(a.value_reference, s as u64);
-                }
+        let (a, uint) = match v {
+            Var3::UInt64(a) => (a, true),
+            Var3::Int32(a) => (a, false),
+            _ => continue,
+        };
+        if a.causality != "structuralParameter" {
+            continue;
+        }
+        let at = format!("{origin}: structural parameter {:?}", a.name);
+        let whole = |what: &str, t: &str| -> Result<u64, String> {
+            t.trim()
+                .parse::<u64>()
+                .map_err(|_| format!("{at}: {what} {t:?} is not a whole number ≥ 0"))
+        };
+        let Some(start) = a.start.as_deref() else {
+            if uint {
+                return Err(format!("{at}: no start value"));
             }
+            continue;
+        };
+        let start = whole("start", start)?;
+        if !uint {
+            dims.insert(a.value_reference, (a.name.clone(), start, start));
+            continue;
+        }
+        let bound = |b: &Option<String>, what: &str| -> Result<Option<u64>, String> {
+            b.as_deref().map(|t| whole(what, t)).transpose()
+        };
+        let (min, max) = (bound(&a.min_text, "min")?, bound(&a.max_text, "max")?);
+        let given = sizes
+            .iter()
+            .find(|(r, _)| *r == a.value_reference)
+            .map(|s| s.1);
+        let value = given.unwrap_or(start);
+        dims.insert(a.value_reference, (a.name.clone(), start, value));
+        structural_params.push(StructuralParameter {
+            name: a.name.clone(),
+            value_reference: a.value_reference,
+            description: a.description.clone(),
+            start,
+            min,
+            max,
+            value,
+            given: given.is_some(),
+        });
+    }
+    for (vr, _) in sizes {
+        if !structural_params.iter().any(|p| p.value_reference == *vr) {
+            return Err(format!(
+                "{origin}: value reference {vr} is not a UInt64 structural parameter"
+            ));
         }
     }
     // A variable's unit is its own or its declared type's.
@@ -187,6 +242,7 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
         .filter_map(|t| Some((t.name, t.unit?)))
         .collect();
     let mut out = Vec::new();
+    let mut arrays = Vec::new();
     let mut unsupported = Vec::new();
     // (value reference, element) → 1-based index in `out`, for the derivative attributes.
     let mut index: HashMap<(u32, usize), usize> = HashMap::new();
@@ -220,7 +276,9 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
             Var3::String(a) => (3, a),
             Var3::Enumeration(a) => (4, a),
             Var3::UInt64(a) => {
-                unsupported.push(format!("{:?} (UInt64)", a.name));
+                if a.causality != "structuralParameter" {
+                    unsupported.push(format!("{:?} (UInt64)", a.name));
+                }
                 continue;
             }
             Var3::Other => {
@@ -229,22 +287,57 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
             }
         };
         let at = format!("{origin}: variable {:?}", a.name);
+        let number = |b: &Option<String>, what: &str| -> Result<Option<f64>, String> {
+            b.as_deref()
+                .map(|t| {
+                    t.trim()
+                        .parse::<f64>()
+                        .map_err(|_| format!("{at}: {what} {t:?} is not a number"))
+                })
+                .transpose()
+        };
+        let (min, max) = (number(&a.min_text, "min")?, number(&a.max_text, "max")?);
         let mut extents = Vec::new();
+        let mut declared = Vec::new();
+        // Sized as the description's start values say: its start values must fit.
+        let mut as_described = true;
         for d in &a.dimensions {
             let n = match (d.start, d.value_reference) {
-                (Some(n), None) => n,
-                (None, Some(vr)) => *structural.get(&vr).ok_or_else(|| {
-                    format!("{at}: <Dimension valueReference=\"{vr}\"> names no structural parameter with a start value")
-                })?,
-                _ => return Err(format!("{at}: a <Dimension> needs exactly one of start and valueReference")),
+                (Some(n), None) => {
+                    declared.push(Extent::Fixed(n));
+                    n
+                }
+                (None, Some(vr)) => {
+                    let (name, start, value) = dims.get(&vr).cloned().ok_or_else(|| {
+                        format!("{at}: <Dimension valueReference=\"{vr}\"> names no structural parameter with a start value")
+                    })?;
+                    as_described &= start == value;
+                    declared.push(Extent::Parameter(vr, name, value));
+                    value
+                }
+                _ => {
+                    return Err(format!(
+                        "{at}: a <Dimension> needs exactly one of start and valueReference"
+                    ))
+                }
             };
             extents.push(n);
         }
-        let total: u64 = extents.iter().product();
+        let total = extents
+            .iter()
+            .try_fold(1u64, |p, &n| p.checked_mul(n))
+            .unwrap_or(u64::MAX);
         if total > MAX_ELEMENTS {
             return Err(format!(
                 "{at}: {total} elements, more than this master flattens ({MAX_ELEMENTS})"
             ));
+        }
+        if !extents.is_empty() {
+            arrays.push(ArrayVariable {
+                name: a.name.clone(),
+                value_reference: a.value_reference,
+                extents: declared,
+            });
         }
         let starts: Vec<String> = if slot == 3 {
             a.string_start.iter().map(|s| s.value.clone()).collect()
@@ -258,6 +351,12 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
             vec![a.name.clone()]
         } else {
             element_names(&a.name, &extents)
+        };
+        let starts = if !as_described && starts.len() != 1 && starts.len() != names.len() {
+            // Resized: the FMU's own start values, which the description does not list.
+            Vec::new()
+        } else {
+            starts
         };
         if !starts.is_empty() && starts.len() != 1 && starts.len() != names.len() {
             return Err(format!(
@@ -279,8 +378,8 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
                         .as_ref()
                         .and_then(|d| type_units.get(d).cloned())
                 }),
-                min: a.min,
-                max: a.max,
+                min,
+                max,
                 derivative: None,
             };
             let value_reference = if extents.is_empty() {
@@ -363,6 +462,9 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
         default_experiment: md.default_experiment,
         model_variables: ModelVariables { variables: out },
         unsupported,
+        structural: structural_params,
+        arrays,
+        source: Some(std::sync::Arc::new((xml.to_string(), origin.to_string()))),
     })
 }
 
@@ -443,7 +545,9 @@ mod tests {
             .map(|v| v.name.as_str())
             .collect();
         assert_eq!(states, ["x[1]", "x[2]", "x[3]"]);
-        assert_eq!(md.unsupported.len(), 2, "n (UInt64) and u8");
+        assert_eq!(md.unsupported.len(), 1, "u8 (n is a structural parameter)");
+        assert_eq!(md.structural.len(), 1);
+        assert_eq!((md.structural[0].start, md.structural[0].value), (3, 3));
         assert_eq!(
             md.variable("label").unwrap().attrs().start.as_deref(),
             Some("hi")

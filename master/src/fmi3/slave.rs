@@ -34,10 +34,28 @@ pub struct Slave3 {
     elements: HashMap<u32, Element>,
     /// Array value reference → its element count.
     lengths: HashMap<u32, usize>,
-    /// Array value reference → the values last written (start values at first).
-    written: HashMap<u32, Vec<f64>>,
+    /// Settable array's value reference → the values last written (start values at first).
+    written: HashMap<u32, Written>,
+    /// Arrays with elements written before initialisation whose other elements' values are
+    /// not known (an array resized by a structural parameter: the FMU's defaults): written
+    /// whole at fmi3EnterInitializationMode, once they can be read.
+    deferred: Vec<u32>,
+    /// In the Instantiated state (before fmi3EnterInitializationMode): nothing can be read.
+    instantiated: bool,
+    /// Array value reference → its name, for messages.
+    array_names: HashMap<u32, String>,
     /// Real input → its derivative variable `der(u)`, when every Real input has one.
     slope_refs: HashMap<u32, u32>,
+}
+
+/// What the master knows of an array's values: FMI 3.0 writes arrays whole, so setting one
+/// element sends the others as last written.
+struct Written {
+    ty: Type,
+    values: Vec<f64>,
+    /// Whether each value is known (a start value or written): an array resized by a
+    /// structural parameter starts with the FMU's defaults, read before they are sent back.
+    known: Vec<bool>,
 }
 
 // FMI 3.0: an instance may be used from any thread, one call at a time.
@@ -85,7 +103,7 @@ impl Slave3 {
         };
         let mut elements = HashMap::new();
         let mut lengths: HashMap<u32, usize> = HashMap::new();
-        let mut written: HashMap<u32, Vec<f64>> = HashMap::new();
+        let mut written: HashMap<u32, Written> = HashMap::new();
         for v in &md.model_variables.variables {
             if let Some((array, index)) = v.element {
                 elements.insert(v.value_reference, Element { array, index });
@@ -95,15 +113,25 @@ impl Slave3 {
                     .attrs()
                     .start
                     .as_deref()
-                    .and_then(|s| start_number(v.ty(), s))
-                    .unwrap_or(0.0);
-                let w = written.entry(array).or_default();
-                if w.len() <= index {
-                    w.resize(index + 1, 0.0);
+                    .and_then(|s| start_number(v.ty(), s));
+                let w = written.entry(array).or_insert_with(|| Written {
+                    ty: v.ty(),
+                    values: Vec::new(),
+                    known: Vec::new(),
+                });
+                if w.values.len() <= index {
+                    w.values.resize(index + 1, 0.0);
+                    w.known.resize(index + 1, false);
                 }
-                w[index] = start;
+                w.values[index] = start.unwrap_or(0.0);
+                w.known[index] = start.is_some();
             }
         }
+        let array_names = md
+            .arrays
+            .iter()
+            .map(|a| (a.value_reference, a.name.clone()))
+            .collect();
         let vars = &md.model_variables.variables;
         let interpolates = md
             .co_simulation
@@ -131,6 +159,9 @@ impl Slave3 {
             elements,
             lengths,
             written,
+            deferred: Vec::new(),
+            instantiated: true,
+            array_names,
             slope_refs,
         };
         if c.is_null() {
@@ -139,7 +170,46 @@ impl Slave3 {
                 slave.last_message()
             ));
         }
+        slave.configure(md)?;
         Ok(slave)
+    }
+
+    /// The structural parameters the scenario gives, set in configuration mode (entered
+    /// from and left back to the Instantiated state), before any other start value.
+    fn configure(&self, md: &ModelDescription) -> Result<(), String> {
+        let given: Vec<_> = md.structural.iter().filter(|p| p.given).collect();
+        let Some(first) = given.first() else {
+            return Ok(());
+        };
+        let api = &self.api;
+        let (Some(enter), Some(set), Some(exit)) = (
+            api.enter_configuration_mode,
+            api.set_uint64,
+            api.exit_configuration_mode,
+        ) else {
+            return Err(format!(
+                "{}: structural parameter {} is given, but the FMU does not export \
+                 fmi3EnterConfigurationMode, fmi3SetUInt64 and fmi3ExitConfigurationMode",
+                self.name, first.name
+            ));
+        };
+        // SAFETY: a live instance; one reference and one value per call.
+        let s = unsafe { enter(self.c) };
+        self.check("fmi3EnterConfigurationMode", s)?;
+        for p in given {
+            let s = unsafe { set(self.c, &p.value_reference, 1, &p.value, 1) };
+            self.check_lazy(
+                || {
+                    format!(
+                        "fmi3SetUInt64 of structural parameter {} = {} (configuration mode)",
+                        p.name, p.value
+                    )
+                },
+                s,
+            )?;
+        }
+        let s = unsafe { exit(self.c) };
+        self.check("fmi3ExitConfigurationMode", s)
     }
 
     fn last_message(&self) -> String {
@@ -184,7 +254,146 @@ impl Slave3 {
 
     pub fn enter_initialization(&mut self) -> Result<(), String> {
         let s = unsafe { (self.api.enter_initialization_mode)(self.c, 0, 0.0, self.start, 0, 0.0) };
-        self.check("fmi3EnterInitializationMode", s)
+        self.check("fmi3EnterInitializationMode", s)?;
+        self.instantiated = false;
+        // Arrays partly given before initialisation: their other elements read, all written.
+        for array in std::mem::take(&mut self.deferred) {
+            self.fill(array)?;
+            let w = &self.written[&array];
+            let (ty, flat) = (w.ty, w.values.clone());
+            let s = self.write_raw(ty, &[array], &flat);
+            self.check_lazy(
+                || format!("setting the start values of {}", self.array_name(array)),
+                s,
+            )?;
+        }
+        Ok(())
+    }
+
+    fn array_name(&self, array: u32) -> String {
+        self.array_names
+            .get(&array)
+            .cloned()
+            .unwrap_or_else(|| format!("array {array}"))
+    }
+
+    /// Reads the elements of `array` the master does not know (the FMU's defaults).
+    fn fill(&mut self, array: u32) -> Result<(), String> {
+        let w = &self.written[&array];
+        if w.known.iter().all(|&k| k) {
+            return Ok(());
+        }
+        let (ty, n) = (w.ty, w.values.len());
+        let (s, read) = self.read_raw(ty, &[array], n)?;
+        self.check_lazy(
+            || {
+                format!(
+                    "reading {} (its elements not given) to write some of its elements",
+                    self.array_name(array)
+                )
+            },
+            s,
+        )?;
+        let w = self.written.get_mut(&array).expect("array");
+        for (k, x) in read.into_iter().enumerate() {
+            if !w.known[k] {
+                w.values[k] = x;
+                w.known[k] = true;
+            }
+        }
+        Ok(())
+    }
+
+    /// Reads `total` values of type `ty` of the FMU references `refs`, as f64.
+    fn read_raw(
+        &self,
+        ty: Type,
+        refs: &[u32],
+        total: usize,
+    ) -> Result<(fmi3Status, Vec<f64>), String> {
+        let mut all = vec![0.0; total];
+        // SAFETY: `total` values for `refs` (whole arrays), buffers of that length.
+        let s = unsafe {
+            match ty {
+                Type::Real => (self.api.get_float64)(
+                    self.c,
+                    refs.as_ptr(),
+                    refs.len(),
+                    all.as_mut_ptr(),
+                    total,
+                ),
+                Type::Integer => {
+                    let mut x = vec![0i32; total];
+                    let s = (self.api.get_int32)(
+                        self.c,
+                        refs.as_ptr(),
+                        refs.len(),
+                        x.as_mut_ptr(),
+                        total,
+                    );
+                    all.iter_mut().zip(x).for_each(|(a, b)| *a = b as f64);
+                    s
+                }
+                Type::Boolean => {
+                    let mut x = vec![0u8; total];
+                    let s = (self.api.get_boolean)(
+                        self.c,
+                        refs.as_ptr(),
+                        refs.len(),
+                        x.as_mut_ptr(),
+                        total,
+                    );
+                    all.iter_mut()
+                        .zip(x)
+                        .for_each(|(a, b)| *a = (b != 0) as i32 as f64);
+                    s
+                }
+                Type::Enumeration => {
+                    let f = self.api.get_int64.ok_or_else(|| {
+                        format!(
+                            "{}: the FMU exports no fmi3GetInt64 for its Enumeration",
+                            self.name
+                        )
+                    })?;
+                    let mut x = vec![0i64; total];
+                    let s = f(self.c, refs.as_ptr(), refs.len(), x.as_mut_ptr(), total);
+                    all.iter_mut().zip(x).for_each(|(a, b)| *a = b as f64);
+                    s
+                }
+                Type::String => {
+                    return Err(format!("{}: String values are not numbers", self.name))
+                }
+            }
+        };
+        Ok((s, all))
+    }
+
+    /// Writes values of type `ty` (carried as f64) to the FMU references `refs`.
+    fn write_raw(&self, ty: Type, refs: &[u32], v: &[f64]) -> fmi3Status {
+        // SAFETY: as many values as the references take (whole arrays).
+        unsafe {
+            match ty {
+                Type::Real => {
+                    (self.api.set_float64)(self.c, refs.as_ptr(), refs.len(), v.as_ptr(), v.len())
+                }
+                Type::Integer => {
+                    let v: Vec<i32> = v.iter().map(|&x| x as i32).collect();
+                    (self.api.set_int32)(self.c, refs.as_ptr(), refs.len(), v.as_ptr(), v.len())
+                }
+                Type::Boolean => {
+                    let v: Vec<u8> = v.iter().map(|&x| (x != 0.0) as u8).collect();
+                    (self.api.set_boolean)(self.c, refs.as_ptr(), refs.len(), v.as_ptr(), v.len())
+                }
+                Type::Enumeration => {
+                    let v: Vec<i64> = v.iter().map(|&x| x as i64).collect();
+                    match self.api.set_int64 {
+                        Some(f) => f(self.c, refs.as_ptr(), refs.len(), v.as_ptr(), v.len()),
+                        None => FMI3_ERROR,
+                    }
+                }
+                Type::String => FMI3_ERROR,
+            }
+        }
     }
 
     pub fn set_start(&mut self, v: &ScalarVariable, x: f64) -> Result<(), String> {
@@ -233,42 +442,65 @@ impl Slave3 {
         self.check("fmi3GetFloat64", s)
     }
 
-    /// Writes master references of one type through `call`, whole arrays at a time.
+    /// Writes master references of type `ty`, whole arrays at a time.
     fn set_typed(
         &mut self,
+        ty: Type,
         vrs: &[u32],
         values: &[f64],
-        call: impl Fn(&Self, &[u32], &[f64]) -> fmi3Status,
         function: impl Fn() -> String,
     ) -> Result<(), String> {
         if self.elements.is_empty() {
-            let s = call(self, vrs, values);
+            let s = self.write_raw(ty, vrs, values);
             return self.check_lazy(function, s);
         }
         let mut refs: Vec<u32> = Vec::new();
         for (vr, &x) in vrs.iter().zip(values) {
-            let (array, index) = match self.elements.get(vr) {
-                Some(e) => (e.array, e.index),
-                None => (*vr, usize::MAX),
+            let array = match self.elements.get(vr) {
+                Some(e) => {
+                    let w = self.written.get_mut(&e.array).expect("array");
+                    w.values[e.index] = x;
+                    w.known[e.index] = true;
+                    e.array
+                }
+                None => *vr,
             };
-            if index != usize::MAX {
-                self.written.get_mut(&array).expect("array")[index] = x;
-            }
             if !refs.contains(&array) {
                 refs.push(array);
             }
         }
+        let mut send = Vec::with_capacity(refs.len());
+        for r in refs {
+            let complete = self
+                .written
+                .get(&r)
+                .is_none_or(|w| w.known.iter().all(|&k| k));
+            if complete {
+                send.push(r);
+            } else if self.instantiated {
+                // Nothing can be read yet: written whole on entering initialisation.
+                if !self.deferred.contains(&r) {
+                    self.deferred.push(r);
+                }
+            } else {
+                self.fill(r)?;
+                send.push(r);
+            }
+        }
         let mut flat = Vec::new();
-        for r in &refs {
+        for r in &send {
             match self.written.get(r) {
-                Some(w) => flat.extend_from_slice(w),
+                Some(w) => flat.extend_from_slice(&w.values),
                 None => {
                     let k = vrs.iter().position(|v| v == r).expect("scalar");
                     flat.push(values[k]);
                 }
             }
         }
-        let s = call(self, &refs, &flat);
+        if send.is_empty() {
+            return Ok(());
+        }
+        let s = self.write_raw(ty, &send, &flat);
         self.check_lazy(function, s)
     }
 }
@@ -322,64 +554,15 @@ impl Unit for Slave3 {
                 values.len()
             ));
         }
-        self.set_typed(
-            vrs,
-            values,
-            |me, r, v| unsafe {
-                (me.api.set_float64)(me.c, r.as_ptr(), r.len(), v.as_ptr(), v.len())
-            },
-            || "fmi3SetFloat64".into(),
-        )
+        self.set_typed(Type::Real, vrs, values, || "fmi3SetFloat64".into())
     }
 
     fn get_discrete(&mut self, ty: Type, vr: u32) -> Result<f64, String> {
+        if matches!(ty, Type::Real | Type::String) {
+            return Err(format!("{}: {ty:?} {vr} is not discrete", self.name));
+        }
         let (refs, total, at) = self.resolve(&[vr]);
-        let mut all = vec![0.0; total];
-        let s = unsafe {
-            match ty {
-                Type::Integer => {
-                    let mut x = vec![0i32; total];
-                    let s = (self.api.get_int32)(
-                        self.c,
-                        refs.as_ptr(),
-                        refs.len(),
-                        x.as_mut_ptr(),
-                        total,
-                    );
-                    all.iter_mut().zip(x).for_each(|(a, b)| *a = b as f64);
-                    s
-                }
-                Type::Boolean => {
-                    let mut x = vec![0u8; total];
-                    let s = (self.api.get_boolean)(
-                        self.c,
-                        refs.as_ptr(),
-                        refs.len(),
-                        x.as_mut_ptr(),
-                        total,
-                    );
-                    all.iter_mut()
-                        .zip(x)
-                        .for_each(|(a, b)| *a = (b != 0) as i32 as f64);
-                    s
-                }
-                Type::Enumeration => {
-                    let f = self.api.get_int64.ok_or_else(|| {
-                        format!(
-                            "{}: the FMU exports no fmi3GetInt64 for its Enumeration",
-                            self.name
-                        )
-                    })?;
-                    let mut x = vec![0i64; total];
-                    let s = f(self.c, refs.as_ptr(), refs.len(), x.as_mut_ptr(), total);
-                    all.iter_mut().zip(x).for_each(|(a, b)| *a = b as f64);
-                    s
-                }
-                Type::Real | Type::String => {
-                    return Err(format!("{}: {ty:?} {vr} is not discrete", self.name))
-                }
-            }
-        };
+        let (s, all) = self.read_raw(ty, &refs, total)?;
         self.check_lazy(|| format!("reading {ty:?} {vr}"), s)?;
         Ok(all[at[0]])
     }
@@ -430,33 +613,13 @@ impl Unit for Slave3 {
     }
 
     fn set_discrete(&mut self, ty: Type, vr: u32, x: f64) -> Result<(), String> {
-        let name = self.name.clone();
-        let enum_setter = self.api.set_int64;
-        let call = move |me: &Self, r: &[u32], v: &[f64]| unsafe {
-            match ty {
-                Type::Integer => {
-                    let v: Vec<i32> = v.iter().map(|&x| x as i32).collect();
-                    (me.api.set_int32)(me.c, r.as_ptr(), r.len(), v.as_ptr(), v.len())
-                }
-                Type::Boolean => {
-                    let v: Vec<u8> = v.iter().map(|&x| (x != 0.0) as u8).collect();
-                    (me.api.set_boolean)(me.c, r.as_ptr(), r.len(), v.as_ptr(), v.len())
-                }
-                _ => {
-                    let v: Vec<i64> = v.iter().map(|&x| x as i64).collect();
-                    match enum_setter {
-                        Some(f) => f(me.c, r.as_ptr(), r.len(), v.as_ptr(), v.len()),
-                        None => FMI3_ERROR,
-                    }
-                }
-            }
-        };
         match ty {
-            Type::Real | Type::String => Err(format!("{name}: {ty:?} {vr} is not discrete")),
-            Type::Enumeration if enum_setter.is_none() => Err(format!(
-                "{name}: the FMU exports no fmi3SetInt64 for its Enumeration"
+            Type::Real | Type::String => Err(format!("{}: {ty:?} {vr} is not discrete", self.name)),
+            Type::Enumeration if self.api.set_int64.is_none() => Err(format!(
+                "{}: the FMU exports no fmi3SetInt64 for its Enumeration",
+                self.name
             )),
-            _ => self.set_typed(&[vr], &[x], call, || format!("setting {ty:?} {vr} = {x}")),
+            _ => self.set_typed(ty, &[vr], &[x], || format!("setting {ty:?} {vr} = {x}")),
         }
     }
 

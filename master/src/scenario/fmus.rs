@@ -1,8 +1,9 @@
 //! `[fmus.<name>]`: the instances, each FMU opened and its start values checked against its
 //! model description.
 
-use super::{clean, Ctx, Instance};
-use crate::model_description::{ScalarVariable, Type};
+use super::{clean, Ctx, Instance, StructuralSet};
+use crate::fmi3::model_description::MAX_ELEMENTS;
+use crate::model_description::{Extent, ScalarVariable, StructuralParameter, Type};
 use crate::slave::Fmu;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -15,7 +16,16 @@ struct FmuEntry {
     start: toml::Table,
 }
 
-pub(super) fn resolve(ctx: &Ctx, fmus: &toml::Table, base: &Path) -> Result<Vec<Instance>, String> {
+/// Resolves the instances. `reuse`: FMUs already opened, by instance name (a plan resolved
+/// again, [`super::Plan::resized`]); `sizes`: structural parameters given on top of the
+/// scenario's (`--set`, a sweep point), checked by [`super::Plan::structural_set`].
+pub(super) fn resolve(
+    ctx: &Ctx,
+    fmus: &toml::Table,
+    base: &Path,
+    reuse: &[(String, Fmu)],
+    sizes: &[StructuralSet],
+) -> Result<Vec<Instance>, String> {
     let mut instances = Vec::new();
     for (name, value) in fmus {
         let at = format!("fmus.{name}");
@@ -31,29 +41,97 @@ pub(super) fn resolve(ctx: &Ctx, fmus: &toml::Table, base: &Path) -> Result<Vec<
             .try_into()
             .map_err(|e| ctx.err(&at, format!("[fmus.{name}]: {e}")))?;
         let fmu_path = clean(&base.join(&entry.path));
-        let fmu = Fmu::open(&fmu_path)
-            .map_err(|e| ctx.err(&format!("{at}.path"), format!("fmus.{name}: {e}")))?;
+        let reused = reuse
+            .iter()
+            .find(|(n, f)| n == name && f.file.path == fmu_path)
+            .map(|(_, f)| f.share());
+        let mut fmu = match reused {
+            Some(f) => f,
+            None => Fmu::open(&fmu_path)
+                .map_err(|e| ctx.err(&format!("{at}.path"), format!("fmus.{name}: {e}")))?,
+        };
+        // FMI 3.0 structural parameters first: they size the arrays the other start values
+        // (and the connections, the recording) name.
+        let mut given: Vec<(u32, u64)> = Vec::new();
+        for (var, val) in &entry.start {
+            let Some(p) = fmu.md().structural_parameter(var) else {
+                continue;
+            };
+            let key = format!("{at}.start.{var}");
+            let x = match val {
+                toml::Value::Integer(x) => *x as f64,
+                other => {
+                    return Err(ctx.err(
+                        &key,
+                        format!(
+                            "fmus.{name}.start.{var}: a structural parameter takes a whole number, not {other}"
+                        ),
+                    ))
+                }
+            };
+            let x = structural_value(p, x)
+                .map_err(|e| ctx.err(&key, format!("fmus.{name}.start.{var}: {e}")))?;
+            given.push((p.value_reference, x));
+        }
+        for s in sizes.iter().filter(|s| s.instance == *name) {
+            let p = fmu
+                .md()
+                .structural_parameter(&s.parameter)
+                .ok_or_else(|| format!("{name}.{}: not a structural parameter", s.parameter))?;
+            given.retain(|(r, _)| *r != p.value_reference);
+            given.push((p.value_reference, s.value));
+        }
+        if !given.is_empty() {
+            fmu.resize(&given)
+                .map_err(|e| ctx.err(&at, format!("fmus.{name}: {e}")))?;
+        }
         let mut starts = Vec::new();
         let mut text_starts = Vec::new();
         for (var, val) in &entry.start {
+            if fmu.md().structural_parameter(var).is_some() {
+                continue;
+            }
             let key = format!("{at}.start.{var}");
+            // A whole array: `k = [1.0, 2.0, 3.0]`, as many values as it has elements.
+            if let (toml::Value::Array(list), Some(a)) =
+                (val, fmu.md().arrays.iter().find(|a| a.name == *var))
+            {
+                let elements: Vec<&ScalarVariable> = fmu
+                    .md()
+                    .model_variables
+                    .variables
+                    .iter()
+                    .filter(|v| v.element.is_some_and(|e| e.0 == a.value_reference))
+                    .collect();
+                if list.len() != elements.len() {
+                    return Err(ctx.err(
+                        &key,
+                        format!(
+                            "fmus.{name}.start.{var}: {} values for the {} elements of {}{}",
+                            list.len(),
+                            elements.len(),
+                            a.symbolic(),
+                            sizes_text(a)
+                        ),
+                    ));
+                }
+                for (v, x) in elements.into_iter().zip(list) {
+                    settable(ctx, &key, name, v)?;
+                    let x = start_value(v, x)
+                        .and_then(|x| within_bounds(v, x).map(|_| x))
+                        .map_err(|e| ctx.err(&key, format!("fmus.{name}.start.{}: {e}", v.name)))?;
+                    starts.push((v.clone(), x));
+                }
+                continue;
+            }
             let v = fmu.md().variable(var).ok_or_else(|| {
                 ctx.err(
                     &key,
-                    format!(
-                        "fmus.{name}.start: {:?} has no variable {var:?}",
-                        fmu.md().model_name
-                    ),
+                    format!("fmus.{name}.start: {}", fmu.md().no_variable(var)),
                 )
             })?;
-            if !matches!(v.causality.as_str(), "parameter" | "input")
-                && !matches!(v.initial.as_deref(), Some("exact") | Some("approx"))
-            {
-                return Err(ctx.err(
-                    &key,
-                    format!("{name}.{var} ({}) has no settable start value", v.causality),
-                ));
-            }
+
+            settable(ctx, &key, name, v)?;
             if v.ty() == Type::String {
                 let text = match val {
                     toml::Value::String(t) if !t.contains('\0') => t.clone(),
@@ -90,6 +168,65 @@ pub(super) fn resolve(ctx: &Ctx, fmus: &toml::Table, base: &Path) -> Result<Vec<
     }
 
     Ok(instances)
+}
+
+/// A structural parameter's value given as `x` (TOML, `--set`, a sweep point): a whole number
+/// within the parameter's declared range and the master's array limit.
+pub(super) fn structural_value(p: &StructuralParameter, x: f64) -> Result<u64, String> {
+    if !x.is_finite() || x.fract() != 0.0 {
+        return Err(format!(
+            "{x} is not a whole number (structural parameter {:?} sizes arrays)",
+            p.name
+        ));
+    }
+    if x < 0.0 {
+        return Err(format!(
+            "{x} is negative (structural parameter {:?} is a UInt64)",
+            p.name
+        ));
+    }
+    let lo = p.min.unwrap_or(0);
+    let hi = p.max.unwrap_or(MAX_ELEMENTS).min(MAX_ELEMENTS);
+    if x < lo as f64 || x > hi as f64 {
+        return Err(format!(
+            "{x} is outside the declared range [{lo}, {}] of structural parameter {:?}",
+            p.max.map_or("∞".to_string(), |m| m.to_string()),
+            p.name
+        ));
+    }
+    Ok(x as u64)
+}
+
+/// `" (n = 8)"`: the structural parameters an array is sized by, for messages.
+fn sizes_text(a: &crate::model_description::ArrayVariable) -> String {
+    let list: Vec<String> = a
+        .extents
+        .iter()
+        .filter_map(|e| match e {
+            Extent::Parameter(_, name, n) => Some(format!("{name} = {n}")),
+            Extent::Fixed(_) => None,
+        })
+        .collect();
+    if list.is_empty() {
+        String::new()
+    } else {
+        format!(" ({})", list.join(", "))
+    }
+}
+
+fn settable(ctx: &Ctx, key: &str, name: &str, v: &ScalarVariable) -> Result<(), String> {
+    if !matches!(v.causality.as_str(), "parameter" | "input")
+        && !matches!(v.initial.as_deref(), Some("exact") | Some("approx"))
+    {
+        return Err(ctx.err(
+            key,
+            format!(
+                "{name}.{} ({}) has no settable start value",
+                v.name, v.causality
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// A start value inside the variable's declared [min, max].

@@ -61,6 +61,15 @@ pub struct Override {
     pub text: Option<String>,
 }
 
+/// An FMI 3.0 structural parameter given a value on top of the scenario's (`--set`, a sweep
+/// point): the plan is resolved again with it ([`Plan::resized`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StructuralSet {
+    pub instance: String,
+    pub parameter: String,
+    pub value: u64,
+}
+
 pub struct Plan {
     pub source: PathBuf,
     pub description: String,
@@ -74,6 +83,12 @@ pub struct Plan {
     pub recorded: Vec<Recorded>,
     pub output_file: PathBuf,
     pub every: usize,
+    /// What the plan was resolved from, to resolve it again with other structural parameters.
+    text: String,
+    base: PathBuf,
+    cite: bool,
+    /// The structural parameters given on top of the scenario's.
+    pub sizes: Vec<StructuralSet>,
 }
 
 impl Plan {
@@ -88,9 +103,110 @@ impl Plan {
         }
     }
 
+    /// The plan with FMI 3.0 structural parameters `sizes` on top of those given so far: every
+    /// array they size, and with it the connections, recorded columns and start values that
+    /// name its elements, resolved again (the FMUs are not unpacked again). Taken before the
+    /// other overrides, which may name elements that exist only at the new size.
+    pub fn resized(&self, sizes: &[StructuralSet]) -> Result<Plan, String> {
+        let mut all = self.sizes.clone();
+        for s in sizes {
+            all.retain(|o| (&o.instance, &o.parameter) != (&s.instance, &s.parameter));
+            all.push(s.clone());
+        }
+        let reuse: Vec<(String, Fmu)> = self
+            .instances
+            .iter()
+            .map(|i| (i.name.clone(), i.fmu.share()))
+            .collect();
+        let mut plan = resolve_text(
+            &self.text,
+            &self.source,
+            &self.base,
+            self.cite,
+            &reuse,
+            &all,
+        )?;
+        plan.sim = self.sim;
+        Ok(plan)
+    }
+
+    /// `instance.parameter = value` for an FMI 3.0 structural parameter: `None` when `name` is
+    /// not one, else the checked value (a whole number in the parameter's range).
+    pub fn structural_set(&self, name: &str, value: f64) -> Result<Option<StructuralSet>, String> {
+        let Some((inst, var)) = name.split_once('.') else {
+            return Ok(None);
+        };
+        let Some(i) = self.instances.iter().find(|x| x.name == inst) else {
+            return Ok(None);
+        };
+        let Some(p) = i.fmu.md().structural_parameter(var) else {
+            return Ok(None);
+        };
+        let value = fmus::structural_value(p, value).map_err(|e| format!("{name}: {e}"))?;
+        Ok(Some(StructuralSet {
+            instance: inst.to_string(),
+            parameter: var.to_string(),
+            value,
+        }))
+    }
+
+    /// `--set` arguments: structural parameters first (the plan resized with them), then the
+    /// start values, resolved against the resized plan. Errors name the argument.
+    pub fn with_cli_sets(self, kvs: &[String]) -> Result<(Plan, Vec<Override>), String> {
+        let mut sizes = Vec::new();
+        let mut rest = Vec::new();
+        for kv in kvs {
+            let (k, v) = kv
+                .split_once('=')
+                .ok_or_else(|| format!("--set {kv}: expected instance.variable=value"))?;
+            if !self.is_structural(k.trim()) {
+                rest.push(kv);
+                continue;
+            }
+            let x: f64 = v
+                .trim()
+                .parse()
+                .map_err(|_| format!("--set {kv}: {v:?} is not a number"))?;
+            let s = self
+                .structural_set(k.trim(), x)
+                .map_err(|e| format!("--set {kv}: {e}"))?;
+            sizes.extend(s);
+        }
+        let plan = if sizes.is_empty() {
+            self
+        } else {
+            self.resized(&sizes)?
+        };
+        let overrides = rest
+            .iter()
+            .map(|kv| plan.parse_set(kv))
+            .collect::<Result<Vec<_>, String>>()?;
+        Ok((plan, overrides))
+    }
+
+    /// Whether `instance.variable` names an FMI 3.0 structural parameter.
+    pub fn is_structural(&self, name: &str) -> bool {
+        matches!(self.structural_set_lookup(name), Some(_))
+    }
+
+    fn structural_set_lookup(
+        &self,
+        name: &str,
+    ) -> Option<(usize, &crate::model_description::StructuralParameter)> {
+        let (inst, var) = name.split_once('.')?;
+        let i = self.instances.iter().position(|x| x.name == inst)?;
+        Some((i, self.instances[i].fmu.md().structural_parameter(var)?))
+    }
+
     /// Resolves `instance.variable = value` as a start-value override, checked like the
     /// scenario's own `[fmus.<name>.start]` entries.
     pub fn override_start(&self, name: &str, value: f64) -> Result<Override, String> {
+        if self.is_structural(name) {
+            return Err(format!(
+                "{name} is a structural parameter: it sizes arrays, so the plan is resolved \
+                 again with it (Plan::resized), not set as a start value"
+            ));
+        }
         let (instance, v) = self.settable(name)?;
         if v.ty() == Type::String {
             return Err(format!(
@@ -167,7 +283,7 @@ impl Plan {
         let md = self.instances[instance].fmu.md();
         let v = md
             .variable(var)
-            .ok_or_else(|| format!("{name}: {:?} has no variable {var:?}", md.model_name))?;
+            .ok_or_else(|| format!("{name}: {}", md.no_variable(var)))?;
         if !matches!(v.causality.as_str(), "parameter" | "input")
             && !matches!(v.initial.as_deref(), Some("exact") | Some("approx"))
         {
@@ -267,6 +383,17 @@ pub fn load(path: &Path) -> Result<Plan, String> {
 /// [`crate::ssp`]): `path` names it in messages (with the text's lines if `cite_lines`) and
 /// gives the default output name; relative paths are relative to `base`.
 pub fn load_from(text: &str, path: &Path, base: &Path, cite_lines: bool) -> Result<Plan, String> {
+    resolve_text(text, path, base, cite_lines, &[], &[])
+}
+
+fn resolve_text(
+    text: &str,
+    path: &Path,
+    base: &Path,
+    cite_lines: bool,
+    reuse: &[(String, Fmu)],
+    sizes: &[StructuralSet],
+) -> Result<Plan, String> {
     let file: File = toml::from_str(text).map_err(|e| format!("{}: {e}", path.display()))?;
     let ctx = Ctx {
         path,
@@ -274,7 +401,7 @@ pub fn load_from(text: &str, path: &Path, base: &Path, cite_lines: bool) -> Resu
         cite: cite_lines,
     };
     let sim = simulation::resolve(&ctx, &file.simulation)?;
-    let instances = fmus::resolve(&ctx, &file.fmus, base)?;
+    let instances = fmus::resolve(&ctx, &file.fmus, base, reuse, sizes)?;
     let connections =
         connections::resolve_all(&ctx, &instances, &file.connections, &file.connection_tables)?;
     let mut driven = Driven::new(&connections);
@@ -329,6 +456,10 @@ pub fn load_from(text: &str, path: &Path, base: &Path, cite_lines: bool) -> Resu
         recorded,
         output_file,
         every,
+        text: text.to_string(),
+        base: base.to_path_buf(),
+        cite: cite_lines,
+        sizes: sizes.to_vec(),
     })
 }
 
@@ -397,10 +528,7 @@ fn resolve(
     let v = vars.iter().position(|v| v.name == var).ok_or_else(|| {
         ctx.err(
             near,
-            format!(
-                "{full}: {:?} has no variable {var:?}",
-                instances[i].fmu.md().model_name
-            ),
+            format!("{full}: {}", instances[i].fmu.md().no_variable(var)),
         )
     })?;
     Ok((i, v))
