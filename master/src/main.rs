@@ -188,7 +188,10 @@ fn run_scenario(args: RunArgs) -> Result<(), Failure> {
         step,
     } = args;
     // A scenario TOML, or an SSP package (.ssp, .ssd) by its extension.
-    let mut plan = drillcosim::ssp::load_scenario(&scenario, step).map_err(Failure::Input)?;
+    // `--set` values for FMI 3.0 structural parameters size the arrays the scenario names.
+    let sizes = drillcosim::scenario::SizeArg::from_cli(&set);
+    let mut plan =
+        drillcosim::ssp::load_scenario_sized(&scenario, step, &sizes).map_err(Failure::Input)?;
     if let Some(x) = stop {
         plan.sim.stop = x;
     }
@@ -196,7 +199,6 @@ fn run_scenario(args: RunArgs) -> Result<(), Failure> {
         plan.sim.step = x;
     }
     plan.sim.check_grid("--").map_err(Failure::Input)?;
-    // Structural parameters first: they resize the plan the other values are resolved in.
     let (plan, overrides) = plan.with_cli_sets(&set).map_err(Failure::Input)?;
     let out = out.unwrap_or_else(|| plan.output_file.clone());
     let steps = plan.steps();

@@ -256,7 +256,8 @@ impl Fmu {
 /// An FMI 2.0 or FMI 3.0 Co-Simulation instance, as the FMU's description declares.
 pub enum AnySlave {
     Fmi2(Slave),
-    Fmi3(crate::fmi3::slave::Slave3),
+    /// Boxed: it carries its array tables.
+    Fmi3(Box<crate::fmi3::slave::Slave3>),
 }
 
 macro_rules! both {
@@ -272,12 +273,14 @@ impl AnySlave {
     pub fn instantiate(fmu: &Fmu, name: &str) -> Result<AnySlave, String> {
         Ok(match &fmu.binding {
             Binding::Fmi2(api) => AnySlave::Fmi2(Slave::instantiate(fmu, api, name)?),
-            Binding::Fmi3(api) => AnySlave::Fmi3(crate::fmi3::slave::Slave3::instantiate(
-                api,
-                fmu.md(),
-                &fmu.file.resource_uri(),
-                name,
-            )?),
+            Binding::Fmi3(api) => {
+                AnySlave::Fmi3(Box::new(crate::fmi3::slave::Slave3::instantiate(
+                    api,
+                    fmu.md(),
+                    &fmu.file.resource_uri(),
+                    name,
+                )?))
+            }
         })
     }
     pub fn setup(&mut self, start: f64) -> Result<(), String> {

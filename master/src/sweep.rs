@@ -220,8 +220,29 @@ pub fn run_sweep(
             );
         }
     }
-    // Check the parameter and the ensemble variables once, before any run.
-    plan.override_start(parameter, values.first().copied().unwrap_or(0.0))?;
+    // Check the parameter and the ensemble variables once, before any run. A structural
+    // parameter (FMI 3.0) sizes arrays: each point runs its own plan, resolved with its value.
+    let structural = plan.is_structural(parameter);
+    if structural {
+        if continuation != Continuation::None {
+            return Err(format!(
+                "{parameter} is a structural parameter: every point has its own array sizes, so \
+                 a continuation (each point from the previous one's end state) cannot run over \
+                 it; sweep it without continuation"
+            ));
+        }
+        if timing.is_some() {
+            return Err(format!(
+                "{parameter} is a structural parameter, not an angular frequency: per-period \
+                 timing does not apply"
+            ));
+        }
+        for &v in values {
+            plan.structural_set(parameter, v)?;
+        }
+    } else {
+        plan.override_start(parameter, values.first().copied().unwrap_or(0.0))?;
+    }
     for (name, lo, _) in &ensemble.ranges {
         plan.override_start(name, *lo)?;
     }
@@ -254,19 +275,20 @@ pub fn run_sweep(
             }
         }
     }
-    let member_state = |member: usize, point: usize| -> Result<Vec<Override>, String> {
-        if member == 0 {
-            return Ok(Vec::new());
-        }
-        ensemble
-            .ranges
-            .iter()
-            .enumerate()
-            .map(|(j, (name, lo, hi))| {
-                plan.override_start(name, draw(ensemble.seed, member, point, j, *lo, *hi))
-            })
-            .collect()
-    };
+    let member_state =
+        |plan: &Plan, member: usize, point: usize| -> Result<Vec<Override>, String> {
+            if member == 0 {
+                return Ok(Vec::new());
+            }
+            ensemble
+                .ranges
+                .iter()
+                .enumerate()
+                .map(|(j, (name, lo, hi))| {
+                    plan.override_start(name, draw(ensemble.seed, member, point, j, *lo, *hi))
+                })
+                .collect()
+        };
     let done = AtomicUsize::new(0);
     let per_chain: Vec<Vec<PointResult>> = chains
         .par_iter()
@@ -276,14 +298,24 @@ pub fn run_sweep(
             for &k in &chain.points {
                 let file = dir.join(file_name(legacy, chain.branch, chain.member, k));
                 let result = (|| {
+                    let resized;
+                    let plan = if structural {
+                        let size = plan.structural_set(parameter, values[k])?;
+                        resized = plan.resized(&size.into_iter().collect::<Vec<_>>())?;
+                        &resized
+                    } else {
+                        plan
+                    };
                     let mut o = match &carried {
                         Some(end) => end
                             .iter()
                             .map(|(name, x)| plan.override_start(name, *x))
                             .collect::<Result<Vec<_>, _>>()?,
-                        None => member_state(chain.member, k)?,
+                        None => member_state(plan, chain.member, k)?,
                     };
-                    o.push(plan.override_start(parameter, values[k])?);
+                    if !structural {
+                        o.push(plan.override_start(parameter, values[k])?);
+                    }
                     let mut sim = plan.sim;
                     if let Some(t) = timing {
                         (sim.step, sim.stop) = t.step_stop(sim.start, values[k]);

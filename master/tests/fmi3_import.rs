@@ -254,14 +254,24 @@ path = "{fmu}"
 }
 
 #[test]
-fn info_shows_an_fmi3_fmu_with_its_array_elements() {
+fn info_shows_an_fmi3_fmu_with_its_arrays_and_structural_parameter() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = common::build_c_fmu3(dir.path(), "fmi3_arrays", "arrays3.c", "Arrays3");
     let o = drillcosim().arg("info").arg(&fmu).output().unwrap();
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(text.contains("Arrays3 (FMI 3.0)"), "{text}");
-    for name in ["u[1]", "u[3]", "k[2]", "y[3]", "steps", "positive"] {
+    // Arrays as declared, sized by the structural parameter (its start, range).
+    for name in [
+        "structural parameter n = 3 (start 3, min 1, max 16)",
+        "u[n] ",
+        "k[n] ",
+        "y[n] ",
+        "[n = 3: elements u[1] … u[3]]",
+        "1 2 3",
+        "steps",
+        "positive",
+    ] {
         assert!(text.contains(name), "{name} missing:\n{text}");
     }
 }

@@ -114,8 +114,25 @@ fn put_values<'py>(
 
 /// Loads a scenario with the GIL released (opening FMUs unzips them).
 fn load(py: Python<'_>, path: &Path) -> PyResult<Plan> {
+    load_sized(py, path, &[])
+}
+
+/// As [`load`], with the numbers of `set` that are for FMI 3.0 structural parameters applied
+/// (a scenario valid only at the sizes they give resolves).
+fn load_sized(py: Python<'_>, path: &Path, set: &[(String, SetValue)]) -> PyResult<Plan> {
     let path = path.to_path_buf();
-    py.detach(move || scenario::load(&path))
+    let sizes: Vec<scenario::SizeArg> = set
+        .iter()
+        .filter_map(|(k, v)| match v {
+            SetValue::Number(x) => Some(scenario::SizeArg {
+                name: k.trim().to_string(),
+                value: *x,
+                label: format!("set {}", k.trim()),
+            }),
+            SetValue::Text(_) => None,
+        })
+        .collect();
+    py.detach(move || scenario::load_sized(&path, &sizes))
         .map_err(ScenarioError::new_err)
 }
 
@@ -126,14 +143,35 @@ enum SetValue {
     Text(String),
 }
 
-fn overrides_of(plan: &Plan, set: &[(String, SetValue)]) -> PyResult<Vec<Override>> {
-    set.iter()
+/// The plan resized by the FMI 3.0 structural parameters in `set` (taken first: they size the
+/// arrays the other values may name), and the other values as overrides resolved against it.
+fn sets_of(plan: Plan, set: &[(String, SetValue)]) -> PyResult<(Plan, Vec<Override>)> {
+    let mut sizes = Vec::new();
+    let mut rest = Vec::new();
+    for (k, v) in set {
+        match v {
+            SetValue::Number(x) if plan.is_structural(k.trim()) => sizes.extend(
+                plan.structural_set(k.trim(), *x)
+                    .map_err(ScenarioError::new_err)?
+                    .filter(|s| !plan.sizes.contains(s)),
+            ),
+            _ => rest.push((k.clone(), v)),
+        }
+    }
+    let plan = if sizes.is_empty() {
+        plan
+    } else {
+        plan.resized(&sizes).map_err(ScenarioError::new_err)?
+    };
+    let overrides = rest
+        .iter()
         .map(|(k, v)| match v {
             SetValue::Number(x) => plan.override_start(k.trim(), *x),
             SetValue::Text(t) => plan.override_text(k.trim(), t),
         })
         .collect::<Result<Vec<_>, String>>()
-        .map_err(ScenarioError::new_err)
+        .map_err(ScenarioError::new_err)?;
+    Ok((plan, overrides))
 }
 
 /// Runs a scenario as `drillcosim run` does, the results in memory. `set`: start values
@@ -149,7 +187,7 @@ fn run<'py>(
     stop: Option<f64>,
     step: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let mut plan = load(py, &scenario)?;
+    let mut plan = load_sized(py, &scenario, &set)?;
     if let Some(x) = stop {
         plan.sim.stop = x;
     }
@@ -157,7 +195,7 @@ fn run<'py>(
         plan.sim.step = x;
     }
     plan.sim.check_grid("").map_err(ScenarioError::new_err)?;
-    let overrides = overrides_of(&plan, &set)?;
+    let (plan, overrides) = sets_of(plan, &set)?;
     let cols = columns_of(&plan);
     let stop_flag = AtomicBool::new(false);
     let signal: Mutex<Option<PyErr>> = Mutex::new(None);

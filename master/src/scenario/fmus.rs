@@ -1,7 +1,7 @@
 //! `[fmus.<name>]`: the instances, each FMU opened and its start values checked against its
 //! model description.
 
-use super::{clean, Ctx, Instance, StructuralSet};
+use super::{clean, Ctx, Instance, SizeArg, StructuralSet};
 use crate::fmi3::model_description::MAX_ELEMENTS;
 use crate::model_description::{Extent, ScalarVariable, StructuralParameter, Type};
 use crate::slave::Fmu;
@@ -16,17 +16,19 @@ struct FmuEntry {
     start: toml::Table,
 }
 
-/// Resolves the instances. `reuse`: FMUs already opened, by instance name (a plan resolved
-/// again, [`super::Plan::resized`]); `sizes`: structural parameters given on top of the
-/// scenario's (`--set`, a sweep point), checked by [`super::Plan::structural_set`].
+/// Resolves the instances, and the structural parameters `sizes` gives. `reuse`: FMUs already
+/// opened, by instance name (a plan resolved again, [`super::Plan::resized`]); `sizes`: values
+/// on top of the scenario's (`--set`, a sweep point), those naming no structural parameter left
+/// for the start-value overrides.
 pub(super) fn resolve(
     ctx: &Ctx,
     fmus: &toml::Table,
     base: &Path,
     reuse: &[(String, Fmu)],
-    sizes: &[StructuralSet],
-) -> Result<Vec<Instance>, String> {
+    sizes: &[SizeArg],
+) -> Result<(Vec<Instance>, Vec<StructuralSet>), String> {
     let mut instances = Vec::new();
+    let mut applied = Vec::new();
     for (name, value) in fmus {
         let at = format!("fmus.{name}");
         let fine = |c: char| c.is_alphanumeric() || c == '_' || c == '-';
@@ -73,13 +75,27 @@ pub(super) fn resolve(
                 .map_err(|e| ctx.err(&key, format!("fmus.{name}.start.{var}: {e}")))?;
             given.push((p.value_reference, x));
         }
-        for s in sizes.iter().filter(|s| s.instance == *name) {
-            let p = fmu
-                .md()
-                .structural_parameter(&s.parameter)
-                .ok_or_else(|| format!("{name}.{}: not a structural parameter", s.parameter))?;
+        for s in sizes {
+            let Some(var) = s
+                .name
+                .split_once('.')
+                .filter(|(i, _)| i == name)
+                .map(|(_, v)| v)
+            else {
+                continue;
+            };
+            let Some(p) = fmu.md().structural_parameter(var) else {
+                continue;
+            };
+            let x = structural_value(p, s.value).map_err(|e| format!("{}: {e}", s.label))?;
             given.retain(|(r, _)| *r != p.value_reference);
-            given.push((p.value_reference, s.value));
+            given.push((p.value_reference, x));
+            applied.retain(|a: &StructuralSet| (&a.instance, &a.parameter) != (name, &p.name));
+            applied.push(StructuralSet {
+                instance: name.clone(),
+                parameter: p.name.clone(),
+                value: x,
+            });
         }
         if !given.is_empty() {
             fmu.resize(&given)
@@ -167,12 +183,12 @@ pub(super) fn resolve(
         ));
     }
 
-    Ok(instances)
+    Ok((instances, applied))
 }
 
 /// A structural parameter's value given as `x` (TOML, `--set`, a sweep point): a whole number
 /// within the parameter's declared range and the master's array limit.
-pub(super) fn structural_value(p: &StructuralParameter, x: f64) -> Result<u64, String> {
+pub fn structural_value(p: &StructuralParameter, x: f64) -> Result<u64, String> {
     if !x.is_finite() || x.fract() != 0.0 {
         return Err(format!(
             "{x} is not a whole number (structural parameter {:?} sizes arrays)",

@@ -11,6 +11,7 @@ mod output;
 mod simulation;
 
 pub use delays::parse_product;
+pub use fmus::structural_value;
 use fmus::within_bounds;
 
 use crate::coupling::{
@@ -70,6 +71,32 @@ pub struct StructuralSet {
     pub value: u64,
 }
 
+/// A value that may be for a structural parameter, given before the plan is resolved
+/// (`--set a.n=8`): applied where `name` is one (else left to the start-value overrides), so
+/// that a scenario valid only at that size resolves. `label` names it in messages.
+#[derive(Clone, Debug)]
+pub struct SizeArg {
+    pub name: String,
+    pub value: f64,
+    pub label: String,
+}
+
+impl SizeArg {
+    /// The numeric `--set` arguments, as candidates.
+    pub fn from_cli(kvs: &[String]) -> Vec<SizeArg> {
+        kvs.iter()
+            .filter_map(|kv| {
+                let (k, v) = kv.split_once('=')?;
+                Some(SizeArg {
+                    name: k.trim().to_string(),
+                    value: v.trim().parse().ok()?,
+                    label: format!("--set {kv}"),
+                })
+            })
+            .collect()
+    }
+}
+
 pub struct Plan {
     pub source: PathBuf,
     pub description: String,
@@ -118,13 +145,21 @@ impl Plan {
             .iter()
             .map(|i| (i.name.clone(), i.fmu.share()))
             .collect();
+        let args: Vec<SizeArg> = all
+            .iter()
+            .map(|s| SizeArg {
+                name: format!("{}.{}", s.instance, s.parameter),
+                value: s.value as f64,
+                label: format!("{}.{}", s.instance, s.parameter),
+            })
+            .collect();
         let mut plan = resolve_text(
             &self.text,
             &self.source,
             &self.base,
             self.cite,
             &reuse,
-            &all,
+            &args,
         )?;
         plan.sim = self.sim;
         Ok(plan)
@@ -170,7 +205,8 @@ impl Plan {
             let s = self
                 .structural_set(k.trim(), x)
                 .map_err(|e| format!("--set {kv}: {e}"))?;
-            sizes.extend(s);
+            // Applied already when the plan was loaded with these arguments.
+            sizes.extend(s.filter(|s| !self.sizes.contains(s)));
         }
         let plan = if sizes.is_empty() {
             self
@@ -186,16 +222,11 @@ impl Plan {
 
     /// Whether `instance.variable` names an FMI 3.0 structural parameter.
     pub fn is_structural(&self, name: &str) -> bool {
-        matches!(self.structural_set_lookup(name), Some(_))
-    }
-
-    fn structural_set_lookup(
-        &self,
-        name: &str,
-    ) -> Option<(usize, &crate::model_description::StructuralParameter)> {
-        let (inst, var) = name.split_once('.')?;
-        let i = self.instances.iter().position(|x| x.name == inst)?;
-        Some((i, self.instances[i].fmu.md().structural_parameter(var)?))
+        name.split_once('.').is_some_and(|(inst, var)| {
+            self.instances
+                .iter()
+                .any(|x| x.name == inst && x.fmu.md().structural_parameter(var).is_some())
+        })
     }
 
     /// Resolves `instance.variable = value` as a start-value override, checked like the
@@ -386,13 +417,37 @@ pub fn load_from(text: &str, path: &Path, base: &Path, cite_lines: bool) -> Resu
     resolve_text(text, path, base, cite_lines, &[], &[])
 }
 
+/// As [`load_from`], with values for structural parameters among `sizes` (see [`SizeArg`]).
+pub fn load_from_sized(
+    text: &str,
+    path: &Path,
+    base: &Path,
+    cite_lines: bool,
+    sizes: &[SizeArg],
+) -> Result<Plan, String> {
+    resolve_text(text, path, base, cite_lines, &[], sizes)
+}
+
+/// As [`load`], with values for structural parameters among `sizes` (see [`SizeArg`]).
+pub fn load_sized(path: &Path, sizes: &[SizeArg]) -> Result<Plan, String> {
+    crate::fmu_file::check_regular_file(path)?;
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    load_from_sized(
+        &text,
+        path,
+        path.parent().unwrap_or(Path::new(".")),
+        true,
+        sizes,
+    )
+}
+
 fn resolve_text(
     text: &str,
     path: &Path,
     base: &Path,
     cite_lines: bool,
     reuse: &[(String, Fmu)],
-    sizes: &[StructuralSet],
+    sizes: &[SizeArg],
 ) -> Result<Plan, String> {
     let file: File = toml::from_str(text).map_err(|e| format!("{}: {e}", path.display()))?;
     let ctx = Ctx {
@@ -401,7 +456,7 @@ fn resolve_text(
         cite: cite_lines,
     };
     let sim = simulation::resolve(&ctx, &file.simulation)?;
-    let instances = fmus::resolve(&ctx, &file.fmus, base, reuse, sizes)?;
+    let (instances, sizes) = fmus::resolve(&ctx, &file.fmus, base, reuse, sizes)?;
     let connections =
         connections::resolve_all(&ctx, &instances, &file.connections, &file.connection_tables)?;
     let mut driven = Driven::new(&connections);
@@ -459,7 +514,7 @@ fn resolve_text(
         text: text.to_string(),
         base: base.to_path_buf(),
         cite: cite_lines,
-        sizes: sizes.to_vec(),
+        sizes,
     })
 }
 

@@ -33,13 +33,23 @@ pub fn is_ssp(path: &Path) -> bool {
 /// communication step to use when the SSP names none (`run --step`); otherwise the
 /// annotation's, else the smallest DefaultExperiment stepSize of the FMUs.
 pub fn load(path: &Path, step: Option<f64>) -> Result<Plan, String> {
+    load_sized(path, step, &[])
+}
+
+/// As [`load`], with values for structural parameters among `sizes` (`--set`).
+pub fn load_sized(
+    path: &Path,
+    step: Option<f64>,
+    sizes: &[scenario::SizeArg],
+) -> Result<Plan, String> {
     let read = read::to_toml(path, step)?;
     // The loader unpacks the FMUs again into their own directories: `read` may go after it.
-    scenario::load_from(
+    scenario::load_from_sized(
         &read.text,
         path,
         path.parent().unwrap_or(Path::new(".")),
         false,
+        sizes,
     )
     .map_err(|e| annotation_error(e, path, read.annotation.as_deref()))
 }
@@ -78,10 +88,20 @@ fn annotation_error(e: String, path: &Path, at: Option<&str>) -> String {
 
 /// A scenario file of either kind: SSP by extension, else TOML.
 pub fn load_scenario(path: &Path, step: Option<f64>) -> Result<Plan, String> {
+    load_scenario_sized(path, step, &[])
+}
+
+/// As [`load_scenario`], with values for FMI 3.0 structural parameters among `sizes` (the
+/// `--set` arguments: a scenario valid only at the sizes they give resolves).
+pub fn load_scenario_sized(
+    path: &Path,
+    step: Option<f64>,
+    sizes: &[scenario::SizeArg],
+) -> Result<Plan, String> {
     if is_ssp(path) {
-        load(path, step)
+        load_sized(path, step, sizes)
     } else {
-        scenario::load(path)
+        scenario::load_sized(path, sizes)
     }
 }
 

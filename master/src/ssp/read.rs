@@ -274,6 +274,8 @@ struct Connector {
 struct Component {
     name: String,
     fmu_path: PathBuf,
+    /// The FMU's description, flattened with the structural parameters bound so far.
+    md: crate::model_description::ModelDescription,
     variables: Vec<ScalarVariable>,
     step_size: Option<f64>,
     connectors: Vec<(String, Connector)>,
@@ -458,16 +460,60 @@ fn apply(
     name_of: &dyn Fn(&str) -> String,
     units: &[(String, Unit)],
 ) -> Result<(), String> {
+    // FMI 3.0 structural parameters first (ssv:Integer, or an ssv:Real of a whole number):
+    // they size the arrays whose elements the other parameters and the connectors name.
+    let mut sizes = Vec::new();
     for p in params {
         let var_name = name_of(&p.name);
+        let Some(sp) = c.md.structural_parameter(&var_name) else {
+            continue;
+        };
+        let x = match &p.value {
+            ParamValue::Integer(n) => *n as f64,
+            ParamValue::Real(x, None) => *x,
+            _ => {
+                return Err(format!(
+                    "{}: parameter {:?}: {}.{var_name} is a structural parameter (FMI 3.0 UInt64): \
+                     give it as ssv:Integer",
+                    p.at, p.name, c.name
+                ))
+            }
+        };
+        let n = crate::scenario::structural_value(sp, x).map_err(|e| {
+            format!(
+                "{}: parameter {:?}: {}.{var_name}: {e}",
+                p.at, p.name, c.name
+            )
+        })?;
+        sizes.push((sp.value_reference, n));
+        let value = toml::Value::Integer(n as i64);
+        match c.starts.iter_mut().find(|(k, _)| *k == var_name) {
+            Some(slot) => slot.1 = value,
+            None => c.starts.push((var_name.clone(), value)),
+        }
+    }
+    if !sizes.is_empty() {
+        c.md =
+            c.md.resized(&sizes)
+                .map_err(|e| format!("component {:?}: {e}", c.name))?;
+        c.variables = c.md.model_variables.variables.clone();
+    }
+    for p in params {
+        let var_name = name_of(&p.name);
+        if c.md.structural_parameter(&var_name).is_some() {
+            continue;
+        }
         let var = c
             .variables
             .iter()
             .find(|v| v.name == var_name)
             .ok_or_else(|| {
                 format!(
-                    "{}: parameter {:?}: component {:?} has no variable {var_name:?}",
-                    p.at, p.name, c.name
+                    "{}: parameter {:?}: component {:?}: {}",
+                    p.at,
+                    p.name,
+                    c.name,
+                    c.md.no_variable(&var_name)
                 )
             })?;
         let value = match &p.value {
@@ -509,14 +555,16 @@ fn apply(
     Ok(())
 }
 
-fn model_variables(path: &Path) -> Result<(Vec<ScalarVariable>, Option<f64>), String> {
+fn model_variables(
+    path: &Path,
+) -> Result<(crate::model_description::ModelDescription, Option<f64>), String> {
     let file = crate::fmu_file::FmuFile::open(path)?;
     let step = file
         .description
         .default_experiment
         .as_ref()
         .and_then(|e| e.step_size);
-    Ok((file.description.model_variables.variables, step))
+    Ok((file.description, step))
 }
 
 /// An SSD read as scenario TOML.
@@ -851,16 +899,25 @@ fn component(
     let fmu_path = pkg
         .file(&rel)
         .map_err(|err| format!("{}: component {name:?}: {err}", pkg.at(e)))?;
-    let (variables, step_size) = model_variables(&fmu_path)
+    let (md, step_size) = model_variables(&fmu_path)
         .map_err(|err| format!("{}: component {name:?}: {err}", pkg.at(e)))?;
     let mut c = Component {
         name,
         fmu_path,
-        variables,
+        variables: md.model_variables.variables.clone(),
+        md,
         step_size,
         connectors: Vec::new(),
         starts: Vec::new(),
     };
+    // The parameter bindings before the connectors: a structural parameter bound here sizes
+    // the arrays whose elements the connectors name.
+    for part in &e.children {
+        if part.is(SSD, "ParameterBindings") {
+            let params = bindings(pkg, part, units)?;
+            apply(&mut c, &params, &|n: &str| n.to_string(), units)?;
+        }
+    }
     for part in &e.children {
         match (part.ns.as_str(), part.local.as_str()) {
             (SSD, "Connectors") => {
@@ -877,11 +934,7 @@ fn component(
                     c.connectors.push((kname, conn));
                 }
             }
-            (SSD, "ParameterBindings") => {
-                let params = bindings(pkg, part, units)?;
-                apply(&mut c, &params, &|n: &str| n.to_string(), units)?;
-            }
-            (SSD, "ElementGeometry" | "Annotations") => {}
+            (SSD, "ParameterBindings" | "ElementGeometry" | "Annotations") => {}
             (SSD | SSC, _) => return Err(unsupported(pkg, part, "not an SSP 1.0 element here")),
             _ => {}
         }

@@ -88,11 +88,40 @@ fn unit_definitions(root: &Path) -> Result<Vec<(String, String)>, String> {
     Ok(out)
 }
 
-fn ssv(name: &str, starts: &[(ScalarVariable, f64)], texts: &[(ScalarVariable, String)]) -> String {
+/// The FMI 3.0 structural parameters the scenario gives an instance: (name, value).
+fn sizes_of(inst: &crate::scenario::Instance) -> Vec<(String, u64)> {
+    inst.fmu
+        .md()
+        .structural
+        .iter()
+        .filter(|p| p.given)
+        .map(|p| (p.name.clone(), p.value))
+        .collect()
+}
+
+/// Whether the instance has start values for a parameter set.
+fn has_parameters(inst: &crate::scenario::Instance) -> bool {
+    !inst.starts.is_empty() || !inst.text_starts.is_empty() || !sizes_of(inst).is_empty()
+}
+
+fn ssv(
+    name: &str,
+    sizes: &[(String, u64)],
+    starts: &[(ScalarVariable, f64)],
+    texts: &[(ScalarVariable, String)],
+) -> String {
     let mut s = format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet xmlns:ssv=\"{SSV}\" version=\"1.0\" name=\"{}\">\n  <ssv:Parameters>\n",
         escape(name)
     );
+    // Structural parameters (FMI 3.0 UInt64) first, as ssv:Integer: they size the arrays the
+    // other parameters may name.
+    for (p, x) in sizes {
+        s.push_str(&format!(
+            "    <ssv:Parameter name=\"{}\"><ssv:Integer value=\"{x}\"/></ssv:Parameter>\n",
+            escape(p)
+        ));
+    }
     for (v, x) in starts {
         let body = match v.ty() {
             Type::Real if v.unit().is_empty() => format!("<ssv:Real value=\"{}\"/>", num(*x)),
@@ -238,7 +267,7 @@ pub fn export(scenario: &Path, out: &Path) -> Result<(), String> {
             }
             s.push_str("        </ssd:Connectors>\n");
         }
-        if !inst.starts.is_empty() || !inst.text_starts.is_empty() {
+        if has_parameters(inst) {
             s.push_str(&format!(
                 "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding type=\"application/x-ssp-parameter-set\" source=\"resources/{}.ssv\"/>\n        </ssd:ParameterBindings>\n",
                 escape(&inst.name)
@@ -330,11 +359,13 @@ fn write_zip(out: &Path, ssd: &str, plan: &Plan, resource: &[String]) -> Result<
             zip.write_all(&bytes).map_err(|e| err(&e))?;
             written.push(&resource[i]);
         }
-        if !inst.starts.is_empty() || !inst.text_starts.is_empty() {
+        if has_parameters(inst) {
             zip.start_file(format!("resources/{}.ssv", inst.name), deflated)
                 .map_err(|e| err(&e))?;
-            zip.write_all(ssv(&inst.name, &inst.starts, &inst.text_starts).as_bytes())
-                .map_err(|e| err(&e))?;
+            zip.write_all(
+                ssv(&inst.name, &sizes_of(inst), &inst.starts, &inst.text_starts).as_bytes(),
+            )
+            .map_err(|e| err(&e))?;
         }
     }
     zip.finish().map_err(|e| err(&e))?;
