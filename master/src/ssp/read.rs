@@ -508,13 +508,19 @@ fn apply(
             .iter()
             .find(|v| v.name == var_name)
             .ok_or_else(|| {
-                format!(
-                    "{}: parameter {:?}: component {:?}: {}",
-                    p.at,
-                    p.name,
-                    c.name,
-                    c.md.no_variable(&var_name)
-                )
+                let why = c.md.no_variable(&var_name);
+                let plain = format!("{:?} has no variable {var_name:?}", c.md.model_name);
+                if why == plain {
+                    format!(
+                        "{}: parameter {:?}: component {:?} has no variable {var_name:?}",
+                        p.at, p.name, c.name
+                    )
+                } else {
+                    format!(
+                        "{}: parameter {:?}: component {:?}: {why}",
+                        p.at, p.name, c.name
+                    )
+                }
             })?;
         let value = match &p.value {
             ParamValue::Real(x, unit) => {
