@@ -534,7 +534,8 @@ fn print_info(md: &ModelDescription) {
     // phi_elem[1] … phi_elem[4]).
     let mut shown = std::collections::HashSet::new();
     for v in &md.model_variables.variables {
-        if v.causality == "local" {
+        // Locals only where a scenario may give their start (initial states).
+        if v.causality == "local" && !matches!(v.initial.as_deref(), Some("exact" | "approx")) {
             continue;
         }
         if let Some((array, _)) = v.element {

@@ -9,7 +9,12 @@
 //!   scalars (`q[1]`, `phi_1`, …) they are, all-FMI 3.0 and mixed;
 //! * a hand-written FMI 3.0 C FMU (`tests/fmi3_arrays/arrays3.c`: Float64 arrays sized by a
 //!   structural parameter, Int32 and Boolean outputs) has its array elements connected and
-//!   recorded, against the closed form.
+//!   recorded, against the closed form (its structural parameter set by the master:
+//!   `tests/fmi3_structural.rs`);
+//! * our FMI 3.0 TorsionChain at p = 50 and FluidPipe at N = 4, the structural parameters set
+//!   by the master in configuration mode, give byte-identical results to the FMI 2.0 variant
+//!   binaries `TorsionChain_p50` and `FluidPipe_N4`; p = 4 and N = 2 given equal the default
+//!   run; `drillcosim info` shows p and the element arrays as `phi_elem[p]`.
 
 mod common;
 
@@ -274,4 +279,123 @@ fn info_shows_an_fmi3_fmu_with_its_arrays_and_structural_parameter() {
     ] {
         assert!(text.contains(name), "{name} missing:\n{text}");
     }
+    let chain = root().join("dist/fmi3/TorsionChain.fmu");
+    let o = drillcosim().arg("info").arg(&chain).output().unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for shown in [
+        "structural parameter p = 4 (start 4, min 1, max 200)",
+        "phi_elem[p] ",
+        "omega_elem[p] ",
+        "[p = 4: elements phi_elem[1] … phi_elem[4]]",
+    ] {
+        assert!(text.contains(shown), "{shown} missing:\n{text}");
+    }
+}
+
+/// As [`arrays_scenario`], at other sizes: the chain at p = 50 and the pipes at N = 4, from the
+/// FMI 2.0 variant binaries (`TorsionChain_p50`, `FluidPipe_N4`) or from the FMI 3.0 FMUs
+/// with their structural parameters given in the scenario (`p = 50`, `n_modes = 4`).
+fn resized_scenario(dir: &Path, v: u8) -> PathBuf {
+    let dist = root().join("dist");
+    let (chain, pipe, chain_start, pipe_start) = match v {
+        3 => (
+            "fmi3/TorsionChain.fmu",
+            "fmi3/FluidPipe.fmu",
+            "p = 50",
+            "n_modes = 4",
+        ),
+        _ => ("fmi2/TorsionChain_p50.fmu", "fmi2/FluidPipe_N4.fmu", "", ""),
+    };
+    let el = |array: &str, k: usize| match v {
+        3 => format!("{array}[{k}]"),
+        _ => format!("{}_{k}", array.trim_end_matches("_elem")),
+    };
+    let recorded = [
+        "a.q[4]".to_string(),
+        "a.q_dot[3]".to_string(),
+        "b.q[4]".to_string(),
+        format!("chain.{}", el("phi_elem", 50)),
+        format!("chain.{}", el("omega_elem", 2)),
+        "chain.twist".to_string(),
+        "chain.omega".to_string(),
+    ];
+    let text = format!(
+        r#"connections = ["a.q[4] -> b.mu"]
+[[connection]]
+from = "a.q[1]"
+to = "chain.T_drive"
+gain = 1.0
+[simulation]
+stop = 1.0
+step = 0.01
+algorithm = "gauss-seidel"
+[output]
+variables = {recorded:?}
+[fmus.a]
+path = "{dist}/{pipe}"
+[fmus.a.start]
+{pipe_start}
+[fmus.b]
+path = "{dist}/{pipe}"
+[fmus.b.start]
+{pipe_start}
+[fmus.chain]
+path = "{dist}/{chain}"
+[fmus.chain.start]
+{chain_start}
+"#,
+        dist = dist.display()
+    );
+    let p = dir.join(format!("resized_{v}.toml"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn our_structural_parameters_set_by_the_master_equal_the_fmi2_variant_binaries() {
+    let dir = tempfile::tempdir().unwrap();
+    let body = |csv: &str| csv.split_once('\n').unwrap().1.to_string();
+    let reference = run(&resized_scenario(dir.path(), 2), &dir.path().join("r2.csv"));
+    let rows: Vec<Vec<f64>> = body(&reference)
+        .lines()
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 101);
+    for c in 1..rows[0].len() {
+        assert!(
+            rows.iter().any(|r| r[c] != rows[0][c]),
+            "column {c} is constant"
+        );
+    }
+    let got = run(&resized_scenario(dir.path(), 3), &dir.path().join("r3.csv"));
+    assert!(
+        got.starts_with("time [s],a.q[4] [1],a.q_dot[3] [1],b.q[4] [1],chain.phi_elem[50] [rad],chain.omega_elem[2] [rad/s],"),
+        "{}",
+        got.lines().next().unwrap()
+    );
+    assert!(
+        body(&got) == body(&reference),
+        "p = 50, N = 4 set in configuration mode differ from the FMI 2.0 variant binaries"
+    );
+    // The default sizes given explicitly (configuration mode entered, nothing resized) equal
+    // the default run bit for bit.
+    let scenario = arrays_scenario(dir.path(), 3, 3);
+    let default = run(&scenario, &dir.path().join("d.csv"));
+    let o = drillcosim()
+        .arg("run")
+        .arg(&scenario)
+        .args([
+            "--quiet",
+            "--set",
+            "chain.p=4",
+            "--set",
+            "a.n_modes=2",
+            "--out",
+        ])
+        .arg(dir.path().join("g.csv"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::read_to_string(dir.path().join("g.csv")).unwrap() == default);
 }

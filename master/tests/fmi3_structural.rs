@@ -482,3 +482,42 @@ fn the_test_fmu_enforces_configuration_mode() {
         (api.free_instance)(c);
     }
 }
+
+#[test]
+fn ssp_carries_structural_parameters_as_ssv_integer() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::build_c_fmu3(dir.path(), "fmi3_arrays", "arrays3.c", "Arrays3");
+    let s8 = write(dir.path(), "s8.toml", &resized_scenario(&fmu, true));
+    let reference = run(&s8, &dir.path().join("s8.csv"), &[]);
+    let ssp = dir.path().join("s8.ssp");
+    let o = drillcosim(&["export", s8.to_str().unwrap(), "-o", ssp.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // The package's connectors and parameters name elements that exist only at n = 8: read
+    // after the component's n.
+    let got = run(&ssp, &dir.path().join("ssp.csv"), &[]);
+    assert!(got == reference, "the SSP run differs from the TOML run");
+    // Unpacked as a bare .ssd, with n out of range in a's parameter set: refused at its line.
+    let bare = dir.path().join("bare");
+    zip::ZipArchive::new(std::fs::File::open(&ssp).unwrap())
+        .unwrap()
+        .extract(&bare)
+        .unwrap();
+    let ssv = bare.join("resources/a.ssv");
+    let text = std::fs::read_to_string(&ssv).unwrap();
+    let line = text
+        .lines()
+        .position(|l| l.contains("name=\"n\"><ssv:Integer value=\"8\"/>"))
+        .expect("n as ssv:Integer")
+        + 1;
+    std::fs::write(
+        &ssv,
+        text.replace("<ssv:Integer value=\"8\"/>", "<ssv:Integer value=\"17\"/>"),
+    )
+    .unwrap();
+    let e = refused(&bare.join("SystemStructure.ssd"), &[]);
+    assert!(
+        e.contains(&format!("a.ssv:{line}:"))
+            && e.contains("a.n: 17 is outside the declared range [1, 16]"),
+        "{e}"
+    );
+}

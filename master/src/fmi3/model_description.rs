@@ -556,6 +556,45 @@ mod tests {
     }
 
     #[test]
+    fn a_structural_parameter_given_resizes_its_arrays() {
+        let md = parse_sized(XML, "t.xml", &[(1, 5)]).unwrap();
+        let p = &md.structural[0];
+        assert_eq!((p.start, p.value, p.given), (3, 5, true));
+        let x: Vec<&ScalarVariable> = md
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| v.element.is_some_and(|e| e.0 == 2))
+            .collect();
+        assert_eq!(x.len(), 5);
+        assert_eq!(x[4].name, "x[5]");
+        // "1 2 3" is for n = 3: at n = 5 the FMU's own defaults, unknown to the master.
+        assert!(x.iter().all(|v| v.attrs().start.is_none()));
+        // A single start value holds for every size.
+        assert_eq!(
+            md.variable("der(x)[5]").unwrap().attrs().start.as_deref(),
+            Some("0")
+        );
+        assert_eq!(md.state_variables().len(), 5);
+        // Fixed extents stay, and the arrays keep their symbolic form.
+        assert_eq!(
+            md.variable("m[2,3]").unwrap().attrs().start.as_deref(),
+            Some("5")
+        );
+        let symbolic: Vec<String> = md.arrays.iter().map(|a| a.symbolic()).collect();
+        assert_eq!(symbolic, ["x[n]", "der(x)[n]", "m[2,3]"]);
+        assert_eq!(md.arrays[0].len(), 5);
+        // Resizing again composes; only UInt64 structural parameters can be given.
+        let md3 = parse(XML, "t.xml").unwrap().resized(&[(1, 2)]).unwrap();
+        assert_eq!(md3.state_variables().len(), 2);
+        let e = parse_sized(XML, "t.xml", &[(4, 2)]).unwrap_err();
+        assert!(
+            e.contains("value reference 4 is not a UInt64 structural parameter"),
+            "{e}"
+        );
+    }
+
+    #[test]
     fn a_dimension_without_a_size_is_refused() {
         let bad = XML.replace(
             r#"<Dimension start="2"/>"#,
