@@ -399,3 +399,65 @@ fn our_structural_parameters_set_by_the_master_equal_the_fmi2_variant_binaries()
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(std::fs::read_to_string(dir.path().join("g.csv")).unwrap() == default);
 }
+
+#[test]
+fn save_state_at_a_given_size_continues_through_set() {
+    let dir = tempfile::tempdir().unwrap();
+    let chain = root().join("dist/fmi3/TorsionChain.fmu");
+    let scenario = |extra: &str| {
+        let p = dir.path().join(format!("c{}.toml", extra.len()));
+        std::fs::write(
+            &p,
+            format!(
+                "[simulation]\nstop = 0.5\nstep = 0.01\n[output]\nvariables = [\"chain.phi_elem[8]\", \"chain.omega_elem[8]\", \"chain.omega\"]\n[fmus.chain]\npath = \"{}\"\n[fmus.chain.start]\nT_drive = 0.2\n{extra}\n",
+                chain.display()
+            ),
+        )
+        .unwrap();
+        p
+    };
+    let state = dir.path().join("state.txt");
+    let o = drillcosim()
+        .arg("run")
+        .arg(scenario("p = 8"))
+        .args(["--quiet", "--save-state"])
+        .arg(&state)
+        .arg("--out")
+        .arg(dir.path().join("first.csv"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let saved = std::fs::read_to_string(&state).unwrap();
+    // The continuous states at p = 8: φ_s, Ω, φ_b, ω and 8 + 8 element states.
+    assert_eq!(saved.lines().count(), 20, "{saved}");
+    let value = |name: &str| -> f64 {
+        let line = saved
+            .lines()
+            .find(|l| l.starts_with(&format!("{name}=")))
+            .unwrap_or_else(|| panic!("{name} not saved:\n{saved}"));
+        line.split_once('=').unwrap().1.parse().unwrap()
+    };
+    // The next run takes them through --set with p = 8 (resolved first) and init_mode = 1.
+    let mut cmd = drillcosim();
+    cmd.arg("run")
+        .arg(scenario("init_mode = 1"))
+        .args(["--quiet", "--out"])
+        .arg(dir.path().join("next.csv"));
+    for l in saved.lines() {
+        cmd.args(["--set", l]);
+    }
+    let o = cmd.args(["--set", "chain.p=8"]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let next = std::fs::read_to_string(dir.path().join("next.csv")).unwrap();
+    let row0: Vec<f64> = next
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(row0[1], value("chain.phi_elem[8]"));
+    assert_eq!(row0[2], value("chain.omega_elem[8]"));
+    assert_eq!(row0[3], value("chain.omega"));
+    assert!(row0[2] != 0.0, "a moving chain");
+}
