@@ -521,3 +521,52 @@ fn ssp_carries_structural_parameters_as_ssv_integer() {
         "{e}"
     );
 }
+
+#[test]
+fn an_fmu_refusing_a_structural_parameter_is_named_with_instance_and_parameter() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::build_c_fmu3(dir.path(), "fmi3_arrays", "arrays3.c", "Arrays3");
+    // The same binary, its description declaring a wider range than the FMU accepts (1 … 16).
+    let wide = dir.path().join("Wide.fmu");
+    {
+        let mut from = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
+        let mut to = zip::ZipWriter::new(std::fs::File::create(&wide).unwrap());
+        for i in 0..from.len() {
+            let mut f = from.by_index(i).unwrap();
+            let name = f.name().unwrap().to_string();
+            let mut bytes = Vec::new();
+            std::io::Read::read_to_end(&mut f, &mut bytes).unwrap();
+            if name == "modelDescription.xml" {
+                let text = String::from_utf8(bytes).unwrap();
+                assert!(text.contains("max=\"16\""));
+                bytes = text.replace("max=\"16\"", "max=\"20\"").into_bytes();
+            }
+            to.start_file(name, zip::write::SimpleFileOptions::default())
+                .unwrap();
+            std::io::Write::write_all(&mut to, &bytes).unwrap();
+        }
+        to.finish().unwrap();
+    }
+    let s = write(
+        dir.path(),
+        "wide.toml",
+        &format!(
+            "[simulation]\nstop = 0.1\nstep = 0.01\n[fmus.pipe7]\npath = \"{}\"\n[fmus.pipe7.start]\nn = 18\n",
+            wide.display()
+        ),
+    );
+    let o = drillcosim(
+        &["run", s.to_str().unwrap(), "--quiet", "--out"]
+            .iter()
+            .copied()
+            .chain([dir.path().join("w.csv").to_str().unwrap()])
+            .collect::<Vec<_>>(),
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(
+        e.contains("pipe7: fmi3SetUInt64 of structural parameter n = 18 (configuration mode) returned fmi3Error")
+            && e.contains("n outside [1, 16]"),
+        "{e}"
+    );
+}

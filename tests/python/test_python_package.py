@@ -214,6 +214,53 @@ variables = ["a.count", "a.message", "b.message"]
         drillcosim.run(scenario, set={"a.label": 3.0})
 
 
+def arrays3_fmu(tmp_path: pathlib.Path) -> pathlib.Path:
+    """master/tests/fmi3_arrays (FMI 3.0: arrays u, k, y of n elements, n a UInt64 structural
+    parameter set in configuration mode) built as an FMU with gcc."""
+    import zipfile
+    src = ROOT / "master" / "tests" / "fmi3_arrays"
+    so = tmp_path / "Arrays3.so"
+    subprocess.run(["gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-shared", "-fPIC",
+                    "-o", str(so), str(src / "arrays3.c"), "-lm"], check=True)
+    fmu = tmp_path / "Arrays3.fmu"
+    with zipfile.ZipFile(fmu, "w") as z:
+        z.write(src / "modelDescription.xml", "modelDescription.xml")
+        z.write(so, "binaries/x86_64-linux/Arrays3.so")
+    return fmu
+
+
+def test_structural_parameters_in_set_size_the_arrays(tmp_path):
+    fmu = arrays3_fmu(tmp_path)
+    scenario = tmp_path / "arrays.toml"
+    # y[7] exists only at n >= 7: the scenario resolves at the size set gives.
+    scenario.write_text(f"""connections = ["a.y[7] -> b.u[7]"]
+[simulation]
+stop = 1.0
+step = 0.01
+[fmus.a]
+path = '{fmu}'
+[fmus.a.start]
+w = 1.0
+[fmus.b]
+path = '{fmu}'
+[output]
+variables = ["a.y[7]", "a.sum", "b.y[7]"]
+""")
+    out = tmp_path / "arrays.csv"
+    cli("run", scenario, "--out", out, "--quiet", "--set", "a.n=8", "--set", "b.n=7")
+    r = drillcosim.run(scenario, set={"a.n": 8, "b.n": 7})
+    headers, table = read_exact(out)
+    assert r.names == ["a.y[7]", "a.sum", "b.y[7]"]
+    for k, name in enumerate(r.names):
+        assert_bitwise(r[name], table[:, k + 1], name)
+    # k_i = i (the FMU's defaults at n = 8), w = 1: a.sum(1) = 36, a.y[7](1) = 7.
+    assert abs(r["a.sum"][-1] - 36.0) < 1e-12 and abs(r["a.y[7]"][-1] - 7.0) < 1e-12
+    with pytest.raises(drillcosim.ScenarioError, match=r"17 is outside the declared range \[1, 16\]"):
+        drillcosim.run(scenario, set={"a.n": 17, "b.n": 7})
+    with pytest.raises(drillcosim.ScenarioError, match="no variable \"y\[7\]\""):
+        drillcosim.run(scenario)
+
+
 def test_errors_carry_the_masters_messages(tmp_path):
     scenario = SCENARIOS / "chain_bit_gs.toml"
     out = tmp_path / "x.csv"
