@@ -257,7 +257,7 @@ variables = ["a.y[7]", "a.sum", "b.y[7]"]
     assert abs(r["a.sum"][-1] - 36.0) < 1e-12 and abs(r["a.y[7]"][-1] - 7.0) < 1e-12
     with pytest.raises(drillcosim.ScenarioError, match=r"17 is outside the declared range \[1, 16\]"):
         drillcosim.run(scenario, set={"a.n": 17, "b.n": 7})
-    with pytest.raises(drillcosim.ScenarioError, match="no variable \"y\[7\]\""):
+    with pytest.raises(drillcosim.ScenarioError, match=r'no variable "y\[7\]"'):
         drillcosim.run(scenario)
 
 
