@@ -1,4 +1,4 @@
-//! The drillcosim master: imports FMI 2.0 FMUs (safe unzip, typed modelDescription, dynamic
+//! The drillcosim master: imports FMI 2.0 and FMI 3.0 FMUs (safe unzip, typed modelDescription, dynamic
 //! loading) and couples them by the algorithms of `scenarios/README.md`. It knows FMI, not
 //! drilling.
 

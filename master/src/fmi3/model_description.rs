@@ -7,10 +7,13 @@
 //! the elements.
 //!
 //! Float64, Int32, Boolean and String map to the FMI 2.0 types Real, Integer, Boolean, String;
-//! an Enumeration (Int64-valued in FMI 3.0) to Enumeration. The other FMI 3.0 types (Float32, the
+//! an Enumeration (Int64-valued in FMI 3.0) to Enumeration. UInt64 structural parameters, which
+//! size arrays (`<Dimension valueReference>`), are [`ModelDescription::structural`]: flattened at
+//! their start values by [`parse`], at given values by [`parse_sized`] (a scenario's `p = 8`,
+//! which the instance then sets in configuration mode). The other FMI 3.0 types (Float32, the
 //! 8/16/64-bit and unsigned integers, Binary, Clock) are listed in
 //! [`ModelDescription::unsupported`] (for `drillcosim info`) and left out of the variables: a
-//! scenario that names one gets "has no variable".
+//! scenario that names one gets "has no variable" and why.
 
 use crate::model_description::{
     ArrayVariable, DefaultExperiment, Extent, Interface, ModelDescription, ModelVariables,

@@ -4,7 +4,12 @@
 //! Arrays: the master addresses each element by a reference of its own
 //! ([`crate::fmi3::model_description`]); this unit reads and writes whole arrays and keeps the last
 //! value written to every element of a settable array, so that setting one element sends the
-//! others unchanged.
+//! others unchanged. Elements whose values the master does not know (an array resized by a
+//! structural parameter has the FMU's defaults) are read before the array is written back; before
+//! initialisation, when nothing can be read, such writes wait for fmi3EnterInitializationMode.
+//!
+//! Structural parameters the scenario gives are set in configuration mode right after
+//! instantiation ([`Slave3::instantiate`]).
 
 use crate::fmi2::{LogMessage, LogSink};
 use crate::fmi3::{environment, log_message, Api};
