@@ -234,8 +234,9 @@ impl Plan {
     pub fn override_start(&self, name: &str, value: f64) -> Result<Override, String> {
         if self.is_structural(name) {
             return Err(format!(
-                "{name} is a structural parameter: it sizes arrays, so the plan is resolved \
-                 again with it (Plan::resized), not set as a start value"
+                "{name} is a structural parameter: it sizes arrays, so it is given before \
+                 the scenario is resolved (in [fmus.<name>.start], --set, Python's set= or as a \
+                 sweep's parameter), not drawn or carried as a start value"
             ));
         }
         let (instance, v) = self.settable(name)?;

@@ -2,7 +2,7 @@
 <!-- A hand-written FMI 3.0 Co-Simulation FMU for the master's FMI 3.0 import test: arrays sized
      by a structural parameter, Int32 and Boolean outputs. x' = k .* (u + w) per element (exact
      over a step with held inputs), y = x; n (UInt64, 1 ... 16) set in configuration mode. -->
-<fmiModelDescription fmiVersion="3.0" modelName="Arrays3" instantiationToken="{arrays3-test-0001}" description="x' = k .* u on n elements (n a structural parameter, 3 by default)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Arrays3" instantiationToken="{arrays3-test-0001}" description="x' = k .* (u + w) on n elements (n a structural parameter, 3 by default)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Arrays3" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true"/>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.01"/>
   <ModelVariables>
