@@ -448,6 +448,14 @@ fn validate(scenario: &std::path::Path) -> Result<(), Failure> {
         plan.sim.method,
         names.join(" → ")
     );
+    for inst in &plan.instances {
+        for p in inst.fmu.md().structural.iter().filter(|p| p.given) {
+            println!(
+                "  {}.{} = {} (structural parameter, start {}: the arrays it sizes have that size)",
+                inst.name, p.name, p.value, p.start
+            );
+        }
+    }
     for c in &plan.connections {
         println!("  {}", c.label);
     }

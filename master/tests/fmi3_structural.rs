@@ -267,6 +267,11 @@ fn out_of_range_negative_and_fractional_sizes_are_refused() {
     }
     let o = drillcosim(&["validate", s.to_str().unwrap()]);
     assert!(o.status.success(), "n = 4: {}", stderr(&o));
+    let shown = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        shown.contains("a.n = 4 (structural parameter, start 3"),
+        "{shown}"
+    );
 }
 
 #[test]
