@@ -184,12 +184,16 @@ pub enum Slot {
 }
 
 /// A loaded FMU: its unpacked files, description and shared library (shared by its instances).
+/// The description is the file's, or (FMI 3.0) flattened with the structural parameters the
+/// scenario gives ([`Fmu::resize`]).
 pub struct Fmu {
-    pub file: FmuFile,
+    pub file: Arc<FmuFile>,
     pub binding: Binding,
+    description: ModelDescription,
 }
 
 /// The shared library's function table, of the FMI version the description declares.
+#[derive(Clone)]
 pub enum Binding {
     Fmi2(Arc<Api>),
     Fmi3(Arc<crate::fmi3::Api>),
@@ -219,18 +223,41 @@ impl Fmu {
         } else {
             Binding::Fmi2(Arc::new(unsafe { Api::load(&binary)? }))
         };
-        Ok(Fmu { file, binding })
+        let description = file.description.clone();
+        Ok(Fmu {
+            file: Arc::new(file),
+            binding,
+            description,
+        })
+    }
+
+    /// The same unpacked FMU and loaded library, with the file's description (as described,
+    /// no structural parameter given): re-resolving a plan does not unpack again.
+    pub fn share(&self) -> Fmu {
+        Fmu {
+            file: self.file.clone(),
+            binding: self.binding.clone(),
+            description: self.file.description.clone(),
+        }
+    }
+
+    /// Gives FMI 3.0 structural parameters (value reference, value): the arrays they size
+    /// are flattened anew, and the instances set them in configuration mode.
+    pub fn resize(&mut self, sizes: &[(u32, u64)]) -> Result<(), String> {
+        self.description = self.description.resized(sizes)?;
+        Ok(())
     }
 
     pub fn md(&self) -> &ModelDescription {
-        &self.file.description
+        &self.description
     }
 }
 
 /// An FMI 2.0 or FMI 3.0 Co-Simulation instance, as the FMU's description declares.
 pub enum AnySlave {
     Fmi2(Slave),
-    Fmi3(crate::fmi3::slave::Slave3),
+    /// Boxed: it carries its array tables.
+    Fmi3(Box<crate::fmi3::slave::Slave3>),
 }
 
 macro_rules! both {
@@ -246,12 +273,14 @@ impl AnySlave {
     pub fn instantiate(fmu: &Fmu, name: &str) -> Result<AnySlave, String> {
         Ok(match &fmu.binding {
             Binding::Fmi2(api) => AnySlave::Fmi2(Slave::instantiate(fmu, api, name)?),
-            Binding::Fmi3(api) => AnySlave::Fmi3(crate::fmi3::slave::Slave3::instantiate(
-                api,
-                fmu.md(),
-                &fmu.file.resource_uri(),
-                name,
-            )?),
+            Binding::Fmi3(api) => {
+                AnySlave::Fmi3(Box::new(crate::fmi3::slave::Slave3::instantiate(
+                    api,
+                    fmu.md(),
+                    &fmu.file.resource_uri(),
+                    name,
+                )?))
+            }
         })
     }
     pub fn setup(&mut self, start: f64) -> Result<(), String> {

@@ -7,13 +7,17 @@
 //! the elements.
 //!
 //! Float64, Int32, Boolean and String map to the FMI 2.0 types Real, Integer, Boolean, String;
-//! an Enumeration (Int64-valued in FMI 3.0) to Enumeration. The other FMI 3.0 types (Float32, the
+//! an Enumeration (Int64-valued in FMI 3.0) to Enumeration. UInt64 structural parameters, which
+//! size arrays (`<Dimension valueReference>`), are [`ModelDescription::structural`]: flattened at
+//! their start values by [`parse`], at given values by [`parse_sized`] (a scenario's `p = 8`,
+//! which the instance then sets in configuration mode). The other FMI 3.0 types (Float32, the
 //! 8/16/64-bit and unsigned integers, Binary, Clock) are listed in
 //! [`ModelDescription::unsupported`] (for `drillcosim info`) and left out of the variables: a
-//! scenario that names one gets "has no variable".
+//! scenario that names one gets "has no variable" and why.
 
 use crate::model_description::{
-    DefaultExperiment, Interface, ModelDescription, ModelVariables, ScalarVariable, TypeAttrs,
+    ArrayVariable, DefaultExperiment, Extent, Interface, ModelDescription, ModelVariables,
+    ScalarVariable, StructuralParameter, TypeAttrs,
 };
 use serde::Deserialize;
 use std::collections::HashMap;
@@ -106,9 +110,9 @@ struct Attrs3 {
     #[serde(rename = "@declaredType")]
     declared_type: Option<String>,
     #[serde(rename = "@min")]
-    min: Option<f64>,
+    min_text: Option<String>,
     #[serde(rename = "@max")]
-    max: Option<f64>,
+    max_text: Option<String>,
     #[serde(rename = "@derivative")]
     derivative: Option<u32>,
     #[serde(rename = "Dimension", default)]
@@ -157,25 +161,79 @@ fn element_names(name: &str, extents: &[u64]) -> Vec<String> {
 }
 
 pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
+    parse_sized(xml, origin, &[])
+}
+
+/// As [`parse`], with the UInt64 structural parameters `sizes` (value reference, value) in place
+/// of their start values: the arrays they size are flattened with those. The element start
+/// values of an array so resized are unknown unless the description gives one for all (the FMU
+/// resets a resized array to its own defaults).
+pub fn parse_sized(
+    xml: &str,
+    origin: &str,
+    sizes: &[(u32, u64)],
+) -> Result<ModelDescription, String> {
     let md: Md3 = quick_xml::de::from_str(xml)
         .map_err(|e| format!("{origin}: invalid FMI 3.0 modelDescription.xml: {e}"))?;
     let vars = md
         .model_variables
         .ok_or_else(|| format!("{origin}: no <ModelVariables> element"))?;
-    // Sizes set by structural parameters: their start values (the master does not enter
-    // configuration mode, so the sizes stay as described).
-    let mut structural: HashMap<u32, u64> = HashMap::new();
+    // Sizes set by structural parameters: the given value, else the start value. Int32
+    // structural parameters (not FMI 3.0's kind for sizes) are read at their start.
+    let mut structural_params = Vec::new();
+    let mut dims: HashMap<u32, (String, u64, u64)> = HashMap::new();
     for v in &vars.list {
-        if let Var3::UInt64(a) | Var3::Int32(a) = v {
-            if a.causality == "structuralParameter" {
-                if let Some(s) = a
-                    .start
-                    .as_deref()
-                    .and_then(|s| s.trim().parse::<f64>().ok())
-                {
-                    structural.insert(a.value_reference, s as u64);
-                }
+        let (a, uint) = match v {
+            Var3::UInt64(a) => (a, true),
+            Var3::Int32(a) => (a, false),
+            _ => continue,
+        };
+        if a.causality != "structuralParameter" {
+            continue;
+        }
+        let at = format!("{origin}: structural parameter {:?}", a.name);
+        let whole = |what: &str, t: &str| -> Result<u64, String> {
+            t.trim()
+                .parse::<u64>()
+                .map_err(|_| format!("{at}: {what} {t:?} is not a whole number ≥ 0"))
+        };
+        let Some(start) = a.start.as_deref() else {
+            if uint {
+                return Err(format!("{at}: no start value"));
             }
+            continue;
+        };
+        let start = whole("start", start)?;
+        if !uint {
+            dims.insert(a.value_reference, (a.name.clone(), start, start));
+            continue;
+        }
+        let bound = |b: &Option<String>, what: &str| -> Result<Option<u64>, String> {
+            b.as_deref().map(|t| whole(what, t)).transpose()
+        };
+        let (min, max) = (bound(&a.min_text, "min")?, bound(&a.max_text, "max")?);
+        let given = sizes
+            .iter()
+            .find(|(r, _)| *r == a.value_reference)
+            .map(|s| s.1);
+        let value = given.unwrap_or(start);
+        dims.insert(a.value_reference, (a.name.clone(), start, value));
+        structural_params.push(StructuralParameter {
+            name: a.name.clone(),
+            value_reference: a.value_reference,
+            description: a.description.clone(),
+            start,
+            min,
+            max,
+            value,
+            given: given.is_some(),
+        });
+    }
+    for (vr, _) in sizes {
+        if !structural_params.iter().any(|p| p.value_reference == *vr) {
+            return Err(format!(
+                "{origin}: value reference {vr} is not a UInt64 structural parameter"
+            ));
         }
     }
     // A variable's unit is its own or its declared type's.
@@ -187,6 +245,7 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
         .filter_map(|t| Some((t.name, t.unit?)))
         .collect();
     let mut out = Vec::new();
+    let mut arrays = Vec::new();
     let mut unsupported = Vec::new();
     // (value reference, element) → 1-based index in `out`, for the derivative attributes.
     let mut index: HashMap<(u32, usize), usize> = HashMap::new();
@@ -220,7 +279,9 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
             Var3::String(a) => (3, a),
             Var3::Enumeration(a) => (4, a),
             Var3::UInt64(a) => {
-                unsupported.push(format!("{:?} (UInt64)", a.name));
+                if a.causality != "structuralParameter" {
+                    unsupported.push(format!("{:?} (UInt64)", a.name));
+                }
                 continue;
             }
             Var3::Other => {
@@ -229,22 +290,57 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
             }
         };
         let at = format!("{origin}: variable {:?}", a.name);
+        let number = |b: &Option<String>, what: &str| -> Result<Option<f64>, String> {
+            b.as_deref()
+                .map(|t| {
+                    t.trim()
+                        .parse::<f64>()
+                        .map_err(|_| format!("{at}: {what} {t:?} is not a number"))
+                })
+                .transpose()
+        };
+        let (min, max) = (number(&a.min_text, "min")?, number(&a.max_text, "max")?);
         let mut extents = Vec::new();
+        let mut declared = Vec::new();
+        // Sized as the description's start values say: its start values must fit.
+        let mut as_described = true;
         for d in &a.dimensions {
             let n = match (d.start, d.value_reference) {
-                (Some(n), None) => n,
-                (None, Some(vr)) => *structural.get(&vr).ok_or_else(|| {
-                    format!("{at}: <Dimension valueReference=\"{vr}\"> names no structural parameter with a start value")
-                })?,
-                _ => return Err(format!("{at}: a <Dimension> needs exactly one of start and valueReference")),
+                (Some(n), None) => {
+                    declared.push(Extent::Fixed(n));
+                    n
+                }
+                (None, Some(vr)) => {
+                    let (name, start, value) = dims.get(&vr).cloned().ok_or_else(|| {
+                        format!("{at}: <Dimension valueReference=\"{vr}\"> names no structural parameter with a start value")
+                    })?;
+                    as_described &= start == value;
+                    declared.push(Extent::Parameter(vr, name, value));
+                    value
+                }
+                _ => {
+                    return Err(format!(
+                        "{at}: a <Dimension> needs exactly one of start and valueReference"
+                    ))
+                }
             };
             extents.push(n);
         }
-        let total: u64 = extents.iter().product();
+        let total = extents
+            .iter()
+            .try_fold(1u64, |p, &n| p.checked_mul(n))
+            .unwrap_or(u64::MAX);
         if total > MAX_ELEMENTS {
             return Err(format!(
                 "{at}: {total} elements, more than this master flattens ({MAX_ELEMENTS})"
             ));
+        }
+        if !extents.is_empty() {
+            arrays.push(ArrayVariable {
+                name: a.name.clone(),
+                value_reference: a.value_reference,
+                extents: declared,
+            });
         }
         let starts: Vec<String> = if slot == 3 {
             a.string_start.iter().map(|s| s.value.clone()).collect()
@@ -258,6 +354,12 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
             vec![a.name.clone()]
         } else {
             element_names(&a.name, &extents)
+        };
+        let starts = if !as_described && starts.len() != 1 && starts.len() != names.len() {
+            // Resized: the FMU's own start values, which the description does not list.
+            Vec::new()
+        } else {
+            starts
         };
         if !starts.is_empty() && starts.len() != 1 && starts.len() != names.len() {
             return Err(format!(
@@ -279,8 +381,8 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
                         .as_ref()
                         .and_then(|d| type_units.get(d).cloned())
                 }),
-                min: a.min,
-                max: a.max,
+                min,
+                max,
                 derivative: None,
             };
             let value_reference = if extents.is_empty() {
@@ -363,6 +465,9 @@ pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
         default_experiment: md.default_experiment,
         model_variables: ModelVariables { variables: out },
         unsupported,
+        structural: structural_params,
+        arrays,
+        source: Some(std::sync::Arc::new((xml.to_string(), origin.to_string()))),
     })
 }
 
@@ -443,12 +548,53 @@ mod tests {
             .map(|v| v.name.as_str())
             .collect();
         assert_eq!(states, ["x[1]", "x[2]", "x[3]"]);
-        assert_eq!(md.unsupported.len(), 2, "n (UInt64) and u8");
+        assert_eq!(md.unsupported.len(), 1, "u8 (n is a structural parameter)");
+        assert_eq!(md.structural.len(), 1);
+        assert_eq!((md.structural[0].start, md.structural[0].value), (3, 3));
         assert_eq!(
             md.variable("label").unwrap().attrs().start.as_deref(),
             Some("hi")
         );
         assert_eq!(md.variable("on").unwrap().variability, "discrete");
+    }
+
+    #[test]
+    fn a_structural_parameter_given_resizes_its_arrays() {
+        let md = parse_sized(XML, "t.xml", &[(1, 5)]).unwrap();
+        let p = &md.structural[0];
+        assert_eq!((p.start, p.value, p.given), (3, 5, true));
+        let x: Vec<&ScalarVariable> = md
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| v.element.is_some_and(|e| e.0 == 2))
+            .collect();
+        assert_eq!(x.len(), 5);
+        assert_eq!(x[4].name, "x[5]");
+        // "1 2 3" is for n = 3: at n = 5 the FMU's own defaults, unknown to the master.
+        assert!(x.iter().all(|v| v.attrs().start.is_none()));
+        // A single start value holds for every size.
+        assert_eq!(
+            md.variable("der(x)[5]").unwrap().attrs().start.as_deref(),
+            Some("0")
+        );
+        assert_eq!(md.state_variables().len(), 5);
+        // Fixed extents stay, and the arrays keep their symbolic form.
+        assert_eq!(
+            md.variable("m[2,3]").unwrap().attrs().start.as_deref(),
+            Some("5")
+        );
+        let symbolic: Vec<String> = md.arrays.iter().map(|a| a.symbolic()).collect();
+        assert_eq!(symbolic, ["x[n]", "der(x)[n]", "m[2,3]"]);
+        assert_eq!(md.arrays[0].len(), 5);
+        // Resizing again composes; only UInt64 structural parameters can be given.
+        let md3 = parse(XML, "t.xml").unwrap().resized(&[(1, 2)]).unwrap();
+        assert_eq!(md3.state_variables().len(), 2);
+        let e = parse_sized(XML, "t.xml", &[(4, 2)]).unwrap_err();
+        assert!(
+            e.contains("value reference 4 is not a UInt64 structural parameter"),
+            "{e}"
+        );
     }
 
     #[test]
