@@ -551,12 +551,7 @@ fn full_string_sixty_seconds_stay_physical() {
     // The recorded speed is the rate of the recorded angle (the coupling resolves the bit):
     // trapezoid over 1-ms rows, |ẅ1| ≲ 1e3 rad/s³ after the start, error ≲ 60 s × 1e3 × 1e-6/12
     // = 5e-3 rad; measured 2e-5 rad.
-    let mut integral = 0.0;
-    let mut drift = 0.0f64;
-    for i in 1..t.len() {
-        integral += 0.5 * (w1[i] + w1[i - 1]) * (t[i] - t[i - 1]);
-        drift = drift.max((integral - (phi1[i] - phi1[0])).abs());
-    }
+    let drift = rate_drift(t, &w1, &phi1);
     eprintln!("full string: |∫w1 dt − Δφ1| ≤ {drift:e} rad");
     assert!(drift < 5e-3, "w1 is not the rate of phi1: {drift} rad");
     // Twist: steady (P + M/d)/(k1 d) = (3.2 kN + 105 N m/1e-3 m)/1e6 N/rad = 0.11 rad;
@@ -692,15 +687,11 @@ fn full_string_stick_slip_has_no_step_to_step_oscillation() {
     assert!(worst < 0.03, "second difference of w1 up to {worst} rad/s");
     // w1 is the rate of phi1 (trapezoid over every step: error ≲ T |ẅ1| h²/12 = 5 s × 2e4
     // × 4e-8/12 = 3e-4 rad); measured 2e-7 rad; bound 1e-3 rad.
-    let mut integral = 0.0;
-    let mut drift = 0.0f64;
-    for i in 1..t.len() {
-        integral += 0.5 * (w1[i] + w1[i - 1]) * (t[i] - t[i - 1]);
-        drift = drift.max((integral - (phi1[i] - phi1[0])).abs());
-    }
+    let drift = rate_drift(t, &w1, &phi1);
     eprintln!("stick-slip string: |∫w1 dt − Δφ1| ≤ {drift:e} rad");
     assert!(drift < 1e-3, "w1 is not the rate of phi1: {drift} rad");
-    // Against the explicit reference at h/8, at the same instants (every step of h): both are second-order couplings; the seed-000 tool + bit is within 5e-4 of its
+    // Against the explicit reference at h/8, at the same instants (every step of h): both are
+    // second-order couplings; the seed-000 tool + bit is within 5e-4 of its
     // signals' ranges of the monolithic reference at 2e-4 s (seed000_reference), so the two
     // may differ by 1e-3 of the range (measured: w1 1.3e-4, BHA speed 2e-6 of their ranges).
     let r = Cols(&reference);
@@ -715,4 +706,16 @@ fn full_string_stick_slip_has_no_step_to_step_oscillation() {
         eprintln!("stick-slip string: {name} Newton h vs explicit h/8: max difference {diff:e} of range {range}");
         assert!(diff < 1e-3 * range, "{name}: {diff} of range {range}");
     }
+}
+
+/// Largest |∫w dt − (φ − φ(0))| along the rows (trapezoid): how far the recorded speed is from
+/// being the rate of the recorded angle.
+fn rate_drift(t: &[f64], w: &[f64], phi: &[f64]) -> f64 {
+    let mut integral = 0.0;
+    let mut drift = 0.0f64;
+    for i in 1..t.len() {
+        integral += 0.5 * (w[i] + w[i - 1]) * (t[i] - t[i - 1]);
+        drift = drift.max((integral - (phi[i] - phi[0])).abs());
+    }
+    drift
 }
