@@ -514,9 +514,14 @@ fn print_info(md: &ModelDescription) {
         }
     }
     if let Some(e) = &md.default_experiment {
+        let or_unset = |x: Option<f64>| x.map_or("unset".to_string(), |x| x.to_string());
         println!(
-            "  default experiment: {:?} … {:?} s, step {:?}, tolerance {:?}",
-            e.start_time, e.stop_time, e.step_size, e.tolerance
+            "  default experiment: {} … {} s, step {} s, tolerance {}",
+            or_unset(e.start_time),
+            or_unset(e.stop_time),
+            or_unset(e.step_size),
+            e.tolerance
+                .map_or("unset".to_string(), |t| format!("{t:e}"))
         );
     }
     for p in &md.structural {

@@ -288,6 +288,7 @@ fn info_shows_an_fmi3_fmu_with_its_arrays_and_structural_parameter() {
         "phi_elem[p] ",
         "omega_elem[p] ",
         "[p = 4: elements phi_elem[1] … phi_elem[4]]",
+        "default experiment: 0 … 60 s, step 0.02 s, tolerance 1e-8",
     ] {
         assert!(text.contains(shown), "{shown} missing:\n{text}");
     }
