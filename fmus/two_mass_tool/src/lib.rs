@@ -13,7 +13,9 @@ const SPINDLE: &str =
     "Spindle motion: 0 = integrate the speed inputs v3, w3 (standalone, constant \
 speeds by default), 1 = take the positions from the inputs x3, phi3 (coupled to a drill string), \
 2 = angle from the input phi3, axial position integrated from v3 (a drill string that drives \
-the rotation while the feed is a constant rate of penetration)";
+the rotation while the feed is a constant rate of penetration), 3 = angle from the input phi3, \
+axial: constant hook load (the spindle pushes the pipe top with the set force W_set: \
+x3 = x2 + W_set/k2, so k2 transmits W_set at any pipe position)";
 
 variables! {
     pub enum V {
@@ -30,7 +32,7 @@ variables! {
         d => Variable::parameter(1.0e-3, "m/rad", "Morse-cone parameter d: x2 - x1 = d (phi2 - phi1) (eq 5)").range(1e-8, 1.0),
         baumgarte => Variable::parameter(50.0, "rad/s", "Natural frequency of the critically damped Baumgarte drift control (internal constraint)").range(0.0, 1e5),
         constraint => Variable::integer(0, 0, 1, MODES),
-        spindle_mode => Variable::integer(0, 0, 2, SPINDLE),
+        spindle_mode => Variable::integer(0, 0, 3, SPINDLE),
         F_bit => Variable::input(0.0, "N", "Axial force on the bit along +x (= -P of eq 13: a resisting WOB is negative)"),
         T_bit => Variable::input(0.0, "N.m", "Torque on the bit along +phi (= -M of eq 13: a resisting torque is negative)"),
         v3 => Variable::input(10.0 / 3600.0, "m/s", "Spindle axial speed (default 10 m/h rate of penetration)"),
@@ -67,6 +69,8 @@ variables! {
         E_kin => Variable::output("J", "Kinetic energy (eq 8)"),
         E_pot => Variable::output("J", "Potential energy (eq 9)"),
         P_diss => Variable::output("W", "Power dissipated by alpha1, alpha2 and c_d"),
+        // Last, so that the value references of the earlier variables stay as they were.
+        W_set => Variable::parameter(5.0e3, "N", "Set force on the pipe top along +x, spindle_mode = 3 (constant hook load: the weight on bit the driller sets; 5 kN ~ the seed-000 bit at 10 m/h, 60 rpm, README)").range(0.0, 1e8),
     }
 }
 
@@ -75,8 +79,11 @@ variables! {
 pub struct TwoMassTool {
     p: Params,
     external: bool,
-    /// 0 integrate v3 and w3; 1 positions from inputs; 2 angle from input, feed from v3.
+    /// 0 integrate v3 and w3; 1 positions from inputs; 2 angle from input, feed from v3;
+    /// 3 angle from input, constant hook load `w_set`.
     spindle_mode: i64,
+    /// Set force on the pipe top, N (spindle_mode 3).
+    w_set: f64,
 }
 
 impl TwoMassTool {
@@ -88,14 +95,19 @@ impl TwoMassTool {
     }
 
     fn spindle(&self, v: &Values) -> Spindle {
-        let (x3, phi3) = match self.spindle_mode {
-            1 => (v[V::x3], v[V::phi3]),
-            2 => (v[V::xs], v[V::phi3]),
-            _ => (v[V::xs], v[V::phis]),
+        let (x3, v3, phi3) = match self.spindle_mode {
+            1 => (v[V::x3], v[V::v3], v[V::phi3]),
+            2 => (v[V::xs], v[V::v3], v[V::phi3]),
+            // Constant hook load: the spindle end of k2 stays W_set/k2 deeper (+x) than the pipe
+            // top, so the compressed spring pushes the pipe with k2 (x3 - x2) = W_set whatever
+            // its position; the spindle moves with the pipe (v3 = v2) and the spring's energy
+            // W_set^2/(2 k2) is constant: the spindle's power into the tool is W_set v2.
+            3 => (v[V::x2] + self.w_set / self.p.k2, v[V::v2], v[V::phi3]),
+            _ => (v[V::xs], v[V::v3], v[V::phis]),
         };
         Spindle {
             x3,
-            v3: v[V::v3],
+            v3,
             phi3,
             w3: v[V::w3],
         }
@@ -140,7 +152,14 @@ impl Model for TwoMassTool {
             p: params_from(v),
             external: v.int(V::constraint) == 1,
             spindle_mode: v.int(V::spindle_mode),
+            w_set: v[V::W_set],
         };
+        if m.spindle_mode == 3 && m.p.k2 <= 0.0 {
+            return Err(format!(
+                "spindle_mode = 3 (constant hook load) needs a feed spring k2 > 0, got {}",
+                m.p.k2
+            ));
+        }
         if !m.external {
             // Start on the constraint manifold: project inconsistent initial states.
             let mut s = Self::state(v);
@@ -170,7 +189,7 @@ impl Model for TwoMassTool {
         let (kin, pot) = p.energy(&s, &top);
         [v[V::der_x1], v[V::der_x2], v[V::der_phi1], v[V::der_phi2]] = s.v;
         [v[V::der_v1], v[V::der_v2], v[V::der_w1], v[V::der_w2]] = a;
-        v[V::der_xs] = v[V::v3];
+        v[V::der_xs] = top.v3;
         v[V::der_phis] = v[V::w3];
         v[V::lambda] = lambda;
         v[V::g] = r;
