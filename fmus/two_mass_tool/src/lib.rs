@@ -70,7 +70,7 @@ variables! {
         E_pot => Variable::output("J", "Potential energy (eq 9)"),
         P_diss => Variable::output("W", "Power dissipated by alpha1, alpha2 and c_d"),
         // Last, so that the value references of the earlier variables stay as they were.
-        W_set => Variable::parameter(5.0e3, "N", "Set force on the pipe top along +x, spindle_mode = 3 (constant hook load: the weight on bit the driller sets; 5 kN ~ the seed-000 bit at 10 m/h, 60 rpm, README)").range(0.0, 1e8),
+        W_set => Variable::parameter(5.0e3, "N", "Set force on the pipe top along +x, spindle_mode = 3 (constant hook load: the weight on bit the driller sets; 5 kN drills the seed-000 bit at 8.5 m/h, 60 rpm, README)").range(0.0, 1e8),
     }
 }
 
