@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoMassTool" guid="{331217f8-610a-706e-4e15-a46fbd0db2d8}" description="Bit/pipe two-mass drilling tool with the Morse-cone connection (seed 000, eqs 5-13)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoMassTool" guid="{fef6b6c9-e05b-ba20-76e8-7d60c324d6fa}" description="Bit/pipe two-mass drilling tool with the Morse-cone connection (seed 000, eqs 5-13)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="TwoMassTool" completedIntegratorStepNotNeeded="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="TwoMassTool" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -81,7 +81,7 @@
     <!-- index 49 --><ScalarVariable name="E_kin" valueReference="48" description="Kinetic energy (eq 8)" causality="output" variability="continuous" initial="calculated"><Real unit="J"/></ScalarVariable>
     <!-- index 50 --><ScalarVariable name="E_pot" valueReference="49" description="Potential energy (eq 9)" causality="output" variability="continuous" initial="calculated"><Real unit="J"/></ScalarVariable>
     <!-- index 51 --><ScalarVariable name="P_diss" valueReference="50" description="Power dissipated by alpha1, alpha2 and c_d" causality="output" variability="continuous" initial="calculated"><Real unit="W"/></ScalarVariable>
-    <!-- index 52 --><ScalarVariable name="W_set" valueReference="51" description="Set force on the pipe top along +x, spindle_mode = 3 (constant hook load: the weight on bit the driller sets; 5 kN ~ the seed-000 bit at 10 m/h, 60 rpm, README)" causality="parameter" variability="fixed"><Real start="5000.0" unit="N" min="0.0" max="100000000.0"/></ScalarVariable>
+    <!-- index 52 --><ScalarVariable name="W_set" valueReference="51" description="Set force on the pipe top along +x, spindle_mode = 3 (constant hook load: the weight on bit the driller sets; 5 kN drills the seed-000 bit at 8.5 m/h, 60 rpm, README)" causality="parameter" variability="fixed"><Real start="5000.0" unit="N" min="0.0" max="100000000.0"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TwoMassTool" instantiationToken="{8eff6571-18d7-3015-30ec-7d5a1f8077c6}" description="Bit/pipe two-mass drilling tool with the Morse-cone connection (seed 000, eqs 5-13)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TwoMassTool" instantiationToken="{5d46e36e-eca3-a302-ac8a-3865e74842d0}" description="Bit/pipe two-mass drilling tool with the Morse-cone connection (seed 000, eqs 5-13)" generationTool="drillcosim fmu_runtime 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="TwoMassTool" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <CoSimulation modelIdentifier="TwoMassTool" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false" providesIntermediateUpdate="false" recommendedIntermediateInputSmoothness="1" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true"/>
   <UnitDefinitions>
@@ -109,7 +109,7 @@
     <Float64 name="E_kin" valueReference="48" description="Kinetic energy (eq 8)" causality="output" variability="continuous" initial="calculated" declaredType="J"/>
     <Float64 name="E_pot" valueReference="49" description="Potential energy (eq 9)" causality="output" variability="continuous" initial="calculated" declaredType="J"/>
     <Float64 name="P_diss" valueReference="50" description="Power dissipated by alpha1, alpha2 and c_d" causality="output" variability="continuous" initial="calculated" declaredType="W"/>
-    <Float64 name="W_set" valueReference="51" description="Set force on the pipe top along +x, spindle_mode = 3 (constant hook load: the weight on bit the driller sets; 5 kN ~ the seed-000 bit at 10 m/h, 60 rpm, README)" causality="parameter" variability="fixed" start="5000.0" declaredType="N" min="0.0" max="100000000.0"/>
+    <Float64 name="W_set" valueReference="51" description="Set force on the pipe top along +x, spindle_mode = 3 (constant hook load: the weight on bit the driller sets; 5 kN drills the seed-000 bit at 8.5 m/h, 60 rpm, README)" causality="parameter" variability="fixed" start="5000.0" declaredType="N" min="0.0" max="100000000.0"/>
     <Float64 name="der(F_bit)" valueReference="52" description="Time derivative of F_bit over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="15" declaredType="N/s"/>
     <Float64 name="der(T_bit)" valueReference="53" description="Time derivative of T_bit over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="16" declaredType="N.m/s"/>
     <Float64 name="der(v3)" valueReference="54" description="Time derivative of v3 over the communication step (linear input interpolation; 0 holds the input)" causality="input" variability="continuous" start="0.0" derivative="17" declaredType="m/s/s"/>
