@@ -708,6 +708,80 @@ fn full_string_stick_slip_has_no_step_to_step_oscillation() {
     }
 }
 
+/// The 66-rpm string under a constant hook load (`scenarios/full_string_stick_slip_wob.toml`,
+/// TwoMassTool spindle_mode = 3), at its shipped Newton coupling and step, over 8 s: the spindle
+/// pushes the pipe with W_set through k2 at every step (F_top = −W_set), and the tool's axial
+/// momentum obeys (m1 v1 + m2 v2)' = W_set − α2 v2 + F_bit (the thread force and the cone's
+/// multiplier are internal), so the weight on bit self-limits instead of growing with the stall
+/// as under the fixed feed.
+#[test]
+fn full_string_hook_load_balances_the_tool_axially() {
+    let name = "full_string_stick_slip_wob.toml";
+    let tmp = tempfile_dir("full_string_wob");
+    let text = std::fs::read_to_string(root().join("scenarios").join(name)).unwrap();
+    let w_set: f64 = text
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("W_set = "))
+        .and_then(|r| r.split_whitespace().next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    let head = text.find("[simulation]").unwrap();
+    let sim_end = text[head..].find("\n[").unwrap() + head;
+    let shipped: String = text[head..sim_end]
+        .lines()
+        .skip(1)
+        .filter(|l| !l.starts_with("stop") && !l.starts_with("step"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert!(shipped.contains("newton"), "{shipped}");
+    let vars = r#"variables = ["tool.v1", "tool.v2", "tool.F_bit", "tool.F_top", "bit.WOB"]"#;
+    let (stop, h) = (8.0, 2e-4);
+    let tb = run_method(name, stop, h, 1, &[], tmp.path(), vars, &shipped);
+    let c = Cols(&tb);
+    let (t, v1, v2, f_bit, f_top) = (
+        &tb.times,
+        c.c("tool.v1"),
+        c.c("tool.v2"),
+        c.c("tool.F_bit"),
+        c.c("tool.F_top"),
+    );
+    // k2 (x2 − x3) with x3 = x2 + W_set/k2: −W_set up to the rounding of x2 + 1e-3 m.
+    let worst_top = f_top.iter().map(|f| (f + w_set).abs()).fold(0.0, f64::max);
+    assert!(
+        worst_top < 1e-9 * w_set,
+        "F_top off −W_set by {worst_top} N"
+    );
+    // Momentum balance over 1-8 s (after the first contact), trapezoid over every step, with
+    // TwoMassTool's m1 = 15, m2 = 500 kg, α2 = 2e5 N s/m. The inputs are linear over a step
+    // and the tool's fastest mode (141 rad/s) swings v by < 1e-4 m/s, so the quadrature error
+    // is ~ T |f''| h²/12 < 1e-3 N s against an impulse W_set T = 3.5e4 N s (measured residual
+    // 2.8e-6 N s); bound 0.1 N s, while a feed force off by 1 % leaves 350 N s and a missing
+    // α2 v2 (1.5 mm/s) 2e3 N s.
+    let (m1, m2, alpha2) = (15.0, 500.0, 2.0e5);
+    let i0 = t.iter().position(|&x| x >= 1.0).unwrap();
+    let force = |i: usize| w_set - alpha2 * v2[i] + f_bit[i];
+    let impulse: f64 = (i0 + 1..t.len())
+        .map(|i| 0.5 * (force(i) + force(i - 1)) * (t[i] - t[i - 1]))
+        .sum();
+    let n = t.len() - 1;
+    let dp = m1 * (v1[n] - v1[i0]) + m2 * (v2[n] - v2[i0]);
+    eprintln!(
+        "hook-load string: momentum change {dp:e} N s, impulse {impulse:e} N s, F_top within \
+         {worst_top:e} N of -W_set"
+    );
+    assert!(
+        (dp - impulse).abs() < 0.1,
+        "axial momentum {dp} N s vs impulse {impulse} N s"
+    );
+    // Self-limiting: after the first contact the weight on bit stays near W_set − α2 v2 (its
+    // axial swings measured 4296-4918 N over 5-20 s at W_set = 5 kN), where the fixed feed's
+    // stalled bit gains 7.1 kN/s; the bound W_set + 20 % fails on such a growth within 1 s.
+    let wob = c.c("bit.WOB");
+    let wob_max = wob[i0..].iter().fold(0.0f64, |m, &w| m.max(w));
+    assert!(wob_max < 1.2 * w_set, "WOB up to {wob_max} N");
+}
+
 /// Largest |∫w dt − (φ − φ(0))| along the rows (trapezoid): how far the recorded speed is from
 /// being the rate of the recorded angle.
 fn rate_drift(t: &[f64], w: &[f64], phi: &[f64]) -> f64 {
