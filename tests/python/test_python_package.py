@@ -167,18 +167,25 @@ def cli_error(*args) -> str:
     return re.sub(r"^(error|simulation failed): ", "", line)
 
 
-def stopper_fmu(tmp_path: pathlib.Path) -> pathlib.Path:
-    """master/tests/stopper (Integer, Boolean and String variables) built as an FMU with gcc."""
+def c_fmu(tmp_path: pathlib.Path, folder: str, source: str, model: str,
+          platform: str) -> pathlib.Path:
+    """The C test FMU master/tests/<folder>/<source> built with gcc and zipped with its
+    modelDescription.xml (`platform`: linux64 for FMI 2.0, x86_64-linux for FMI 3.0)."""
     import zipfile
-    src = ROOT / "master" / "tests" / "stopper"
-    so = tmp_path / "Stopper.so"
+    src = ROOT / "master" / "tests" / folder
+    so = tmp_path / f"{model}.so"
     subprocess.run(["gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-shared", "-fPIC",
-                    "-o", str(so), str(src / "stopper.c")], check=True)
-    fmu = tmp_path / "Stopper.fmu"
+                    "-o", str(so), str(src / source), "-lm"], check=True)
+    fmu = tmp_path / f"{model}.fmu"
     with zipfile.ZipFile(fmu, "w") as z:
         z.write(src / "modelDescription.xml", "modelDescription.xml")
-        z.write(so, "binaries/linux64/Stopper.so")
+        z.write(so, f"binaries/{platform}/{model}.so")
     return fmu
+
+
+def stopper_fmu(tmp_path: pathlib.Path) -> pathlib.Path:
+    """master/tests/stopper (Integer, Boolean and String variables), FMI 2.0."""
+    return c_fmu(tmp_path, "stopper", "stopper.c", "Stopper", "linux64")
 
 
 def test_string_variables_take_text_in_set_and_come_back_as_text(tmp_path):
@@ -216,17 +223,8 @@ variables = ["a.count", "a.message", "b.message"]
 
 def arrays3_fmu(tmp_path: pathlib.Path) -> pathlib.Path:
     """master/tests/fmi3_arrays (FMI 3.0: arrays u, k, y of n elements, n a UInt64 structural
-    parameter set in configuration mode) built as an FMU with gcc."""
-    import zipfile
-    src = ROOT / "master" / "tests" / "fmi3_arrays"
-    so = tmp_path / "Arrays3.so"
-    subprocess.run(["gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-shared", "-fPIC",
-                    "-o", str(so), str(src / "arrays3.c"), "-lm"], check=True)
-    fmu = tmp_path / "Arrays3.fmu"
-    with zipfile.ZipFile(fmu, "w") as z:
-        z.write(src / "modelDescription.xml", "modelDescription.xml")
-        z.write(so, "binaries/x86_64-linux/Arrays3.so")
-    return fmu
+    parameter set in configuration mode)."""
+    return c_fmu(tmp_path, "fmi3_arrays", "arrays3.c", "Arrays3", "x86_64-linux")
 
 
 def test_structural_parameters_in_set_size_the_arrays(tmp_path):

@@ -259,6 +259,15 @@ impl Layout {
         }
         Ok(out)
     }
+
+    /// The `der(u)` inputs as (value reference, input's table index): after the binary's table,
+    /// in input order, the rule [`Layout::resolve`] reads them by.
+    pub fn input_derivatives(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        self.der_inputs
+            .iter()
+            .enumerate()
+            .map(|(k, &i)| (self.der_base + k, i))
+    }
 }
 
 /// The table's variables grouped into FMI 3.0 variables, and per table index its variable.
@@ -330,17 +339,6 @@ fn group(table: &[Variable]) -> Result<(Vec<Var3>, Vec<usize>), String> {
     Ok((vars, owner))
 }
 
-/// Value reference of each Real input's derivative variable, with the input's: after the
-/// table, in input order (the FMI 3.0 layer uses the same rule).
-pub fn input_derivatives(info: &ModelInfo) -> Vec<(usize, usize)> {
-    let vars = info.vars();
-    (0..vars.len())
-        .filter(|&i| vars[i].causality == Causality::Input && vars[i].ty == VarType::Real)
-        .enumerate()
-        .map(|(k, i)| (vars.len() + k, i))
-        .collect()
-}
-
 /// The instantiationToken an instance expects at fmi3Instantiate*.
 pub fn token(info: &ModelInfo) -> String {
     guid_of(&body(info))
@@ -356,7 +354,7 @@ pub fn model_description(info: &ModelInfo) -> String {
 fn body(info: &ModelInfo) -> String {
     let vars = info.vars();
     let layout = Layout::new(vars).unwrap_or_else(|e| panic!("{}: {e}", info.name));
-    let ders = input_derivatives(info);
+    let ders: Vec<(usize, usize)> = layout.input_derivatives().collect();
     let mut x = String::new();
     let e = info.experiment;
     let structural = info.structural;

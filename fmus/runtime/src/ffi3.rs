@@ -124,8 +124,6 @@ unsafe fn instantiate<M: Model>(
 ) -> fmi3Instance {
     let r = guarded(|| {
         let name = cstr(name).unwrap_or_default();
-        // The core builds the same layout; checked here to refuse the instantiation.
-        let layout = Layout::new(M::INFO.vars());
         let inst = Instance::<M>::with_callbacks(
             &name,
             kind,
@@ -142,7 +140,9 @@ unsafe fn instantiate<M: Model>(
                 "{function}: instantiationToken {:?} does not match this binary's {expected}",
                 cstr(token)
             ))
-        } else if let Err(e) = &layout {
+        } else if inst.layout3.is_none() {
+            // The core found no layout; only now is the reason worth rebuilding it for.
+            let e = Layout::new(M::INFO.vars()).err().unwrap_or_default();
             Some(format!(
                 "{function}: the variable table has no FMI 3.0 layout: {e}"
             ))

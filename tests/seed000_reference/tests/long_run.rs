@@ -622,15 +622,7 @@ fn full_string_stick_slip_has_no_step_to_step_oscillation() {
     let vars = r#"variables = ["chain.omega", "tool.phi1", "tool.w1", "bit.M_cut", "bit.M_fric"]"#;
     let text =
         std::fs::read_to_string(root().join("scenarios/full_string_stick_slip.toml")).unwrap();
-    let head = text.find("[simulation]").unwrap();
-    let sim_end = text[head..].find("\n[").unwrap() + head;
-    // The shipped coupling lines (all but stop and step).
-    let shipped: String = text[head..sim_end]
-        .lines()
-        .skip(1)
-        .filter(|l| !l.starts_with("stop") && !l.starts_with("step"))
-        .map(|l| format!("{l}\n"))
-        .collect();
+    let shipped = shipped_coupling(&text);
     assert!(shipped.contains("newton"), "{shipped}");
     let (stop, h) = (5.0, 2e-4);
     let tb = run_method(
@@ -726,14 +718,7 @@ fn full_string_hook_load_balances_the_tool_axially() {
         .unwrap()
         .parse()
         .unwrap();
-    let head = text.find("[simulation]").unwrap();
-    let sim_end = text[head..].find("\n[").unwrap() + head;
-    let shipped: String = text[head..sim_end]
-        .lines()
-        .skip(1)
-        .filter(|l| !l.starts_with("stop") && !l.starts_with("step"))
-        .map(|l| format!("{l}\n"))
-        .collect();
+    let shipped = shipped_coupling(&text);
     assert!(shipped.contains("newton"), "{shipped}");
     let vars = r#"variables = ["tool.v1", "tool.v2", "tool.F_bit", "tool.F_top", "bit.WOB"]"#;
     let (stop, h) = (8.0, 2e-4);
@@ -792,4 +777,17 @@ fn rate_drift(t: &[f64], w: &[f64], phi: &[f64]) -> f64 {
         drift = drift.max((integral - (phi[i] - phi[0])).abs());
     }
     drift
+}
+
+/// A scenario's `[simulation]` coupling lines as shipped (all but stop and step), for
+/// [`run_method`].
+fn shipped_coupling(scenario: &str) -> String {
+    let head = scenario.find("[simulation]").unwrap();
+    let end = scenario[head..].find("\n[").unwrap() + head;
+    scenario[head..end]
+        .lines()
+        .skip(1)
+        .filter(|l| !l.starts_with("stop") && !l.starts_with("step"))
+        .map(|l| format!("{l}\n"))
+        .collect()
 }
