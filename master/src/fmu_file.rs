@@ -136,8 +136,14 @@ impl FmuFile {
         }
     }
 
-    /// `file://` URI of the resources folder, as fmi2Instantiate expects.
+    /// `file://` URI of the resources folder, as fmi2Instantiate expects (FMI 2.0 §2.1.5).
     pub fn resource_uri(&self) -> String {
         format!("file://{}/resources", self.root().display())
+    }
+
+    /// Absolute path of the resources folder with a trailing separator, as
+    /// fmi3Instantiate… expects (FMI 3.0 §2.3.1: `resourcePath`, not a URI).
+    pub fn resource_path(&self) -> String {
+        format!("{}/resources/", self.root().display())
     }
 }

@@ -539,8 +539,24 @@ fn print_info(md: &ModelDescription) {
             }
         );
     }
+    // The name column as wide as the longest name shown (arrays by their symbolic name).
+    let width = md
+        .model_variables
+        .variables
+        .iter()
+        .map(|v| match v.element {
+            Some((array, _)) => md
+                .arrays
+                .iter()
+                .find(|a| a.value_reference == array)
+                .map_or(0, |a| a.symbolic().chars().count()),
+            None => v.name.chars().count(),
+        })
+        .max()
+        .unwrap_or(0)
+        .max(18);
     println!(
-        "  {:<18} {:<11} {:<10} {:<8} {:<10} {:>12}  description",
+        "  {:<width$} {:<11} {:<11} {:<11} {:<10} {:>12}  description",
         "name", "causality", "variability", "type", "unit", "start"
     );
     // An array is one row, its dimensions as declared: `phi_elem[p]` (p = 4: elements
@@ -595,11 +611,11 @@ fn print_info(md: &ModelDescription) {
                 starts.join(" ")
             };
             println!(
-                "  {:<18} {:<11} {:<10} {:<8} {:<10} {:>12}  {}{}",
+                "  {:<width$} {:<11} {:<11} {:<11} {:<10} {:>12}  {}{}",
                 a.symbolic(),
                 v.causality,
                 v.variability,
-                format!("{:?}", v.ty()),
+                v.type_name(),
                 v.unit(),
                 start,
                 if sizes.is_empty() {
@@ -612,14 +628,20 @@ fn print_info(md: &ModelDescription) {
             continue;
         }
         println!(
-            "  {:<18} {:<11} {:<10} {:<8} {:<10} {:>12}  {}",
+            "  {:<width$} {:<11} {:<11} {:<11} {:<10} {:>12}  {}",
             v.name,
             v.causality,
             v.variability,
-            format!("{:?}", v.ty()),
+            v.type_name(),
             v.unit(),
             v.attrs().start.as_deref().unwrap_or(""),
             v.description
+        );
+    }
+    if !md.unsupported.is_empty() {
+        println!(
+            "  not carried by this master (a scenario cannot connect, set or record them): {}",
+            md.unsupported.join(", ")
         );
     }
 }

@@ -161,6 +161,64 @@ pub struct ScalarVariable {
     /// master's own reference for the element (see [`crate::fmi3::model_description`]).
     #[serde(skip)]
     pub element: Option<(u32, usize)>,
+    /// FMI 3.0: the numeric type the version-neutral [`Type`] stands for (Real is Float64 or
+    /// Float32, Integer one of the eight integer types, an Enumeration's values are Int64);
+    /// `None` for FMI 2.0 and for Boolean and String.
+    #[serde(skip)]
+    pub width: Option<Width>,
+}
+
+/// An FMI 3.0 numeric type. The master carries every number as f64: exact for all of them
+/// except 64-bit integers beyond ±2^53, which are refused (start values, values written, outputs
+/// read) rather than rounded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Width {
+    Float64,
+    Float32,
+    Int8,
+    UInt8,
+    Int16,
+    UInt16,
+    Int32,
+    UInt32,
+    Int64,
+    UInt64,
+}
+
+/// The largest integer every f64 below it represents exactly.
+pub const EXACT_INTEGER: f64 = 9_007_199_254_740_992.0; // 2^53
+
+impl Width {
+    /// The FMI 3.0 type name (`Float32`, `Int8`, …).
+    pub fn name(self) -> &'static str {
+        match self {
+            Width::Float64 => "Float64",
+            Width::Float32 => "Float32",
+            Width::Int8 => "Int8",
+            Width::UInt8 => "UInt8",
+            Width::Int16 => "Int16",
+            Width::UInt16 => "UInt16",
+            Width::Int32 => "Int32",
+            Width::UInt32 => "UInt32",
+            Width::Int64 => "Int64",
+            Width::UInt64 => "UInt64",
+        }
+    }
+
+    /// The integer values the type holds that the master carries exactly; `None` for floats.
+    pub fn integer_range(self) -> Option<(f64, f64)> {
+        Some(match self {
+            Width::Float64 | Width::Float32 => return None,
+            Width::Int8 => (i8::MIN as f64, i8::MAX as f64),
+            Width::UInt8 => (0.0, u8::MAX as f64),
+            Width::Int16 => (i16::MIN as f64, i16::MAX as f64),
+            Width::UInt16 => (0.0, u16::MAX as f64),
+            Width::Int32 => (i32::MIN as f64, i32::MAX as f64),
+            Width::UInt32 => (0.0, u32::MAX as f64),
+            Width::Int64 => (-EXACT_INTEGER, EXACT_INTEGER),
+            Width::UInt64 => (0.0, EXACT_INTEGER),
+        })
+    }
 }
 
 fn local() -> String {
@@ -237,6 +295,28 @@ impl ScalarVariable {
 
     pub fn unit(&self) -> &str {
         self.attrs().unit.as_deref().unwrap_or("")
+    }
+
+    /// The type's name as its modelDescription spells it (`Real`, `Float32`, `UInt8`, …).
+    pub fn type_name(&self) -> &'static str {
+        match (self.ty(), self.width) {
+            (Type::Real | Type::Integer, Some(w)) => w.name(),
+            (Type::Real, None) => "Real",
+            (Type::Integer, None) => "Integer",
+            (Type::Boolean, _) => "Boolean",
+            (Type::String, _) => "String",
+            (Type::Enumeration, _) => "Enumeration",
+        }
+    }
+
+    /// The integers an Integer or Enumeration variable holds (that the master carries
+    /// exactly): its FMI 3.0 width's, else FMI 2.0's 32 bits; `None` for the other types.
+    pub fn integer_range(&self) -> Option<(f64, f64)> {
+        match (self.ty(), self.width) {
+            (Type::Integer | Type::Enumeration, Some(w)) => w.integer_range(),
+            (Type::Integer | Type::Enumeration, None) => Some(Width::Int32.integer_range()?),
+            _ => None,
+        }
     }
 }
 
@@ -363,8 +443,13 @@ impl ModelDescription {
                     .trim()
                     .parse()
                     .map_err(|_| format!("{at}: start {text:?} is not a number"))?;
-                if v.ty() == Type::Integer && (x.fract() != 0.0 || x.abs() > i32::MAX as f64) {
-                    return Err(format!("{at}: start {text:?} is not a 32-bit integer"));
+                if let Some((lo, hi)) = v.integer_range() {
+                    if x.fract() != 0.0 || x < lo || x > hi {
+                        return Err(format!(
+                            "{at}: start {text:?} is not an integer of {} (from {lo} to {hi})",
+                            v.type_name()
+                        ));
+                    }
                 }
                 if a.min.is_some_and(|lo| x < lo) || a.max.is_some_and(|hi| x > hi) {
                     return Err(format!(

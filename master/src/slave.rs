@@ -277,7 +277,7 @@ impl AnySlave {
                 AnySlave::Fmi3(Box::new(crate::fmi3::slave::Slave3::instantiate(
                     api,
                     fmu.md(),
-                    &fmu.file.resource_uri(),
+                    &fmu.file.resource_path(),
                     name,
                 )?))
             }

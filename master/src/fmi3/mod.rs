@@ -35,6 +35,18 @@ crate::fmi2::function_table! {
     optional {
     get_string: "fmi3GetString" => fn(I, Vr, usize, *mut fmi3String, usize) -> S;
     set_string: "fmi3SetString" => fn(I, Vr, usize, *const fmi3String, usize) -> S;
+    get_float32: "fmi3GetFloat32" => fn(I, Vr, usize, *mut f32, usize) -> S;
+    set_float32: "fmi3SetFloat32" => fn(I, Vr, usize, *const f32, usize) -> S;
+    get_int8: "fmi3GetInt8" => fn(I, Vr, usize, *mut i8, usize) -> S;
+    set_int8: "fmi3SetInt8" => fn(I, Vr, usize, *const i8, usize) -> S;
+    get_uint8: "fmi3GetUInt8" => fn(I, Vr, usize, *mut u8, usize) -> S;
+    set_uint8: "fmi3SetUInt8" => fn(I, Vr, usize, *const u8, usize) -> S;
+    get_int16: "fmi3GetInt16" => fn(I, Vr, usize, *mut i16, usize) -> S;
+    set_int16: "fmi3SetInt16" => fn(I, Vr, usize, *const i16, usize) -> S;
+    get_uint16: "fmi3GetUInt16" => fn(I, Vr, usize, *mut u16, usize) -> S;
+    set_uint16: "fmi3SetUInt16" => fn(I, Vr, usize, *const u16, usize) -> S;
+    get_uint32: "fmi3GetUInt32" => fn(I, Vr, usize, *mut u32, usize) -> S;
+    set_uint32: "fmi3SetUInt32" => fn(I, Vr, usize, *const u32, usize) -> S;
     get_int64: "fmi3GetInt64" => fn(I, Vr, usize, *mut i64, usize) -> S;
     set_int64: "fmi3SetInt64" => fn(I, Vr, usize, *const i64, usize) -> S;
     get_uint64: "fmi3GetUInt64" => fn(I, Vr, usize, *mut u64, usize) -> S;

@@ -6,18 +6,19 @@
 //! [`ScalarVariable::element`]; the FMI 3.0 importer reads and writes whole arrays and picks
 //! the elements.
 //!
-//! Float64, Int32, Boolean and String map to the FMI 2.0 types Real, Integer, Boolean, String;
-//! an Enumeration (Int64-valued in FMI 3.0) to Enumeration. UInt64 structural parameters, which
-//! size arrays (`<Dimension valueReference>`), are [`ModelDescription::structural`]: flattened at
-//! their start values by [`parse`], at given values by [`parse_sized`] (a scenario's `p = 8`,
-//! which the instance then sets in configuration mode). The other FMI 3.0 types (Float32, the
-//! 8/16/64-bit and unsigned integers, Binary, Clock) are listed in
+//! Float64 and Float32 map to the version-neutral Real, the eight integer types to Integer,
+//! Boolean, String and Enumeration (Int64-valued in FMI 3.0) to themselves; the FMI 3.0 type is
+//! kept in [`ScalarVariable::width`] for the importer's calls and the range checks. UInt64
+//! structural parameters, which size arrays (`<Dimension valueReference>`), are
+//! [`ModelDescription::structural`]: flattened at their start values by [`parse`], at given
+//! values by [`parse_sized`] (a scenario's `p = 8`, which the instance then sets in
+//! configuration mode). Binary and Clock variables are listed in
 //! [`ModelDescription::unsupported`] (for `drillcosim info`) and left out of the variables: a
 //! scenario that names one gets "has no variable" and why.
 
 use crate::model_description::{
     ArrayVariable, DefaultExperiment, Extent, Interface, ModelDescription, ModelVariables,
-    ScalarVariable, StructuralParameter, TypeAttrs,
+    ScalarVariable, StructuralParameter, TypeAttrs, Width,
 };
 use serde::Deserialize;
 use std::collections::HashMap;
@@ -34,6 +35,8 @@ struct Md3 {
     co_simulation: Option<Interface3>,
     #[serde(rename = "ModelExchange")]
     model_exchange: Option<Interface3>,
+    #[serde(rename = "ScheduledExecution")]
+    scheduled_execution: Option<serde::de::IgnoredAny>,
     #[serde(rename = "DefaultExperiment")]
     default_experiment: Option<DefaultExperiment>,
     #[serde(rename = "TypeDefinitions")]
@@ -79,14 +82,63 @@ struct Vars3 {
 #[derive(Debug, Deserialize)]
 enum Var3 {
     Float64(Attrs3),
+    Float32(Attrs3),
+    Int8(Attrs3),
+    UInt8(Attrs3),
+    Int16(Attrs3),
+    UInt16(Attrs3),
     Int32(Attrs3),
+    UInt32(Attrs3),
+    Int64(Attrs3),
+    /// A structural parameter (FMI 3.0 sizes arrays with UInt64 ones) or a plain UInt64.
+    UInt64(Attrs3),
     Boolean(Attrs3),
     String(Attrs3),
     Enumeration(Attrs3),
-    /// Read only as a structural parameter (FMI 3.0 sizes arrays with UInt64 ones).
-    UInt64(Attrs3),
+    Binary(Named),
+    Clock(Named),
     #[serde(other)]
     Other,
+}
+
+/// A variable of a type the master does not carry: its name, for messages.
+#[derive(Debug, Deserialize)]
+struct Named {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    value_reference: u32,
+}
+
+impl Var3 {
+    /// The attributes, the version-neutral type slot (Real, Integer, Boolean, String,
+    /// Enumeration = 0…4) and the FMI 3.0 width of a variable the master carries.
+    fn carried(&self) -> Option<(&Attrs3, usize, Option<Width>)> {
+        Some(match self {
+            Var3::Float64(a) => (a, 0, Some(Width::Float64)),
+            Var3::Float32(a) => (a, 0, Some(Width::Float32)),
+            Var3::Int8(a) => (a, 1, Some(Width::Int8)),
+            Var3::UInt8(a) => (a, 1, Some(Width::UInt8)),
+            Var3::Int16(a) => (a, 1, Some(Width::Int16)),
+            Var3::UInt16(a) => (a, 1, Some(Width::UInt16)),
+            Var3::Int32(a) => (a, 1, Some(Width::Int32)),
+            Var3::UInt32(a) => (a, 1, Some(Width::UInt32)),
+            Var3::Int64(a) => (a, 1, Some(Width::Int64)),
+            Var3::UInt64(a) => (a, 1, Some(Width::UInt64)),
+            Var3::Boolean(a) => (a, 2, None),
+            Var3::String(a) => (a, 3, None),
+            Var3::Enumeration(a) => (a, 4, Some(Width::Int64)),
+            Var3::Binary(_) | Var3::Clock(_) | Var3::Other => return None,
+        })
+    }
+
+    fn value_reference(&self) -> Option<u32> {
+        match self {
+            Var3::Binary(n) | Var3::Clock(n) => Some(n.value_reference),
+            Var3::Other => None,
+            v => v.carried().map(|(a, _, _)| a.value_reference),
+        }
+    }
 }
 
 #[derive(Debug, Deserialize)]
@@ -175,6 +227,13 @@ pub fn parse_sized(
 ) -> Result<ModelDescription, String> {
     let md: Md3 = quick_xml::de::from_str(xml)
         .map_err(|e| format!("{origin}: invalid FMI 3.0 modelDescription.xml: {e}"))?;
+    if md.co_simulation.is_none() && md.model_exchange.is_none() && md.scheduled_execution.is_some()
+    {
+        return Err(format!(
+            "{origin}: the FMU declares only <ScheduledExecution>, which this master does not \
+             run (it imports Co-Simulation)"
+        ));
+    }
     let vars = md
         .model_variables
         .ok_or_else(|| format!("{origin}: no <ModelVariables> element"))?;
@@ -253,15 +312,7 @@ pub fn parse_sized(
     let mut next_ref = vars
         .list
         .iter()
-        .filter_map(|v| match v {
-            Var3::Float64(a)
-            | Var3::Int32(a)
-            | Var3::Boolean(a)
-            | Var3::String(a)
-            | Var3::Enumeration(a) => Some(a.value_reference),
-            Var3::UInt64(a) => Some(a.value_reference),
-            Var3::Other => None,
-        })
+        .filter_map(Var3::value_reference)
         .max()
         .unwrap_or(0)
         .checked_add(1)
@@ -271,24 +322,18 @@ pub fn parse_sized(
                 u32::MAX
             )
         })?;
-    for v in vars.list {
-        let (slot, a) = match v {
-            Var3::Float64(a) => (0, a),
-            Var3::Int32(a) => (1, a),
-            Var3::Boolean(a) => (2, a),
-            Var3::String(a) => (3, a),
-            Var3::Enumeration(a) => (4, a),
-            Var3::UInt64(a) => {
-                if a.causality != "structuralParameter" {
-                    unsupported.push(format!("{:?} (UInt64)", a.name));
-                }
-                continue;
-            }
-            Var3::Other => {
-                unsupported.push("a variable of a type this master does not read (Float32, Int8/16/64, UInt8/16/32/64, Binary or Clock)".to_string());
-                continue;
-            }
+    for v in &vars.list {
+        let Some((a, slot, width)) = v.carried() else {
+            unsupported.push(match v {
+                Var3::Binary(n) => format!("{:?} (Binary)", n.name),
+                Var3::Clock(n) => format!("{:?} (Clock)", n.name),
+                _ => "a variable of a type FMI 3.0 does not define".to_string(),
+            });
+            continue;
         };
+        if a.causality == "structuralParameter" && matches!(v, Var3::UInt64(_)) {
+            continue;
+        }
         let at = format!("{origin}: variable {:?}", a.name);
         let number = |b: &Option<String>, what: &str| -> Result<Option<f64>, String> {
             b.as_deref()
@@ -406,6 +451,7 @@ pub fn parse_sized(
                 string: None,
                 enumeration: None,
                 element: (!extents.is_empty()).then_some((a.value_reference, k)),
+                width,
             };
             *[
                 &mut sv.real,
@@ -474,6 +520,7 @@ pub fn parse_sized(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model_description::Type;
 
     const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="A" instantiationToken="{t}">
@@ -494,6 +541,8 @@ mod tests {
     <UInt8 name="u8" valueReference="5" causality="output"/>
     <Boolean name="on" valueReference="6" causality="input" start="true"/>
     <String name="label" valueReference="7" causality="parameter" variability="fixed"><Start value="hi"/></String>
+    <Binary name="blob" valueReference="8" causality="output"/>
+    <Float32 name="f" valueReference="9" causality="input" start="0.5"/>
   </ModelVariables>
 </fmiModelDescription>"#;
 
@@ -522,13 +571,15 @@ mod tests {
                 "m[2,1]",
                 "m[2,2]",
                 "m[2,3]",
+                "u8",
                 "on",
-                "label"
+                "label",
+                "f"
             ]
         );
         let x2 = md.variable("x[2]").unwrap();
-        // Element references start above the FMU's largest (7).
-        assert_eq!((x2.value_reference, x2.element), (9, Some((2, 1))));
+        // Element references start above the FMU's largest (9).
+        assert_eq!((x2.value_reference, x2.element), (11, Some((2, 1))));
         assert_eq!(md.variable("time").unwrap().element, None);
         assert_eq!(x2.attrs().start.as_deref(), Some("2"));
         assert_eq!(x2.unit(), "m");
@@ -548,7 +599,19 @@ mod tests {
             .map(|v| v.name.as_str())
             .collect();
         assert_eq!(states, ["x[1]", "x[2]", "x[3]"]);
-        assert_eq!(md.unsupported.len(), 1, "u8 (n is a structural parameter)");
+        assert_eq!(
+            md.unsupported,
+            ["\"blob\" (Binary)"],
+            "n is a structural parameter"
+        );
+        let (u8, f) = (md.variable("u8").unwrap(), md.variable("f").unwrap());
+        assert_eq!((u8.ty(), u8.type_name()), (Type::Integer, "UInt8"));
+        assert_eq!(u8.integer_range(), Some((0.0, 255.0)));
+        assert_eq!(
+            (f.ty(), f.type_name(), f.variability.as_str()),
+            (Type::Real, "Float32", "continuous")
+        );
+        assert_eq!(md.variable("x[1]").unwrap().type_name(), "Float64");
         assert_eq!(md.structural.len(), 1);
         assert_eq!((md.structural[0].start, md.structural[0].value), (3, 3));
         assert_eq!(

@@ -13,7 +13,7 @@
 
 use crate::fmi2::{LogMessage, LogSink};
 use crate::fmi3::{environment, log_message, Api};
-use crate::model_description::{ModelDescription, ScalarVariable, Type};
+use crate::model_description::{ModelDescription, ScalarVariable, Type, Width};
 use crate::slave::{Slot, Unit};
 use fmu_runtime::abi3::*;
 use std::collections::HashMap;
@@ -51,6 +51,22 @@ pub struct Slave3 {
     array_names: HashMap<u32, String>,
     /// Real input → its derivative variable `der(u)`, when every Real input has one.
     slope_refs: HashMap<u32, u32>,
+    /// FMU reference → its FMI 3.0 type and name, where that is not the default of its
+    /// version-neutral type ([`default_width`]): Float32, the 8-, 16-, 64-bit and unsigned
+    /// integers. Empty for most FMUs (the hot path).
+    widths: HashMap<u32, (Width, String)>,
+    /// Some Real is a Float32: Real reads go through [`Slave3::read_raw`].
+    float32: bool,
+}
+
+/// The FMI 3.0 type of a version-neutral type's values unless the description says otherwise.
+fn default_width(ty: Type) -> Option<Width> {
+    match ty {
+        Type::Real => Some(Width::Float64),
+        Type::Integer => Some(Width::Int32),
+        Type::Enumeration => Some(Width::Int64),
+        Type::Boolean | Type::String => None,
+    }
 }
 
 /// What the master knows of an array's values: FMI 3.0 writes arrays whole, so setting one
@@ -132,6 +148,22 @@ impl Slave3 {
                 w.known[index] = start.is_some();
             }
         }
+        let widths: HashMap<u32, (Width, String)> = md
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| v.width.is_some() && v.width != default_width(v.ty()))
+            .map(|v| {
+                let (r, name) = match v.element {
+                    Some((array, _)) => {
+                        (array, v.name[..v.name.find('[').unwrap_or(0)].to_string())
+                    }
+                    None => (v.value_reference, v.name.clone()),
+                };
+                (r, (v.width.expect("filtered"), name))
+            })
+            .collect();
+        let float32 = widths.values().any(|(w, _)| *w == Width::Float32);
         let array_names = md
             .arrays
             .iter()
@@ -168,6 +200,8 @@ impl Slave3 {
             instantiated: true,
             array_names,
             slope_refs,
+            widths,
+            float32,
         };
         if c.is_null() {
             return Err(format!(
@@ -266,7 +300,7 @@ impl Slave3 {
             self.fill(array)?;
             let w = &self.written[&array];
             let (ty, flat) = (w.ty, w.values.clone());
-            let s = self.write_raw(ty, &[array], &flat);
+            let s = self.write_raw(ty, &[array], &flat)?;
             self.check_lazy(
                 || format!("setting the start values of {}", self.array_name(array)),
                 s,
@@ -309,96 +343,203 @@ impl Slave3 {
         Ok(())
     }
 
-    /// Reads `total` values of type `ty` of the FMU references `refs`, as f64.
+    /// The FMI 3.0 type of the values of FMU reference `r` of version-neutral type `ty`.
+    fn width(&self, ty: Type, r: u32) -> Option<Width> {
+        match self.widths.get(&r) {
+            Some((w, _)) => Some(*w),
+            None => default_width(ty),
+        }
+    }
+
+    /// Splits FMU references `refs` (their values `total` long) into runs of one FMI 3.0 type:
+    /// (type, references, number of values).
+    fn runs<'a>(
+        &self,
+        ty: Type,
+        refs: &'a [u32],
+        total: usize,
+    ) -> Vec<(Option<Width>, &'a [u32], usize)> {
+        if self.widths.is_empty() {
+            return vec![(default_width(ty), refs, total)];
+        }
+        let mut out: Vec<(Option<Width>, &'a [u32], usize)> = Vec::new();
+        let mut k = 0;
+        while k < refs.len() {
+            let w = self.width(ty, refs[k]);
+            let (mut j, mut n) = (k, 0);
+            while j < refs.len() && self.width(ty, refs[j]) == w {
+                n += self.lengths.get(&refs[j]).copied().unwrap_or(1);
+                j += 1;
+            }
+            out.push((w, &refs[k..j], n));
+            k = j;
+        }
+        out
+    }
+
+    /// The name of FMU reference `r` for messages.
+    fn ref_name(&self, r: u32) -> String {
+        match self.widths.get(&r) {
+            Some((_, name)) => format!("{}.{name}", self.name),
+            None => format!("{} reference {r}", self.name),
+        }
+    }
+
+    /// Reads `total` values of type `ty` of the FMU references `refs`, as f64: one call per
+    /// run of one FMI 3.0 type.
     fn read_raw(
         &self,
         ty: Type,
         refs: &[u32],
         total: usize,
     ) -> Result<(fmi3Status, Vec<f64>), String> {
-        let mut all = vec![0.0; total];
-        // SAFETY: `total` values for `refs` (whole arrays), buffers of that length.
-        let s = unsafe {
-            match ty {
-                Type::Real => (self.api.get_float64)(
-                    self.c,
-                    refs.as_ptr(),
-                    refs.len(),
-                    all.as_mut_ptr(),
-                    total,
-                ),
-                Type::Integer => {
-                    let mut x = vec![0i32; total];
-                    let s = (self.api.get_int32)(
-                        self.c,
-                        refs.as_ptr(),
-                        refs.len(),
-                        x.as_mut_ptr(),
-                        total,
-                    );
-                    all.iter_mut().zip(x).for_each(|(a, b)| *a = b as f64);
-                    s
-                }
-                Type::Boolean => {
-                    let mut x = vec![0u8; total];
-                    let s = (self.api.get_boolean)(
-                        self.c,
-                        refs.as_ptr(),
-                        refs.len(),
-                        x.as_mut_ptr(),
-                        total,
-                    );
-                    all.iter_mut()
-                        .zip(x)
-                        .for_each(|(a, b)| *a = (b != 0) as i32 as f64);
-                    s
-                }
-                Type::Enumeration => {
-                    let f = self.api.get_int64.ok_or_else(|| {
-                        format!(
-                            "{}: the FMU exports no fmi3GetInt64 for its Enumeration",
-                            self.name
-                        )
-                    })?;
-                    let mut x = vec![0i64; total];
-                    let s = f(self.c, refs.as_ptr(), refs.len(), x.as_mut_ptr(), total);
-                    all.iter_mut().zip(x).for_each(|(a, b)| *a = b as f64);
-                    s
-                }
-                Type::String => {
-                    return Err(format!("{}: String values are not numbers", self.name))
-                }
+        let mut all = Vec::with_capacity(total);
+        let mut status = FMI3_OK;
+        for (w, run, n) in self.runs(ty, refs, total) {
+            let (s, v) = self.read_run(ty, w, run, n)?;
+            status = status.max(s);
+            if s > FMI3_WARNING {
+                return Ok((s, vec![0.0; total]));
             }
-        };
-        Ok((s, all))
+            all.extend(v);
+        }
+        Ok((status, all))
     }
 
-    /// Writes values of type `ty` (carried as f64) to the FMU references `refs`.
-    fn write_raw(&self, ty: Type, refs: &[u32], v: &[f64]) -> fmi3Status {
-        // SAFETY: as many values as the references take (whole arrays).
-        unsafe {
-            match ty {
-                Type::Real => {
-                    (self.api.set_float64)(self.c, refs.as_ptr(), refs.len(), v.as_ptr(), v.len())
+    fn missing(&self, what: &str) -> String {
+        format!("{}: the FMU exports no {what}", self.name)
+    }
+
+    /// One typed get call for references of one FMI 3.0 type (`None`: Boolean).
+    fn read_run(
+        &self,
+        ty: Type,
+        w: Option<Width>,
+        refs: &[u32],
+        total: usize,
+    ) -> Result<(fmi3Status, Vec<f64>), String> {
+        // Reads into the type's own buffer and widens to f64, refusing integers f64 cannot
+        // hold exactly (64-bit ones beyond 2^53) rather than rounding them.
+        macro_rules! get {
+            ($f:expr, $t:ty, $what:literal) => {{
+                let f = $f.ok_or_else(|| self.missing($what))?;
+                let mut x: Vec<$t> = vec![<$t>::default(); total];
+                // SAFETY: `total` values for `refs` (whole arrays), a buffer of that length.
+                let s = unsafe { f(self.c, refs.as_ptr(), refs.len(), x.as_mut_ptr(), total) };
+                if let Some(b) = x.iter().find(|&&b| (b as f64) as i128 != b as i128) {
+                    return Err(format!(
+                        "{}: {} read {b}, beyond the ±2^53 the master carries exactly",
+                        self.ref_name(refs[0]),
+                        $what
+                    ));
                 }
-                Type::Integer => {
-                    let v: Vec<i32> = v.iter().map(|&x| x as i32).collect();
-                    (self.api.set_int32)(self.c, refs.as_ptr(), refs.len(), v.as_ptr(), v.len())
+                (s, x.into_iter().map(|b| b as f64).collect())
+            }};
+        }
+        Ok(match (ty, w) {
+            (Type::String, _) => {
+                return Err(format!("{}: String values are not numbers", self.name))
+            }
+            (Type::Boolean, _) => {
+                let mut x = vec![0u8; total];
+                // SAFETY: as above.
+                let s = unsafe {
+                    (self.api.get_boolean)(self.c, refs.as_ptr(), refs.len(), x.as_mut_ptr(), total)
+                };
+                (s, x.into_iter().map(|b| (b != 0) as i32 as f64).collect())
+            }
+            (_, Some(Width::Float64) | None) => {
+                let mut x = vec![0.0; total];
+                // SAFETY: as above.
+                let s = unsafe {
+                    (self.api.get_float64)(self.c, refs.as_ptr(), refs.len(), x.as_mut_ptr(), total)
+                };
+                (s, x)
+            }
+            (_, Some(Width::Float32)) => get!(self.api.get_float32, f32, "fmi3GetFloat32"),
+            (_, Some(Width::Int8)) => get!(self.api.get_int8, i8, "fmi3GetInt8"),
+            (_, Some(Width::UInt8)) => get!(self.api.get_uint8, u8, "fmi3GetUInt8"),
+            (_, Some(Width::Int16)) => get!(self.api.get_int16, i16, "fmi3GetInt16"),
+            (_, Some(Width::UInt16)) => get!(self.api.get_uint16, u16, "fmi3GetUInt16"),
+            (_, Some(Width::Int32)) => get!(Some(self.api.get_int32), i32, "fmi3GetInt32"),
+            (_, Some(Width::UInt32)) => get!(self.api.get_uint32, u32, "fmi3GetUInt32"),
+            (_, Some(Width::Int64)) => get!(self.api.get_int64, i64, "fmi3GetInt64"),
+            (_, Some(Width::UInt64)) => get!(self.api.get_uint64, u64, "fmi3GetUInt64"),
+        })
+    }
+
+    /// Writes values of type `ty` (carried as f64) to the FMU references `refs`: one call per
+    /// run of one FMI 3.0 type. An integer type refuses a value it cannot hold (a fraction, or
+    /// outside its range) naming the variable, before anything is sent.
+    fn write_raw(&self, ty: Type, refs: &[u32], v: &[f64]) -> Result<fmi3Status, String> {
+        let mut status = FMI3_OK;
+        let mut at = 0;
+        for (w, run, n) in self.runs(ty, refs, v.len()) {
+            let values = &v[at..at + n];
+            at += n;
+            if let Some((lo, hi)) = w
+                .and_then(Width::integer_range)
+                .filter(|_| ty == Type::Integer)
+            {
+                if let Some(x) = values
+                    .iter()
+                    .find(|&&x| !(x.fract() == 0.0 && x >= lo && x <= hi))
+                {
+                    return Err(format!(
+                        "{}: {x} is not a value of its type {} (an integer from {lo} to {hi})",
+                        self.ref_name(run[0]),
+                        w.map_or("", Width::name)
+                    ));
                 }
-                Type::Boolean => {
-                    let v: Vec<u8> = v.iter().map(|&x| (x != 0.0) as u8).collect();
-                    (self.api.set_boolean)(self.c, refs.as_ptr(), refs.len(), v.as_ptr(), v.len())
-                }
-                Type::Enumeration => {
-                    let v: Vec<i64> = v.iter().map(|&x| x as i64).collect();
-                    match self.api.set_int64 {
-                        Some(f) => f(self.c, refs.as_ptr(), refs.len(), v.as_ptr(), v.len()),
-                        None => FMI3_ERROR,
-                    }
-                }
-                Type::String => FMI3_ERROR,
+            }
+            let s = self.write_run(ty, w, run, values)?;
+            status = status.max(s);
+            if s > FMI3_WARNING {
+                return Ok(s);
             }
         }
+        Ok(status)
+    }
+
+    /// One typed set call for references of one FMI 3.0 type (`None`: Boolean).
+    fn write_run(
+        &self,
+        ty: Type,
+        w: Option<Width>,
+        refs: &[u32],
+        v: &[f64],
+    ) -> Result<fmi3Status, String> {
+        macro_rules! set {
+            ($f:expr, $t:ty, $what:literal) => {{
+                let f = $f.ok_or_else(|| self.missing($what))?;
+                let x: Vec<$t> = v.iter().map(|&y| y as $t).collect();
+                // SAFETY: as many values as the references take (whole arrays).
+                unsafe { f(self.c, refs.as_ptr(), refs.len(), x.as_ptr(), x.len()) }
+            }};
+        }
+        Ok(match (ty, w) {
+            (Type::String, _) => FMI3_ERROR,
+            (Type::Boolean, _) => {
+                let x: Vec<u8> = v.iter().map(|&y| (y != 0.0) as u8).collect();
+                // SAFETY: as above.
+                unsafe {
+                    (self.api.set_boolean)(self.c, refs.as_ptr(), refs.len(), x.as_ptr(), x.len())
+                }
+            }
+            // SAFETY: as above.
+            (_, Some(Width::Float64) | None) => unsafe {
+                (self.api.set_float64)(self.c, refs.as_ptr(), refs.len(), v.as_ptr(), v.len())
+            },
+            (_, Some(Width::Float32)) => set!(self.api.set_float32, f32, "fmi3SetFloat32"),
+            (_, Some(Width::Int8)) => set!(self.api.set_int8, i8, "fmi3SetInt8"),
+            (_, Some(Width::UInt8)) => set!(self.api.set_uint8, u8, "fmi3SetUInt8"),
+            (_, Some(Width::Int16)) => set!(self.api.set_int16, i16, "fmi3SetInt16"),
+            (_, Some(Width::UInt16)) => set!(self.api.set_uint16, u16, "fmi3SetUInt16"),
+            (_, Some(Width::Int32)) => set!(Some(self.api.set_int32), i32, "fmi3SetInt32"),
+            (_, Some(Width::UInt32)) => set!(self.api.set_uint32, u32, "fmi3SetUInt32"),
+            (_, Some(Width::Int64)) => set!(self.api.set_int64, i64, "fmi3SetInt64"),
+            (_, Some(Width::UInt64)) => set!(self.api.set_uint64, u64, "fmi3SetUInt64"),
+        })
     }
 
     pub fn set_start(&mut self, v: &ScalarVariable, x: f64) -> Result<(), String> {
@@ -456,7 +597,7 @@ impl Slave3 {
         function: impl Fn() -> String,
     ) -> Result<(), String> {
         if self.elements.is_empty() {
-            let s = self.write_raw(ty, vrs, values);
+            let s = self.write_raw(ty, vrs, values)?;
             return self.check_lazy(function, s);
         }
         let mut refs: Vec<u32> = Vec::new();
@@ -505,7 +646,7 @@ impl Slave3 {
         if send.is_empty() {
             return Ok(());
         }
-        let s = self.write_raw(ty, &send, &flat);
+        let s = self.write_raw(ty, &send, &flat)?;
         self.check_lazy(function, s)
     }
 }
@@ -538,12 +679,12 @@ impl Unit for Slave3 {
                 out.len()
             ));
         }
-        if self.elements.is_empty() {
+        if self.elements.is_empty() && !self.float32 {
             return self.get_f64(vrs, out);
         }
         let (refs, total, at) = self.resolve(vrs);
-        let mut all = vec![0.0; total];
-        self.get_f64(&refs, &mut all)?;
+        let (s, all) = self.read_raw(Type::Real, &refs, total)?;
+        self.check_lazy(|| "reading Real outputs".into(), s)?;
         for (o, k) in out.iter_mut().zip(at) {
             *o = all[k];
         }
@@ -639,15 +780,7 @@ impl Unit for Slave3 {
             .zip(slopes)
             .filter_map(|(vr, &x)| Some((*self.slope_refs.get(vr)?, x)))
             .unzip();
-        let s = unsafe {
-            (self.api.set_float64)(
-                self.c,
-                refs.as_ptr(),
-                refs.len(),
-                values.as_ptr(),
-                values.len(),
-            )
-        };
+        let s = self.write_raw(Type::Real, &refs, &values)?;
         self.check("fmi3SetFloat64 (input derivatives)", s)
     }
 

@@ -268,7 +268,15 @@ fn start_value(v: &ScalarVariable, val: &toml::Value) -> Result<f64, String> {
         (Type::Real, toml::Value::Float(x)) => *x,
         (Type::Real, toml::Value::Integer(x)) => *x as f64,
         (Type::Integer | Type::Enumeration, toml::Value::Integer(x)) => {
-            i32::try_from(*x).map_err(|_| format!("{x} does not fit an FMI Integer"))? as f64
+            let (lo, hi) = v.integer_range().expect("an integer type");
+            let y = *x as f64;
+            if y < lo || y > hi || y as i64 != *x {
+                return Err(format!(
+                    "{x} does not fit its type {} (integers from {lo} to {hi})",
+                    v.type_name()
+                ));
+            }
+            y
         }
         (Type::Boolean, toml::Value::Boolean(b)) => *b as i32 as f64,
         (t, other) => return Err(format!("a {t:?} variable cannot take the value {other}")),

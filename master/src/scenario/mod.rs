@@ -257,8 +257,13 @@ impl Plan {
         if !value.is_finite() {
             return Err(format!("{name} = {value} is not finite"));
         }
-        if v.ty() != Type::Real && value.abs() > i32::MAX as f64 {
-            return Err(format!("{name} = {value} does not fit an FMI Integer"));
+        if let Some((lo, hi)) = v.integer_range() {
+            if value < lo || value > hi {
+                return Err(format!(
+                    "{name} = {value} does not fit its type {} (integers from {lo} to {hi})",
+                    v.type_name()
+                ));
+            }
         }
         within_bounds(v, value).map_err(|e| format!("{name}: {e}"))?;
         Ok(Override {

@@ -21,8 +21,9 @@ pub fn dist_fmu(name: &str) -> PathBuf {
     p
 }
 
-/// Compiles the hand-written C FMU `tests/<dir>/<c_file>` with its `modelDescription.xml` into
-/// `out/<identifier>.fmu` (linux64 binary). Warnings fail the test: the C is held to -Wall -Wextra.
+/// Compiles the hand-written C FMU `tests/<dir>/<c_file>` with its `modelDescription.xml` (and
+/// the files of `tests/<dir>/resources`, if any) into `out/<identifier>.fmu` (linux64 binary).
+/// Warnings fail the test: the C is held to -Wall -Wextra.
 pub fn build_c_fmu(out: &Path, dir: &str, c_file: &str, identifier: &str) -> PathBuf {
     build_c_fmu_in(out, dir, c_file, identifier, "linux64")
 }
@@ -64,13 +65,21 @@ fn build_c_fmu_in(
     );
     let fmu = out.join(format!("{identifier}.fmu"));
     let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
-    for (name, file) in [
+    let mut files = vec![
         (
             "modelDescription.xml".to_string(),
             src.join("modelDescription.xml"),
         ),
         (format!("binaries/{platform}/{identifier}.so"), so),
-    ] {
+    ];
+    if let Ok(dir) = std::fs::read_dir(src.join("resources")) {
+        for e in dir {
+            let p = e.unwrap().path();
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            files.push((format!("resources/{name}"), p));
+        }
+    }
+    for (name, file) in files {
         z.start_file(name, zip::write::SimpleFileOptions::default())
             .unwrap();
         z.write_all(&std::fs::read(file).unwrap()).unwrap();
