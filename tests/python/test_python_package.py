@@ -290,7 +290,10 @@ def test_errors_carry_the_masters_messages(tmp_path):
 
 
 CHILD = """
-import sys, drillcosim
+import signal, sys, drillcosim
+# A child of a background job inherits SIGINT ignored (bash without job control), and Python
+# then installs no handler: restore the default, as an interactive session has it.
+signal.signal(signal.SIGINT, signal.default_int_handler)
 print("go", flush=True)
 try:
     drillcosim.run(sys.argv[1], stop=2e4)     # 2e7 steps: minutes, far past the signal
