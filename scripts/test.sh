@@ -21,7 +21,8 @@ grep -E "^test result:" target/cargo-test.log | awk '{p+=$4; f+=$6; i+=$8} END {
 echo "== fmi-rs (an independent Rust importer) loads every FMU"
 scripts/fmi_rs_check.sh || status=1
 echo "== fmpy cross-checks and the drillcosim Python package (pytest)"
-.venv/bin/python -m pytest -q tests/python
+# Temporary files in the clone (replaced by each run), not piling up in /tmp (~1 GB a run).
+.venv/bin/python -m pytest -q tests/python --basetemp target/pytest-tmp
 rc=$?
 # pytest's exit 5 means "no tests collected": not a failure of the code under test.
 [ "$rc" -eq 0 ] || [ "$rc" -eq 5 ] || status=1
