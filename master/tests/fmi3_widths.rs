@@ -29,6 +29,26 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// `drillcosim run scenario -q --out out extra…`.
+fn run_to(scenario: &Path, out: &Path, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "run",
+        scenario.to_str().unwrap(),
+        "-q",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    drillcosim(&args)
+}
+
+/// As [`run_to`], for a run that must fail: its message.
+fn failure(scenario: &Path, out: &Path, extra: &[&str]) -> String {
+    let o = run_to(scenario, out, extra);
+    assert!(!o.status.success(), "{} {extra:?} ran", scenario.display());
+    stderr(&o)
+}
+
 const OUTPUTS: [&str; 11] = [
     "g[1]",
     "g[2]",
@@ -104,13 +124,7 @@ fn every_width_reaches_the_next_instance_exactly() {
     let fmu = build(dir.path());
     let s = scenario(dir.path(), &fmu, "", &b_outputs());
     let out = dir.path().join("w.csv");
-    let o = drillcosim(&[
-        "run",
-        s.to_str().unwrap(),
-        "-q",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = run_to(&s, &out, &[]);
     assert!(o.status.success(), "{}", stderr(&o));
     let csv = std::fs::read_to_string(&out).unwrap();
     let mut lines = csv.lines();
@@ -157,15 +171,8 @@ fn values_a_type_cannot_hold_are_refused_by_name() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = build(dir.path());
     let s = scenario(dir.path(), &fmu, "", "\"b.sum\"");
-    let path = s.to_str().unwrap();
-    let run = |extra: &[&str]| {
-        let out = dir.path().join("r.csv");
-        let mut args = vec!["run", path, "-q", "--out", out.to_str().unwrap()];
-        args.extend_from_slice(extra);
-        let o = drillcosim(&args);
-        assert!(!o.status.success(), "{extra:?} ran");
-        stderr(&o)
-    };
+    let r = dir.path().join("r.csv");
+    let run = |extra: &[&str]| failure(&s, &r, extra);
     let e = run(&["--set", "a.i8=128"]);
     assert!(
         e.contains("a.i8 = 128 does not fit its type Int8 (integers from -128 to 127)"),
@@ -189,15 +196,7 @@ fn values_a_type_cannot_hold_are_refused_by_name() {
     // A connection carrying a's UInt8 255 into c's Int8: refused when written, naming it.
     let s = scenario(dir.path(), &fmu, "\"a.o_u8 -> c.i8\",", "\"b.sum\"");
     let out = dir.path().join("c.csv");
-    let o = drillcosim(&[
-        "run",
-        s.to_str().unwrap(),
-        "-q",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    let e = stderr(&o);
-    assert!(!o.status.success());
+    let e = failure(&s, &out, &[]);
     assert!(
         e.contains("c.i8: 255 is not a value of its type Int8 (an integer from -128 to 127)"),
         "{e}"
@@ -206,15 +205,7 @@ fn values_a_type_cannot_hold_are_refused_by_name() {
 
     // A UInt64 output beyond 2^53 is not rounded into the results.
     let s = scenario(dir.path(), &fmu, "", "\"a.big\"");
-    let o = drillcosim(&[
-        "run",
-        s.to_str().unwrap(),
-        "-q",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    let e = stderr(&o);
-    assert!(!o.status.success());
+    let e = failure(&s, &out, &[]);
     assert!(
         e.contains("a.big: fmi3GetUInt64 read 18446744073709551615, beyond the ±2^53"),
         "{e}"
@@ -284,15 +275,7 @@ fn the_resource_path_is_fmi3s_absolute_path_with_a_trailing_separator() {
     }
     let s = scenario(dir.path(), &stripped, "", "\"b.sum\"");
     let out = dir.path().join("n.csv");
-    let o = drillcosim(&[
-        "run",
-        s.to_str().unwrap(),
-        "-q",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    let e = stderr(&o);
-    assert!(!o.status.success());
+    let e = failure(&s, &out, &[]);
     assert!(
         e.contains("cannot open resources/data.txt under the resourcePath"),
         "{e}"
