@@ -5,8 +5,10 @@
 //!    with the stick-step friction law, no pads) is a self-excited stick-slip limit cycle: the
 //!    BHA stops (|ω| < v_s) once per cycle, with a fixed period and stick fraction.
 //! 2. A chaotic point of the route (`scenarios/seed002_lab.toml`: the same string with the pads
-//!    forced at Ω_F and driven by the actuator's states) has a positive largest Lyapunov
-//!    exponent in a band and a non-integer correlation dimension.
+//!    pushing in turn, driven by the actuator's states) is sustained chaos: still stick-slip at
+//!    the end (not the creep the pads trap the string in from 0.5 MPa), twin runs separating
+//!    exponentially, a positive largest Lyapunov exponent in a band and a non-integer
+//!    correlation dimension.
 //!
 //! Reference values come from `scripts/reproduce_seed002.sh` (results/seed002/report.md). Needs
 //! dist/fmi2 (scripts/build_fmus.sh).
@@ -105,23 +107,19 @@ fn seed002_baseline_is_a_stick_slip_limit_cycle() {
     assert!(wmax > 100.0 * v_s, "largest speed {wmax}");
 }
 
-/// The chaotic point (Fig. 10b): `seed002_lab.toml` (dp = 0.5 MPa, F_steering = 2.82 N), the
-/// top-drive speed Ω — the surface signal, which never sticks, so the stuck phases do not
-/// collapse the embedded cloud onto a point as the BHA speed's do — over 100–1100 s thinned to
-/// 10 Hz (10,000 points), with the embedding the toolkit chooses on it (mutual information
-/// τ = 53 samples = 5.3 s, Cao m = 4; `drillcosim analyze chaos … -c chain.Omega --every 10`).
-/// Reference (scripts/reproduce_seed002.sh): λ = 0.0435 /s, D2 = 1.706 (scaling region
-/// r = 0.023…0.074). Bands: λ within 0.01…0.1 /s — the estimates of the same attractor by
-/// other routes scatter that much (the twist at its own embedding 0.028 /s; the model's own
-/// exponent from twin runs started 1e-6 rad/s apart, 0.031 /s), while the cycle gives ≤ 0;
-/// D2 within 1.4…1.95, i.e. non-integer and low-dimensional as the paper's 1.8 ± 0.2, and away
-/// from a torus (2) and a cycle (1). Cost: two 1100-s runs (~20 s CPU in release).
-/// λ (per second) and D2 of the top-drive speed over 100–1100 s of `scenario`, thinned to
-/// 10 Hz, at τ = 53, m = 4 (the CLI's Theiler window τ·m and horizon 10 τ).
-fn omega_metrics(scenario: &str, dir: &Path) -> (f64, Option<f64>) {
+/// The chaotic point (Fig. 10b): `seed002_lab.toml` (dp = 0.45 MPa, F_steering = 2.55 N), its
+/// 300-s transient dropped, 1000 s analysed, as the scenario and scripts/reproduce_seed002.sh do.
+const TRANSIENT: f64 = 300.0;
+const END: f64 = 1300.0;
+
+/// λ (per second) and D2 of the top-drive speed Ω — the surface signal, which never sticks,
+/// so the stuck phases do not collapse the embedded cloud onto a point as the BHA speed's do —
+/// over [TRANSIENT, END] of `s`, thinned to 10 Hz (10,000 points), at τ = 53, m = 4 (the
+/// embedding the toolkit chose on the first release's point, kept fixed so that the numbers
+/// compare; the CLI's Theiler window τ·m and horizon 10 τ).
+fn omega_metrics(name: &str, s: &Series) -> (f64, Option<f64>) {
     use drillcosim_analysis::chaos as c;
-    let s = run(scenario, 1100.0, &[], dir);
-    let k0 = s.time.partition_point(|&x| x < 100.0 - 1e-9);
+    let k0 = s.time.partition_point(|&x| x < TRANSIENT - 1e-9);
     let x: Vec<f64> = s.values("chain.Omega").unwrap()[k0..]
         .iter()
         .step_by(10)
@@ -152,23 +150,103 @@ fn omega_metrics(scenario: &str, dir: &Path) -> (f64, Option<f64>) {
     let lam = l.per_second.unwrap();
     let dim = d2.scaling.as_ref().map(|f| f.slope);
     println!(
-        "{scenario}: λ = {lam:.5} /s (fit {}–{}), D2 = {dim:?}",
+        "{name}: λ = {lam:.5} /s (fit {}–{}), D2 = {dim:?}",
         l.fit.lo, l.fit.hi
     );
     (lam, dim)
 }
 
+/// The largest separation of Ω between two runs in each 10-s window: (window starts, maxima).
+fn separation(a: &Series, b: &Series) -> (Vec<f64>, Vec<f64>) {
+    let (x, y) = (
+        a.values("chain.Omega").unwrap(),
+        b.values("chain.Omega").unwrap(),
+    );
+    assert_eq!(a.time, b.time);
+    let mut starts = Vec::new();
+    let mut maxima = Vec::new();
+    let mut k = 0;
+    while k < a.time.len() {
+        let t0 = (a.time[k] / 10.0).floor() * 10.0;
+        let mut m: f64 = 0.0;
+        while k < a.time.len() && a.time[k] < t0 + 10.0 {
+            m = m.max((x[k] - y[k]).abs());
+            k += 1;
+        }
+        starts.push(t0);
+        maxima.push(m);
+    }
+    (starts, maxima)
+}
+
 #[test]
-fn seed002_chaotic_point_has_a_positive_lle_and_a_fractional_d2() {
+fn seed002_chaotic_point_is_sustained_chaos() {
     let dir = tempfile::tempdir().unwrap();
-    let (lam, dim) = omega_metrics("seed002_lab.toml", dir.path());
-    assert!((0.01..=0.1).contains(&lam), "LLE {lam} /s");
+    let lab = run("seed002_lab.toml", END, &[], dir.path());
+    let (t, w) = (&lab.time, lab.values("chain.omega").unwrap());
+    // Still stick-slip at the end, not the creep the pads can trap the string in (from
+    // 0.5 MPa it falls into one at 650-800 s: BHA <= 0.2-0.5 rad/s, stuck 85-95 % of the time).
+    // Over the last 300 s: slips up to 6.40-6.49 rad/s (measured in every 300-s window to
+    // 3000 s), stuck 0.32-0.33 of the time (|ω| < 0.05 rad/s).
+    let k = t.partition_point(|&x| x < END - 300.0);
+    let wmax = w[k..].iter().cloned().fold(f64::MIN, f64::max);
+    let stuck = w[k..].iter().filter(|x| x.abs() < 0.05).count() as f64 / (w.len() - k) as f64;
+    println!("last 300 s: largest BHA speed {wmax:.3} rad/s, stuck {stuck:.3}");
+    assert!(
+        wmax > 5.0,
+        "largest BHA speed over the last 300 s: {wmax} rad/s"
+    );
+    assert!(stuck < 0.5, "stuck {stuck} of the last 300 s");
+
+    // The model's own exponent: a twin started 1e-6 rad/s faster separates exponentially.
+    // Measured: Ω 1.0e-5 rad/s apart at 90 s, 1.1e-2 at 300 s (0.033 /s), saturating at
+    // 0.25-0.6 rad/s from 500 s; at a regular point (0.2 MPa, a torus) the twins stay 1e-6
+    // apart over 1500 s. The rate is fitted between the first 10-s windows above 1e-5 and above
+    // 1e-2 (inside the exponential stretch, below saturation); band 0.01-0.1 /s: positive
+    // beyond the fit's spread (0.029 /s from 4.6e-5 at 150 s to 3.5e-3 at 300 s, the same runs)
+    // and below what would mean the pad chatter rather than the stick-slip (~2 /s).
+    std::fs::create_dir_all(dir.path().join("twin")).unwrap();
+    let twin = run(
+        "seed002_lab.toml",
+        END,
+        &[("chain.initial_speed", 3.000001)],
+        dir.path().join("twin").as_path(),
+    );
+    let (starts, sep) = separation(&lab, &twin);
+    let i0 = sep
+        .iter()
+        .position(|&d| d > 1e-5)
+        .expect("no separation above 1e-5");
+    let i1 = sep
+        .iter()
+        .position(|&d| d > 1e-2)
+        .expect("the twins never separate by 1e-2");
+    assert!(i1 > i0 + 3, "separation too abrupt to fit: {sep:?}");
+    let rate = (sep[i1] / sep[i0]).ln() / (starts[i1] - starts[i0]);
+    println!(
+        "twin separation {:.1e} ({} s) -> {:.1e} ({} s): {rate:.4} /s",
+        sep[i0], starts[i0], sep[i1], starts[i1]
+    );
+    assert!((0.01..=0.1).contains(&rate), "twin growth rate {rate} /s");
+    let late = sep[starts.iter().position(|&s| s >= 700.0).unwrap()..]
+        .iter()
+        .cloned()
+        .fold(0.0, f64::max);
+    assert!(late > 0.1, "twins only {late} rad/s apart after 700 s");
+
+    // The toolkit's estimates on Ω at 10 Hz (scripts/reproduce_seed002.sh): D2 2.42 at m = 4
+    // (2.25 at m = 6: it saturates); band: above a torus's 2 and below 2.8 (the m = 4 / m = 6
+    // spread is 0.17), while the cycle the route starts from gives D2 ≈ 1 (1.132). Rosenstein's
+    // λ on this signal depends on the Theiler window and the fit range (0.0095 /s here, with
+    // the Theiler window τ·m; 0.053 /s with the CLI's default): printed, not asserted — the
+    // twin rate above is the model's exponent. On the cycle it is ≤ 0 within the estimator's
+    // spread (-0.0011 /s, D2 1.09 over 300-1300 s).
+    let (lam, dim) = omega_metrics("seed002_lab.toml", &lab);
+    println!("toolkit λ {lam:.4} /s beside the twin rate {rate:.4} /s");
     let dim = dim.expect("no D2 scaling region");
-    assert!((1.4..=1.95).contains(&dim), "D2 {dim}");
-    // The same estimators on the baseline limit cycle (reference −0.0040 /s, D2 1.132): λ ≤ 0
-    // within the estimator's spread and D2 ≈ 1, so the bands above do separate chaos from the
-    // cycle it came from.
-    let (lam0, dim0) = omega_metrics("seed002_baseline.toml", dir.path());
+    assert!((2.1..=2.8).contains(&dim), "D2 {dim}");
+    let base = run("seed002_baseline.toml", END, &[], dir.path());
+    let (lam0, dim0) = omega_metrics("seed002_baseline.toml", &base);
     assert!(lam0 < 0.01, "baseline LLE {lam0} /s");
     let dim0 = dim0.expect("no D2 scaling region on the baseline");
     assert!((0.9..1.3).contains(&dim0), "baseline D2 {dim0}");
