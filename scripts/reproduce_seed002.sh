@@ -19,11 +19,16 @@
 #   to 3.09 N irregular stick-slip with exponential divergence (chaos; period spread up to 0.34 s);
 #   3.36-3.90 N chaotic intermittency (stick episodes of up to 70 s, stick fraction 0.50-0.77);
 #   4.18-4.45 N the string is mostly stuck (stick fraction 0.79-0.87).
-# - Chaos metrics at dp = 0.5 MPa (F_steering 2.82 N), 100..1100 s: the model's own LLE (twin
-#   runs) 0.031 /s = 0.00031 per 100-Hz sample; toolkit on the top-drive speed at 10 Hz (its
-#   choice tau = 53, m = 4): LLE 0.044 /s, D2 = 1.71 (paper: 0.013, D2 = 1.8); with the paper's
-#   tau = 10, m = 6 at 100 Hz: LLE 0.037 /sample (3.7 /s) on omega — short-time divergence of the
-#   pad chatter, the same embedding gives ~2 /s on the limit cycle — and D2 1.04 on Omega.
+# - Sustained or transient (2026-12-17, every point of the route run to 3000 s): up to
+#   0.475 MPa the motion is stationary from ~300 s on; from 0.5 MPa the irregular stick-slip
+#   above is a chaotic TRANSIENT that ends, at 650-800 s for 0.5 MPa and within 300 s from
+#   0.6 MPa, in a permanent creep (BHA <= 0.2-0.5 rad/s, stuck 85-95 %): the pads' friction
+#   outweighs the drive's 0.012 N m margin over the bit's static limit once the top drive rests.
+#   The 400-s sweep below shows transients there; the chaotic point is 0.45 MPa.
+# - Chaos metrics at dp = 0.45 MPa (F_steering 2.55 N), 300..1300 s: the model's own LLE (twin
+#   runs) 0.033 /s; toolkit on the top-drive speed at 10 Hz (tau = 53, m = 4): D2 = 2.42
+#   (paper: LLE 0.013, D2 = 1.8). (The first release's figures, at 0.5 MPa over 100..1100 s,
+#   were taken on a record that was 40 % creep.)
 # - Risk (§5) over 17 consecutive 300-s data sets (F_steering rising set by set): with the
 #   paper's embedding the sets' LLE rises from ~2 /s (regular sets) to ~3.5 /s (chaotic sets);
 #   with the toolkit's embedding of Omega at 10 Hz it scatters (-0.09..0.11 /s) on 3000-point
@@ -42,7 +47,7 @@ if [ ! -x "$dc" ] || [ ! -f dist/fmi2/TorsionChain.fmu ] || [ ! -f dist/fmi2/Rss
 fi
 mkdir -p "$out/logs"
 
-# 1. Baseline (no pads), the chaotic point (1100 s at 100 Hz), and the field-scale scenario.
+# 1. Baseline (no pads), the chaotic point (1300 s at 100 Hz), and the field-scale scenario.
 $dc run scenarios/seed002_baseline.toml | tee "$out/logs/run_baseline.txt"
 $dc run scenarios/seed002_lab.toml | tee "$out/logs/run_lab.txt"
 $dc run scenarios/seed002_rss_chain.toml --out "$out/seed002_field.csv" | tee "$out/logs/run_field.txt"
@@ -62,33 +67,34 @@ $dc sweep "$out/seed002_ty_sweep_twin.toml" --parameter rss.dp --from 0 --to 0.8
     --out "$out/ty_sweep_twin" --jobs "$jobs" | tail -3
 
 # 3. Phase portraits and Poincaré sections (plane omega = 1 rad/s, rising: once per slip) at
-#    named points: 0 (limit cycle), 0.15 MPa (quasi-periodic), 0.5 MPa (chaos), 0.7 MPa (intermittency).
-for k in 0000 0003 0010 0014; do
+#    named points: 0 (limit cycle), 0.15 MPa (quasi-periodic), 0.45 MPa (chaos), 0.7 MPa (a
+#    chaotic transient at 400 s: in longer runs it ends in creep, see seed002_lab.toml).
+for k in 0000 0003 0009 0014; do
     $dc analyze phase "$out/ty_sweep/point_$k.csv" -c chain.omega --from 100 --out "$out/phase" \
         | tee "$out/logs/phase_$k.txt"
     $dc analyze poincare "$out/ty_sweep/point_$k.csv" -c chain.Omega --rate chain.twist \
         --plane chain.omega=1 --from 100 --out "$out/poincare" | tee "$out/logs/poincare_$k.txt"
 done
 $dc analyze poincare "$out/seed002_lab.csv" -c chain.Omega --rate chain.twist \
-    --plane chain.omega=1 --from 100 --out "$out/poincare" | tee "$out/logs/poincare_lab.txt"
+    --plane chain.omega=1 --from 300 --out "$out/poincare" | tee "$out/logs/poincare_lab.txt"
 
 # 4a. The model's own LLE: a twin run of the chaotic point, started 1e-6 rad/s faster.
 $dc run scenarios/seed002_lab.toml --set chain.initial_speed=3.000001 --out "$out/seed002_lab_twin.csv" \
     | tee "$out/logs/run_lab_twin.txt"
 
-# 4. Chaos metrics on the chaotic point, 100..1100 s: the paper's embedding on 100,000 points at
+# 4. Chaos metrics on the chaotic point, 300..1300 s: the paper's embedding on 100,000 points at
 #    100 Hz, then the toolkit's own choice (mutual information, Cao): at 100 Hz (100,000
 #    points), and thinned to 10 Hz (10,000 points) for the BHA speed and the top-drive speed.
-$dc analyze chaos "$out/seed002_lab.csv" -c chain.omega --tau 10 --m 6 --from 100 \
+$dc analyze chaos "$out/seed002_lab.csv" -c chain.omega --tau 10 --m 6 --from 300 \
     --out "$out/chaos_paper_embedding" | tee "$out/logs/chaos_tau10_m6.txt"
-$dc analyze chaos "$out/seed002_lab.csv" -c chain.Omega --tau 10 --m 6 --from 100 \
+$dc analyze chaos "$out/seed002_lab.csv" -c chain.Omega --tau 10 --m 6 --from 300 \
     --out "$out/chaos_paper_embedding" | tee "$out/logs/chaos_Omega_tau10_m6.txt"
-$dc analyze chaos "$out/seed002_lab.csv" -c chain.omega --from 100 --out "$out/chaos_auto" \
+$dc analyze chaos "$out/seed002_lab.csv" -c chain.omega --from 300 --out "$out/chaos_auto" \
     > "$out/logs/chaos_auto_100hz.txt" 2>&1 || true
 cat "$out/logs/chaos_auto_100hz.txt"
-$dc analyze chaos "$out/seed002_lab.csv" -c chain.omega --from 100 --every 10 \
+$dc analyze chaos "$out/seed002_lab.csv" -c chain.omega --from 300 --every 10 \
     --out "$out/chaos_auto" | tee "$out/logs/chaos_auto_omega.txt"
-$dc analyze chaos "$out/seed002_lab.csv" -c chain.Omega --from 100 --every 10 \
+$dc analyze chaos "$out/seed002_lab.csv" -c chain.Omega --from 300 --every 10 \
     --out "$out/chaos_auto" | tee "$out/logs/chaos_auto_Omega.txt"
 
 # 5. Risk workflow of §5: the sweep's records one after the other (F_steering rising set by set),

@@ -145,7 +145,7 @@ lines += ["## Route as the steering force grows (sweep `rss.dp`, `scenarios/seed
 
 # --- Fig. 10-style portraits ----------------------------------------------------------------
 named = [("0000", "limit cycle, dp = 0"), ("0003", "quasi-periodic, dp = 0.15 MPa"),
-         ("0010", "chaos, dp = 0.5 MPa"), ("0014", "intermittency, dp = 0.7 MPa")]
+         ("0009", "chaos, dp = 0.45 MPa"), ("0014", "transient chaos, dp = 0.7 MPa")]
 fig, axs = plt.subplots(len(named), 3, figsize=(12, 3 * len(named)))
 for row, (k, name) in zip(axs, named):
     d = load(os.path.join(out, "ty_sweep", f"point_{k}.csv"))
@@ -201,7 +201,7 @@ if os.path.exists(tw):
               "then saturates at the attractor's size.", ""]
 
 # --- chaos metrics --------------------------------------------------------------------------
-lines += ["## Chaos metrics at dp = 0.5 MPa (`scenarios/seed002_lab.toml`, 100–1100 s)", "",
+lines += ["## Chaos metrics at dp = 0.45 MPa (`scenarios/seed002_lab.toml`, 300–1300 s)", "",
           "Paper (simulation, Tisean): τ = 10, m = 6 at 100 Hz, LLE 0.013 (unit not stated), "
           "D2 ≈ 1.8; Kaplan–Glass k 0.5–0.9 (field data).", ""]
 for name, title in [("chaos_tau10_m6.txt", "ω, paper's τ = 10, m = 6, 100 Hz (100,000 points)"),
