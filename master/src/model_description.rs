@@ -444,7 +444,13 @@ impl ModelDescription {
                     .parse()
                     .map_err(|_| format!("{at}: start {text:?} is not a number"))?;
                 if let Some((lo, hi)) = v.integer_range() {
-                    if x.fract() != 0.0 || x < lo || x > hi {
+                    // Integers as integers: "9007199254740993" must not round into range.
+                    let exact = text.trim().parse::<i128>().ok();
+                    let inside = match exact {
+                        Some(n) => (lo as i128..=hi as i128).contains(&n),
+                        None => x.fract() == 0.0 && x >= lo && x <= hi,
+                    };
+                    if !inside {
                         return Err(format!(
                             "{at}: start {text:?} is not an integer of {} (from {lo} to {hi})",
                             v.type_name()

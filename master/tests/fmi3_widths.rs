@@ -6,7 +6,8 @@
 //!   are recorded exactly (Int8 −128 … UInt32 4294967295, Int64 and UInt64 at ±2^53, Float32
 //!   0.1 as its f32 value); Float32 → Float64 and UInt8 → Int64 connections convert exactly;
 //! * values a type cannot hold are refused naming the variable and the type: start values
-//!   (TOML and `--set`), a connection that carries 255 into an Int8, a UInt64 read beyond the
+//!   (TOML and `--set`; a Float32 beyond its largest value), a connection that carries 255 into
+//!   an Int8, a UInt64 read beyond the
 //!   2^53 the master carries exactly, and a Binary variable named in a connection;
 //! * the FMU opens `resources/data.txt` under the resourcePath the master gives (FMI 3.0: an
 //!   absolute path with a trailing separator, not FMI 2.0's URI) and refuses to instantiate
@@ -180,6 +181,11 @@ fn values_a_type_cannot_hold_are_refused_by_name() {
     );
     let e = run(&["--set", "a.u64=9007199254740994"]);
     assert!(e.contains("a.u64") && e.contains("UInt64"), "{e}");
+    let e = run(&["--set", "a.f=1e39"]);
+    assert!(
+        e.contains("a.f: 1000000000000000000000000000000000000000 is beyond the largest Float32"),
+        "{e}"
+    );
     let e = run(&["--set", "a.u16=-1"]);
     assert!(e.contains("UInt16 (integers from 0 to 65535)"), "{e}");
     // In the TOML: the file and line.

@@ -334,6 +334,27 @@ pub fn parse_sized(
         if a.causality == "structuralParameter" && matches!(v, Var3::UInt64(_)) {
             continue;
         }
+        // A 64-bit start value beyond what an f64 holds exactly: the variable cannot be carried
+        // (its FMU still loads; naming the variable says why).
+        if let Some((lo, hi)) = width.filter(|_| slot == 1).and_then(Width::integer_range) {
+            let beyond = a
+                .start
+                .as_deref()
+                .unwrap_or("")
+                .split_whitespace()
+                .any(|t| {
+                    t.parse::<i128>()
+                        .is_ok_and(|n| !(lo as i128..=hi as i128).contains(&n))
+                });
+            if beyond && matches!(width, Some(Width::Int64 | Width::UInt64)) {
+                unsupported.push(format!(
+                    "{:?} ({}: its start is beyond the ±2^53 the master carries exactly)",
+                    a.name,
+                    width.map_or("", Width::name)
+                ));
+                continue;
+            }
+        }
         let at = format!("{origin}: variable {:?}", a.name);
         let number = |b: &Option<String>, what: &str| -> Result<Option<f64>, String> {
             b.as_deref()
@@ -543,6 +564,8 @@ mod tests {
     <String name="label" valueReference="7" causality="parameter" variability="fixed"><Start value="hi"/></String>
     <Binary name="blob" valueReference="8" causality="output"/>
     <Float32 name="f" valueReference="9" causality="input" start="0.5"/>
+    <UInt64 name="seed" valueReference="10" causality="parameter" variability="fixed" start="18446744073709551615"/>
+    <Int64 name="i64" valueReference="11" causality="parameter" variability="fixed" start="-9007199254740992"/>
   </ModelVariables>
 </fmiModelDescription>"#;
 
@@ -574,12 +597,13 @@ mod tests {
                 "u8",
                 "on",
                 "label",
-                "f"
+                "f",
+                "i64"
             ]
         );
         let x2 = md.variable("x[2]").unwrap();
-        // Element references start above the FMU's largest (9).
-        assert_eq!((x2.value_reference, x2.element), (11, Some((2, 1))));
+        // Element references start above the FMU's largest (11).
+        assert_eq!((x2.value_reference, x2.element), (13, Some((2, 1))));
         assert_eq!(md.variable("time").unwrap().element, None);
         assert_eq!(x2.attrs().start.as_deref(), Some("2"));
         assert_eq!(x2.unit(), "m");
@@ -601,9 +625,13 @@ mod tests {
         assert_eq!(states, ["x[1]", "x[2]", "x[3]"]);
         assert_eq!(
             md.unsupported,
-            ["\"blob\" (Binary)"],
+            [
+                "\"blob\" (Binary)",
+                "\"seed\" (UInt64: its start is beyond the ±2^53 the master carries exactly)"
+            ],
             "n is a structural parameter"
         );
+        assert_eq!(md.variable("i64").unwrap().type_name(), "Int64");
         let (u8, f) = (md.variable("u8").unwrap(), md.variable("f").unwrap());
         assert_eq!((u8.ty(), u8.type_name()), (Type::Integer, "UInt8"));
         assert_eq!(u8.integer_range(), Some((0.0, 255.0)));

@@ -155,9 +155,10 @@ impl Slave3 {
             .filter(|v| v.width.is_some() && v.width != default_width(v.ty()))
             .map(|v| {
                 let (r, name) = match v.element {
-                    Some((array, _)) => {
-                        (array, v.name[..v.name.find('[').unwrap_or(0)].to_string())
-                    }
+                    Some((array, _)) => (
+                        array,
+                        v.name[..v.name.rfind('[').unwrap_or(v.name.len())].to_string(),
+                    ),
                     None => (v.value_reference, v.name.clone()),
                 };
                 (r, (v.width.expect("filtered"), name))
@@ -397,9 +398,11 @@ impl Slave3 {
         let mut status = FMI3_OK;
         for (w, run, n) in self.runs(ty, refs, total) {
             let (s, v) = self.read_run(ty, w, run, n)?;
-            status = status.max(s);
-            if s > FMI3_WARNING {
+            if !matches!(s, FMI3_OK | FMI3_WARNING) {
                 return Ok((s, vec![0.0; total]));
+            }
+            if s == FMI3_WARNING {
+                status = s;
             }
             all.extend(v);
         }
@@ -426,12 +429,19 @@ impl Slave3 {
                 let mut x: Vec<$t> = vec![<$t>::default(); total];
                 // SAFETY: `total` values for `refs` (whole arrays), a buffer of that length.
                 let s = unsafe { f(self.c, refs.as_ptr(), refs.len(), x.as_mut_ptr(), total) };
-                if let Some(b) = x.iter().find(|&&b| (b as f64) as i128 != b as i128) {
-                    return Err(format!(
-                        "{}: {} read {b}, beyond the ±2^53 the master carries exactly",
-                        self.ref_name(refs[0]),
-                        $what
-                    ));
+                if !matches!(s, FMI3_OK | FMI3_WARNING) {
+                    // The caller reports the status; the buffer may hold anything.
+                    return Ok((s, vec![0.0; total]));
+                }
+                if let Some((lo, hi)) = w.and_then(Width::integer_range) {
+                    let (lo, hi) = (lo as i128, hi as i128);
+                    if let Some(b) = x.iter().find(|&&b| !(lo..=hi).contains(&(b as i128))) {
+                        return Err(format!(
+                            "{}: {} read {b}, beyond the ±2^53 the master carries exactly",
+                            self.ref_name(refs[0]),
+                            $what
+                        ));
+                    }
                 }
                 (s, x.into_iter().map(|b| b as f64).collect())
             }};
@@ -492,10 +502,24 @@ impl Slave3 {
                     ));
                 }
             }
+            if w == Some(Width::Float32) {
+                if let Some(x) = values
+                    .iter()
+                    .find(|x| x.is_finite() && x.abs() > f32::MAX as f64)
+                {
+                    return Err(format!(
+                        "{}: {x} is beyond the largest Float32 ({})",
+                        self.ref_name(run[0]),
+                        f32::MAX
+                    ));
+                }
+            }
             let s = self.write_run(ty, w, run, values)?;
-            status = status.max(s);
-            if s > FMI3_WARNING {
+            if !matches!(s, FMI3_OK | FMI3_WARNING) {
                 return Ok(s);
+            }
+            if s == FMI3_WARNING {
+                status = s;
             }
         }
         Ok(status)
