@@ -18,19 +18,8 @@
 
 mod common;
 
+use common::{drillcosim, stderr};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn drillcosim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_drillcosim"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 /// Runs `scenario` with extra arguments, returning the CSV text.
 fn run(scenario: &Path, out: &Path, extra: &[&str]) -> String {

@@ -16,19 +16,9 @@
 
 mod common;
 
+use common::{drillcosim, stderr};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn drillcosim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_drillcosim"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use std::process::Output;
 
 /// `drillcosim run scenario -q --out out extra…`.
 fn run_to(scenario: &Path, out: &Path, extra: &[&str]) -> Output {

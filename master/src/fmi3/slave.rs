@@ -352,17 +352,9 @@ impl Slave3 {
         }
     }
 
-    /// Splits FMU references `refs` (their values `total` long) into runs of one FMI 3.0 type:
-    /// (type, references, number of values).
-    fn runs<'a>(
-        &self,
-        ty: Type,
-        refs: &'a [u32],
-        total: usize,
-    ) -> Vec<(Option<Width>, &'a [u32], usize)> {
-        if self.widths.is_empty() {
-            return vec![(default_width(ty), refs, total)];
-        }
+    /// Splits FMU references `refs` into runs of one FMI 3.0 type (an FMU with some non-default
+    /// types): (type, references, number of values).
+    fn runs<'a>(&self, ty: Type, refs: &'a [u32]) -> Vec<(Option<Width>, &'a [u32], usize)> {
         let mut out: Vec<(Option<Width>, &'a [u32], usize)> = Vec::new();
         let mut k = 0;
         while k < refs.len() {
@@ -394,9 +386,13 @@ impl Slave3 {
         refs: &[u32],
         total: usize,
     ) -> Result<(fmi3Status, Vec<f64>), String> {
+        if self.widths.is_empty() {
+            // One type throughout (most FMUs): one call, no copy.
+            return self.read_run(ty, default_width(ty), refs, total);
+        }
         let mut all = Vec::with_capacity(total);
         let mut status = FMI3_OK;
-        for (w, run, n) in self.runs(ty, refs, total) {
+        for (w, run, n) in self.runs(ty, refs) {
             let (s, v) = self.read_run(ty, w, run, n)?;
             if !matches!(s, FMI3_OK | FMI3_WARNING) {
                 return Ok((s, vec![0.0; total]));
@@ -479,42 +475,16 @@ impl Slave3 {
     }
 
     /// Writes values of type `ty` (carried as f64) to the FMU references `refs`: one call per
-    /// run of one FMI 3.0 type. An integer type refuses a value it cannot hold (a fraction, or
-    /// outside its range) naming the variable, before anything is sent.
+    /// run of one FMI 3.0 type ([`Slave3::write_run`]).
     fn write_raw(&self, ty: Type, refs: &[u32], v: &[f64]) -> Result<fmi3Status, String> {
+        if self.widths.is_empty() {
+            return self.write_run(ty, default_width(ty), refs, v);
+        }
         let mut status = FMI3_OK;
         let mut at = 0;
-        for (w, run, n) in self.runs(ty, refs, v.len()) {
-            let values = &v[at..at + n];
+        for (w, run, n) in self.runs(ty, refs) {
+            let s = self.write_run(ty, w, run, &v[at..at + n])?;
             at += n;
-            if let Some((lo, hi)) = w
-                .and_then(Width::integer_range)
-                .filter(|_| ty == Type::Integer)
-            {
-                if let Some(x) = values
-                    .iter()
-                    .find(|&&x| !(x.fract() == 0.0 && x >= lo && x <= hi))
-                {
-                    return Err(format!(
-                        "{}: {x} is not a value of its type {} (an integer from {lo} to {hi})",
-                        self.ref_name(run[0]),
-                        w.map_or("", Width::name)
-                    ));
-                }
-            }
-            if w == Some(Width::Float32) {
-                if let Some(x) = values
-                    .iter()
-                    .find(|x| x.is_finite() && x.abs() > f32::MAX as f64)
-                {
-                    return Err(format!(
-                        "{}: {x} is beyond the largest Float32 ({})",
-                        self.ref_name(run[0]),
-                        f32::MAX
-                    ));
-                }
-            }
-            let s = self.write_run(ty, w, run, values)?;
             if !matches!(s, FMI3_OK | FMI3_WARNING) {
                 return Ok(s);
             }
@@ -525,7 +495,9 @@ impl Slave3 {
         Ok(status)
     }
 
-    /// One typed set call for references of one FMI 3.0 type (`None`: Boolean).
+    /// One typed set call for references of one FMI 3.0 type (`None`: Boolean). A value the
+    /// type cannot hold (an integer type's fraction or out-of-range value, a Float32 beyond its
+    /// largest) is refused naming the variable, before anything is sent.
     fn write_run(
         &self,
         ty: Type,
@@ -533,6 +505,33 @@ impl Slave3 {
         refs: &[u32],
         v: &[f64],
     ) -> Result<fmi3Status, String> {
+        if let Some((lo, hi)) = w
+            .and_then(Width::integer_range)
+            .filter(|_| ty == Type::Integer)
+        {
+            if let Some(x) = v
+                .iter()
+                .find(|&&x| !(x.fract() == 0.0 && x >= lo && x <= hi))
+            {
+                return Err(format!(
+                    "{}: {x} is not a value of its type {} (an integer from {lo} to {hi})",
+                    self.ref_name(refs[0]),
+                    w.map_or("", Width::name)
+                ));
+            }
+        }
+        if w == Some(Width::Float32) {
+            if let Some(x) = v
+                .iter()
+                .find(|x| x.is_finite() && x.abs() > f32::MAX as f64)
+            {
+                return Err(format!(
+                    "{}: {x} is beyond the largest Float32 ({})",
+                    self.ref_name(refs[0]),
+                    f32::MAX
+                ));
+            }
+        }
         macro_rules! set {
             ($f:expr, $t:ty, $what:literal) => {{
                 let f = $f.ok_or_else(|| self.missing($what))?;

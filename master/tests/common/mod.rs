@@ -3,7 +3,20 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Output};
+
+/// Runs the `drillcosim` CLI built with these tests.
+pub fn drillcosim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_drillcosim"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// A finished command's standard error as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
 
 /// The repository root.
 pub fn root() -> PathBuf {
